@@ -34,6 +34,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> initial;
   bool compare_decay = false, linear_contact = false, compare_psd = false;
   double mu = 0.4;
+  bool critical_ramp = false;
+  std::string ramp_speeds, ramp_signal, ramp_only;
+  std::optional<double> ramp_rate, ramp_hold;
   app.add_option("deck", deck, "general vehicle deck (README: the general vehicle deck)")->required();
   app.add_option("--speed", speed, "constant speed: 55 (m/s), 198km/h, 125mph");
   app.add_option("--speed-ramp", ramp, "linear speed ramp V0:V1 over the duration");
@@ -57,6 +60,18 @@ int main(int argc, char** argv) {
                "use the quasi-linear contact of the linear analyses instead of the nonlinear profile contact");
   app.add_option("--mu", mu, "wheel-rail friction coefficient of the nonlinear contact (default 0.4)")
       ->check(CLI::Range(0.01, 1.5));
+  app.add_flag("--critical-ramp", critical_ramp,
+               "nonlinear critical speed by ramping speed down from a hunting limit cycle and up from a "
+               "perturbed state, against the linear critical speed (also run by a RAMP card)");
+  app.add_option("--ramp-speeds", ramp_speeds, "VMIN:VUP:VMAX (m/s or with a unit): ramp down VMAX->VMIN, up VUP->VMAX "
+                 "(default 0.5, 0.85, 1.15 x the linear critical speed)");
+  app.add_option("--ramp-rate", ramp_rate, "speed change per second of the ramps (m/s per s, default 1)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--ramp-hold", ramp_hold, "time at VMAX before the ramp down (s, default 5)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--ramp-signal", ramp_signal, "DOF whose cycles are measured (default: leading wheelset y)");
+  app.add_option("--ramp-only", ramp_only, "down or up: run one of the two ramps")
+      ->check(CLI::IsMember({"down", "up"}));
   app.add_option("--out,-o", out_dir, "output directory (default ./<deck-stem>.out)");
   try {
     app.parse(argc, argv);
@@ -80,6 +95,15 @@ int main(int argc, char** argv) {
     o.frf_component = frf_component;
     o.frf_amplitude = frf_amplitude;
     o.friction_coefficient = mu;
+    o.critical_ramp = critical_ramp;
+    if (!ramp_speeds.empty()) {
+      rp::ParseRampSpeeds(ramp_speeds, &o.ramp);
+    }
+    o.ramp.rate_mps2 = ramp_rate;
+    o.ramp.hold_s = ramp_hold;
+    o.ramp.signal = ramp_signal;
+    o.ramp.run_down = ramp_only != "up";
+    o.ramp.run_up = ramp_only != "down";
     const rp::VehicleInputs inputs = rp::ReadVehicleDeck(deck);
     // Progress bar on stderr when it is a terminal.
     const bool tty = isatty(fileno(stderr)) != 0;
@@ -101,6 +125,11 @@ int main(int argc, char** argv) {
         out_dir.empty() ? std::filesystem::path(std::filesystem::path(deck).stem().string() + ".out")
                         : std::filesystem::path(out_dir);
     railfreq::report::WriteOutputFiles(rp::TimesimOutputFiles(run), dir);
+    if (run.critical_ramp) {
+      fmt::print(std::cout, "\nSUMMARY: critical ramp, {} steps, wall time {:.1f} s; outputs in {}/\n",
+                 run.stats.steps, run.wall_time_s, dir.string());
+      return 0;
+    }
     if (!run.frf.empty()) {
       fmt::print(std::cout, "\nSUMMARY: {} frequencies compared; outputs in {}/\n", run.frf.size(), dir.string());
       return 0;

@@ -118,6 +118,13 @@ QuasiLinearContact QuasiLineariseContact(const contact::ContactGeometry& geometr
   p.conicity = lambda;
   p.contact_half_distance_m = 0.5 * std::abs(pl.track_y_m - pr.track_y_m);
   p.gravitational_stiffness_n_per_m = o.vertical_wheel_load_n * slope;
+  // The rise of the rigid contact, ε = ℓ dφ0/dy at the centre (central difference of the
+  // table's roll; model/wheelset_contact.h (a)): not λ for profiles.
+  {
+    const double h = y[mid + 1] - y[mid - 1];
+    p.rise_slope = std::max(0.0, p.contact_half_distance_m * (table.states[mid + 1].roll_rad -
+                                                              table.states[mid - 1].roll_rad) / h);
+  }
   q.tan_delta_difference_slope = slope;
   contact::CreepCoefficients mean{};
   for (int s = 0; s < 2; ++s) {

@@ -16,6 +16,9 @@ bool WheelsetContactParameters::IsValid(std::string* why) const {
   };
   if (!(rolling_radius_m > 0.0)) return fail("rolling radius r0 must be > 0");
   if (!(conicity >= 0.0)) return fail("conicity must be >= 0");
+  if (rise_slope && !(*rise_slope >= 0.0 && std::isfinite(*rise_slope))) {
+    return fail("rise slope must be finite and >= 0");
+  }
   if (!(contact_half_distance_m > 0.0)) return fail("contact half-distance must be > 0");
   if (!(f11_n >= 0.0) || !(f22_n >= 0.0) || !(f33_nm2 >= 0.0) || !std::isfinite(f23_nm)) {
     return fail("creep coefficients f11, f22, f33 must be >= 0 and f23 finite");
@@ -116,16 +119,16 @@ void WheelsetContact::AddForces(const Vehicle& v, const ElementState& s,
   if (ix.pitch >= 0) (*f)[ix.pitch] += -r0 * (fx[0] + fx[1]);
   // (a) Vertical contact springs.
   if (HasContactSprings(p_, ix)) {
-    const double kn = p_.normal_contact_stiffness_n_per_m, lam = p_.conicity;
+    const double kn = p_.normal_contact_stiffness_n_per_m, eps = p_.RiseSlope();
     const double z = ValueOrZero(s.q, ix.z), roll = ValueOrZero(s.q, ix.roll);
     double rail_left = 0.0, rail_right = 0.0;
     for (const WheelsetTrackTerms::RailTerm& t : terms_.rail) {
       rail_left += t.left * s.u[t.input];
       rail_right += t.right * s.u[t.input];
     }
-    const double pen_left = -(z + l * roll - lam * y_r) + rail_left;
-    const double pen_right = -(z - l * roll + lam * y_r) + rail_right;
-    (*f)[ix.y] += -kn * lam * (pen_left - pen_right);
+    const double pen_left = -(z + l * roll - eps * y_r) + rail_left;
+    const double pen_right = -(z - l * roll + eps * y_r) + rail_right;
+    (*f)[ix.y] += -kn * eps * (pen_left - pen_right);
     if (ix.z >= 0) (*f)[ix.z] += kn * (pen_left + pen_right);
     if (ix.roll >= 0) (*f)[ix.roll] += kn * l * (pen_left - pen_right);
   }
@@ -178,14 +181,14 @@ bool WheelsetContact::AddJacobians(const Vehicle& v, const ElementState& s,
       }
     }
   }
-  // (a) Q_y = 2 k_n λ ℓ φ − 2 k_n λ² y_r,  Q_z = −2 k_n z,  Q_φ = −2 k_n ℓ² φ + 2 k_n λ ℓ y_r.
+  // (a) Q_y = 2 k_n ε ℓ φ − 2 k_n ε² y_r,  Q_z = −2 k_n z,  Q_φ = −2 k_n ℓ² φ + 2 k_n ε ℓ y_r.
   if (HasContactSprings(p_, ix)) {
-    const double kn = p_.normal_contact_stiffness_n_per_m;
-    const double dqy_dyr_n = -2 * kn * lam * lam, dqroll_dyr_n = 2 * kn * lam * l;
+    const double kn = p_.normal_contact_stiffness_n_per_m, eps = p_.RiseSlope();
+    const double dqy_dyr_n = -2 * kn * eps * eps, dqroll_dyr_n = 2 * kn * eps * l;
     jac->dq(ix.y, ix.y) += dqy_dyr_n;
     if (ix.z >= 0) jac->dq(ix.z, ix.z) += -2 * kn;
     if (ix.roll >= 0) {
-      jac->dq(ix.y, ix.roll) += 2 * kn * lam * l;
+      jac->dq(ix.y, ix.roll) += 2 * kn * eps * l;
       jac->dq(ix.roll, ix.y) += dqroll_dyr_n;
       jac->dq(ix.roll, ix.roll) += -2 * kn * l * l;
     }
@@ -199,7 +202,7 @@ bool WheelsetContact::AddJacobians(const Vehicle& v, const ElementState& s,
     }
     // Rail heights: ∂δ_L/∂u = c_L, ∂δ_R/∂u = c_R.
     for (const WheelsetTrackTerms::RailTerm& t : terms_.rail) {
-      jac->du(ix.y, t.input) += -kn * lam * (t.left - t.right);
+      jac->du(ix.y, t.input) += -kn * eps * (t.left - t.right);
       if (ix.z >= 0) jac->du(ix.z, t.input) += kn * (t.left + t.right);
       if (ix.roll >= 0) jac->du(ix.roll, t.input) += kn * l * (t.left - t.right);
     }

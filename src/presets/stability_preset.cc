@@ -316,10 +316,10 @@ void PrintStabilityReport(std::ostream& out, const StabilityRun& run) {
   for (const GeneralContact& c : run.model.contacts) {
     const model::WheelsetContactParameters& p = c.parameters;
     fmt::print(out, "CONTACT {} ({} wheelsets): {}\n", c.name, c.wheelsets.size(), c.description);
-    fmt::print(out, "  lambda = {:.4f}, r0 = {:.4f} m, l = {:.4f} m, f11 = {:.4g} N, f22 = {:.4g} N, "
+    fmt::print(out, "  lambda = {:.4f}, rise slope eps = {:.4f}, r0 = {:.4f} m, l = {:.4f} m, f11 = {:.4g} N, f22 = {:.4g} N, "
                     "f23 = {:.4g} N m, f33 = {:.4g} N m2, kg = {:.4g} N/m, ka = {:.4g} N m/rad, "
                     "kn = {:.4g} N/m, Q = {:.1f} N{}\n",
-               p.conicity, p.rolling_radius_m, p.contact_half_distance_m, p.f11_n, p.f22_n,
+               p.conicity, p.RiseSlope(), p.rolling_radius_m, p.contact_half_distance_m, p.f11_n, p.f22_n,
                p.f23_nm, p.f33_nm2, p.gravitational_stiffness_n_per_m,
                p.gravitational_yaw_stiffness_nm_per_rad, p.normal_contact_stiffness_n_per_m,
                c.wheel_load_n, c.load_from_masses ? " (g x total mass / wheels)" : " (LOAD)");
@@ -454,6 +454,7 @@ std::vector<report::OutputFile> StabilityOutputFiles(const StabilityRun& run) {
     json cj = {{"name", c.name},
                         {"description", c.description},
                         {"conicity", p.conicity},
+                        {"rise_slope", p.RiseSlope()},
                         {"rolling_radius_m", p.rolling_radius_m},
                         {"contact_half_distance_m", p.contact_half_distance_m},
                         {"f11_n", p.f11_n},

@@ -99,6 +99,16 @@ std::pair<double, double> ParseSpeedRamp(const std::string& text) {
           ParseSpeedWithUnit(text.substr(c + 1), "--speed-ramp V1")};
 }
 
+void ParseRampSpeeds(const std::string& text, CriticalRampOptions* ramp) {
+  const size_t a = text.find(':'), b = a == std::string::npos ? a : text.find(':', a + 1);
+  if (b == std::string::npos || text.find(':', b + 1) != std::string::npos) {
+    throw std::invalid_argument(fmt::format("--ramp-speeds: expected VMIN:VUP:VMAX, got '{}'", text));
+  }
+  ramp->v_min_mps = ParseSpeedWithUnit(text.substr(0, a), "--ramp-speeds VMIN");
+  ramp->v_up_start_mps = ParseSpeedWithUnit(text.substr(a + 1, b - a - 1), "--ramp-speeds VUP");
+  ramp->v_max_mps = ParseSpeedWithUnit(text.substr(b + 1), "--ramp-speeds VMAX");
+}
+
 std::pair<std::string, double> ParseInitial(const std::string& text) {
   const size_t e = text.find('=');
   if (e == std::string::npos || e == 0) {
@@ -422,6 +432,41 @@ TimesimRun RunTimesim(const VehicleInputs& in, const TimesimOptions& o,
     RunFrfComparison(in, o, gv, run.speed_start_mps, run.integrator, &run);
     return run;
   }
+  // A RAMP card makes the ramps the deck's default job; a command line asking for another
+  // run (a speed, a duration, a comparison) overrides it.
+  const bool other_job = o.speed_mps || o.speed_ramp || o.duration_s || o.compare_decay || o.compare_psd;
+  if (o.critical_ramp || (in.timesim.ramp.given && !other_job)) {
+    const VehicleTimesimInput::Ramp& card = in.timesim.ramp;
+    CriticalRampOptions ro = o.ramp;
+    auto take = [](std::optional<double>* cli, const std::optional<double>& deck) {
+      if (!*cli) *cli = deck;
+    };
+    take(&ro.v_max_mps, card.v_max_mps);
+    take(&ro.v_min_mps, card.v_min_mps);
+    take(&ro.v_up_start_mps, card.v_up_start_mps);
+    take(&ro.rate_mps2, card.rate_mps2);
+    take(&ro.hold_s, card.hold_s);
+    take(&ro.down_amplitude_m, card.down_amplitude_m);
+    take(&ro.up_amplitude_m, card.up_amplitude_m);
+    if (ro.signal.empty()) ro.signal = card.signal;
+    std::optional<GeneralVehicle> deck_linear;
+    if (gvo.nonlinear_profile_contact && any_profile) deck_linear = BuildGeneralVehicle(in, {});
+    run.critical_ramp = RunCriticalRamp(in, gv, deck_linear ? &*deck_linear : nullptr, ro, run.integrator, progress);
+    run.track_description = "straight perfect track";
+    for (const RampRecord* r : {run.critical_ramp->down ? &*run.critical_ramp->down : nullptr,
+                                run.critical_ramp->up ? &*run.critical_ramp->up : nullptr}) {
+      if (!r) continue;
+      run.stats.steps += r->stats.steps;
+      run.stats.rhs_evaluations += r->stats.rhs_evaluations;
+      run.stats.jacobian_evaluations += r->stats.jacobian_evaluations;
+      run.stats.error_test_failures += r->stats.error_test_failures;
+      run.wall_time_s += r->wall_time_s;
+    }
+    run.speed_start_mps = run.critical_ramp->v_max_mps;
+    run.speed_end_mps = run.critical_ramp->v_min_mps;
+    for (const std::string& w : run.critical_ramp->warnings) run.warnings.push_back(w);
+    return run;
+  }
   // Duration.
   if (o.duration_s) {
     run.duration_s = *o.duration_s;
@@ -560,6 +605,66 @@ TimesimRun RunTimesim(const VehicleInputs& in, const TimesimOptions& o,
   return run;
 }
 
+namespace {
+
+std::string Speed(const std::optional<double>& v) { return v ? fmt::format("{:.2f}", *v) : "-"; }
+std::string Diff(const std::optional<double>& v, const std::optional<double>& ref) {
+  return v && ref ? fmt::format("{:+.2f}%", 100 * (*v / *ref - 1)) : "";
+}
+
+void PrintCriticalRamp(std::ostream& out, const CriticalRampComparison& c) {
+  fmt::print(out, "\nCRITICAL SPEED, LINEAR AGAINST THE RAMP METHOD (signal {}, rate {:.3g} m/s per s)\n",
+             c.signal, c.rate_mps2);
+  if (c.down) {
+    fmt::print(out, "  ramp down: {:.4g} mm initial, {:.3g} s at {:.2f} m/s, then down to {:.2f} m/s "
+                    "({} steps, {:.1f} s wall)\n", c.down_amplitude_m * 1e3, c.hold_s, c.v_max_mps,
+               c.v_min_mps, c.down->stats.steps, c.down->wall_time_s);
+  }
+  if (c.up) {
+    fmt::print(out, "  ramp up: {:.4g} mm initial at {:.2f} m/s, up to {:.2f} m/s (atol {:.2g} m; {} steps, "
+                    "{:.1f} s wall)\n", c.up_amplitude_m * 1e3, c.v_up_start_mps, c.v_max_mps, c.up->atol_m,
+               c.up->stats.steps, c.up->wall_time_s);
+  }
+  if (c.limit_cycle_amplitude_m > 0.0) {
+    fmt::print(out, "  limit cycle at {:.2f} m/s: amplitude {:.3f} mm, {:.3f} Hz\n", c.v_max_mps,
+               c.limit_cycle_amplitude_m * 1e3, c.limit_cycle_frequency_hz);
+  }
+  fmt::print(out, "  {:<46} {:>10} {:>12} {:>11}\n", "quantity", "linear", "time domain", "difference");
+  const std::optional<double>& vl = c.linear_critical_mps;
+  fmt::print(out, "  {:<46} {:>10} {:>12} {:>11}\n", "Hopf point: ramp-up envelope minimum (m/s)", Speed(vl),
+             Speed(c.hopf_mps), Diff(c.hopf_mps, vl));
+  if (c.hopf_mps) {
+    fmt::print(out, "  {:<46} {:>10.3f} {:>12.3f} {:>11}\n", "  hunting frequency there (Hz)", c.linear_frequency_hz,
+               c.hopf_frequency_hz, Diff(c.hopf_frequency_hz, c.linear_frequency_hz));
+  }
+  fmt::print(out, "  {:<46} {:>10} {:>12} {:>11}\n", "nonlinear critical speed: ramp down (m/s)", Speed(vl),
+             Speed(c.nonlinear_critical_mps), Diff(c.nonlinear_critical_mps, vl));
+  if (c.nonlinear_critical_mps) {
+    fmt::print(out, "  {:<46} {:>10.3f} {:>12.3f} {:>11}\n", "  hunting frequency there (Hz)", c.linear_frequency_hz,
+               c.nonlinear_frequency_hz, Diff(c.nonlinear_frequency_hz, c.linear_frequency_hz));
+  }
+  if (c.jump_mps) {
+    fmt::print(out, "  {:<46} {:>10} {:>12} {:>11}\n", "jump to hunting: ramp up (m/s)", Speed(vl),
+               Speed(c.jump_mps), Diff(c.jump_mps, vl));
+  }
+  if (!c.linear_mode.empty()) fmt::print(out, "  linear critical mode: {}\n", c.linear_mode);
+  if (!c.deck_linear_contact.empty()) {
+    fmt::print(out, "  'linear' is the time-domain model linearised at the centred wheelset (tangent of the contact tables).\n"
+                    "  The deck's own linear analysis ({}):\n", c.deck_linear_contact);
+    fmt::print(out, "  {:<46} {:>10} {:>12} {:>11}\n", "  nonlinear critical speed against it (m/s)",
+               Speed(c.deck_linear_critical_mps), Speed(c.nonlinear_critical_mps),
+               Diff(c.nonlinear_critical_mps, c.deck_linear_critical_mps));
+    if (c.deck_linear_critical_mps) {
+      fmt::print(out, "  {:<46} {:>10.3f} {:>12.3f} {:>11}\n", "  hunting frequency (Hz)", c.deck_linear_frequency_hz,
+                 c.nonlinear_frequency_hz, Diff(c.nonlinear_frequency_hz, c.deck_linear_frequency_hz));
+    }
+  }
+  fmt::print(out, "  (nonlinear critical speed: last cycle with at least 0.1 of the limit-cycle amplitude;\n"
+                  "   both ramps are biased by the rate: halve it to see the bias)\n");
+}
+
+}  // namespace
+
 void PrintTimesimReport(std::ostream& out, const TimesimRun& run) {
   fmt::print(out, "RAILFREQ-TIMESIM  nonlinear time integration (CVODE)\n{}\n\n", run.title);
   fmt::print(out, "Speed {:.4g}{} m/s; duration {:.4g} s, output every {:.4g} s; track: {}\n",
@@ -605,6 +710,7 @@ void PrintTimesimReport(std::ostream& out, const TimesimRun& run) {
                  c.welch_mean_ratio, c.welch_bins);
     }
   }
+  if (run.critical_ramp) PrintCriticalRamp(out, *run.critical_ramp);
   if (run.decay) {
     const DecayComparison& d = *run.decay;
     fmt::print(out, "\nDECAY COMPARISON: {} (signal {}, initial amplitude {:.3g})\n", d.mode_label, d.dof,
@@ -653,11 +759,102 @@ void AddTimeHistoryFiles(const TimesimRun& run, std::vector<report::OutputFile>*
   files.push_back({"lateral_positions.svg", report::RenderSvg(plot)});
 }
 
+void AddCriticalRampFiles(const CriticalRampComparison& c, std::vector<report::OutputFile>* files) {
+  std::string cycles = "ramp,time_s,speed_mps,amplitude_m,frequency_hz\n";
+  report::PlotSpec plot;
+  plot.title = "Hunting amplitude against speed (ramp method)";
+  plot.subtitle = "TIMESIM critical ramp, signal " + c.signal;
+  plot.x_label = "Speed (m/s)";
+  plot.y_label = "Amplitude, half peak-to-peak (mm)";
+  plot.log_x = false;
+  plot.log_y = true;
+  plot.id = "railfreq-critical-ramp";
+  plot.notes = {fmt::format("linear critical speed {} m/s; ramp-up envelope minimum {} m/s; ramp-down "
+                            "loss of the limit cycle {} m/s; rate {:.3g} m/s per s",
+                            Speed(c.linear_critical_mps), Speed(c.hopf_mps), Speed(c.nonlinear_critical_mps),
+                            c.rate_mps2)};
+  for (const auto& [name, rec] : {std::pair<const char*, const std::optional<RampRecord>*>{"down", &c.down},
+                                  {"up", &c.up}}) {
+    if (!*rec) continue;
+    const RampRecord& r = **rec;
+    std::string s = "time_s,speed_mps," + c.signal + " [m or rad]\n";
+    for (size_t k = 0; k < r.times_s.size(); ++k) {
+      s += fmt::format("{},{},{}\n", r.times_s[k], r.speeds_mps[k], r.signal[k]);
+    }
+    files->push_back({fmt::format("ramp_{}.csv", name), s});
+    report::PlotCurve curve;
+    curve.label = fmt::format("ramp {}", name);
+    for (const timesim::EnvelopeCycle& e : r.cycles) {
+      cycles += fmt::format("{},{},{},{},{}\n", name, e.time_s, e.speed_mps, e.amplitude, e.frequency_hz);
+      curve.x.push_back(e.speed_mps);
+      curve.y.push_back(e.amplitude * 1e3);
+    }
+    plot.curves.push_back(curve);
+  }
+  files->push_back({"ramp_cycles.csv", cycles});
+  if (c.linear_critical_mps && !plot.curves.empty()) {
+    double lo = INFINITY, hi = 0.0;
+    for (const report::PlotCurve& k : plot.curves) {
+      for (double y : k.y) {
+        if (y > 0.0) {
+          lo = std::min(lo, y);
+          hi = std::max(hi, y);
+        }
+      }
+    }
+    if (hi > 0.0) {
+      report::PlotCurve mark;
+      mark.label = "linear critical speed";
+      mark.x = {*c.linear_critical_mps, *c.linear_critical_mps};
+      mark.y = {lo, hi};
+      plot.curves.push_back(mark);
+    }
+  }
+  files->push_back({"critical_ramp.svg", report::RenderSvg(plot)});
+}
+
+nlohmann::json CriticalRampJson(const CriticalRampComparison& c) {
+  auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  nlohmann::json j = {{"signal", c.signal},
+                      {"rate_mps2", c.rate_mps2},
+                      {"hold_s", c.hold_s},
+                      {"v_max_mps", c.v_max_mps},
+                      {"v_min_mps", c.v_min_mps},
+                      {"v_up_start_mps", c.v_up_start_mps},
+                      {"down_amplitude_m", c.down_amplitude_m},
+                      {"up_amplitude_m", c.up_amplitude_m},
+                      {"linear_critical_speed_mps", opt(c.linear_critical_mps)},
+                      {"linear_frequency_hz", c.linear_frequency_hz},
+                      {"linear_mode", c.linear_mode},
+                      {"deck_linear_critical_speed_mps", opt(c.deck_linear_critical_mps)},
+                      {"deck_linear_frequency_hz", c.deck_linear_frequency_hz},
+                      {"deck_linear_contact", c.deck_linear_contact},
+                      {"limit_cycle_amplitude_m", c.limit_cycle_amplitude_m},
+                      {"limit_cycle_frequency_hz", c.limit_cycle_frequency_hz},
+                      {"nonlinear_critical_speed_mps", opt(c.nonlinear_critical_mps)},
+                      {"nonlinear_frequency_hz", c.nonlinear_frequency_hz},
+                      {"hopf_speed_mps", opt(c.hopf_mps)},
+                      {"hopf_frequency_hz", c.hopf_frequency_hz},
+                      {"hopf_amplitude_m", c.hopf_amplitude_m},
+                      {"jump_speed_mps", opt(c.jump_mps)},
+                      {"warnings", c.warnings}};
+  for (const auto& [name, rec] : {std::pair<const char*, const std::optional<RampRecord>*>{"down", &c.down},
+                                  {"up", &c.up}}) {
+    if (!*rec) continue;
+    j[std::string("ramp_") + name] = {{"steps", (*rec)->stats.steps},
+                                      {"wall_time_s", (*rec)->wall_time_s},
+                                      {"absolute_tolerance_m", (*rec)->atol_m},
+                                      {"cycles", (*rec)->cycles.size()}};
+  }
+  return j;
+}
+
 }  // namespace
 
 std::vector<report::OutputFile> TimesimOutputFiles(const TimesimRun& run) {
   std::vector<report::OutputFile> files;
   if (!run.times_s.empty()) AddTimeHistoryFiles(run, &files);
+  if (run.critical_ramp) AddCriticalRampFiles(*run.critical_ramp, &files);
   nlohmann::json j;
   j["program"] = "TIMESIM";
   j["title"] = run.title;
@@ -704,6 +901,7 @@ std::vector<report::OutputFile> TimesimOutputFiles(const TimesimRun& run) {
     }
     j["frf_comparison"] = {{"output", run.frf_output}, {"points", a}};
   }
+  if (run.critical_ramp) j["critical_ramp"] = CriticalRampJson(*run.critical_ramp);
   j["warnings"] = run.warnings;
   files.push_back({"results.json", j.dump(2) + "\n"});
   return files;

@@ -268,6 +268,8 @@ class VehicleDeckParser {
         in_.timesim.seed = static_cast<long>(v);
       } else if (c.name == "SHIFT") {
         ParseShift(c);
+      } else if (c.name == "RAMP") {
+        ParseRamp(c);
       } else if (c.name == "OCTAVE") {
         ParseOctave(c);
       }
@@ -288,7 +290,7 @@ class VehicleDeckParser {
   static bool IsAnalysisCard(const std::string& n) {
     return n == "GRAVITY" || n == "SPEED" || n == "CRITICAL" || n == "THRESHOLD" ||
            n == "TOLERANCE" || n == "FMAX" || n == "PSD" || n == "PSDFREQ" || n == "OCTAVE" ||
-           n == "PSDBAND" || n == "DURATION" || n == "OUTPUTSTEP" || n == "SEED" || n == "SHIFT";
+           n == "PSDBAND" || n == "DURATION" || n == "OUTPUTSTEP" || n == "SEED" || n == "SHIFT" || n == "RAMP";
   }
   // Top-level cards that may be repeated.
   static bool IsTopLevelOnly(const std::string& n) {
@@ -309,6 +311,32 @@ class VehicleDeckParser {
     k.CheckPositive("LENGTH", t.shift_length_m);
     t.has_shift = true;
     t.shift_where = c.where;
+  }
+
+  // RAMP [VMAX=] [VMIN=] [VUP=] [RATE=] [HOLD=] [DOWN=] [UP=] [SIGNAL=]: critical-speed ramps.
+  void ParseRamp(const Card& c) {
+    const KeyedCard k(c, deck_.units, in_.gravity_mps2,
+                      {"VMAX", "VMIN", "VUP", "RATE", "HOLD", "DOWN", "UP", "SIGNAL"});
+    if (!k.positional().empty()) {
+      throw k.Error(*k.positional()[0], "value 1",
+                    "RAMP takes VMAX= VMIN= VUP= RATE= HOLD= DOWN= UP= SIGNAL= only");
+    }
+    VehicleTimesimInput::Ramp& r = in_.timesim.ramp;
+    r.given = true;
+    r.where = c.where;
+    auto real = [&](const char* key, Quantity q, std::optional<double>* out) {
+      *out = k.Real(key, q);
+      if (*out) k.CheckPositive(key, **out);
+    };
+    real("VMAX", Quantity::kSpeed, &r.v_max_mps);
+    real("VMIN", Quantity::kSpeed, &r.v_min_mps);
+    real("VUP", Quantity::kSpeed, &r.v_up_start_mps);
+    real("RATE", Quantity::kSpeed, &r.rate_mps2);          // speed per second
+    real("DOWN", Quantity::kLengthInches, &r.down_amplitude_m);
+    real("UP", Quantity::kLengthInches, &r.up_amplitude_m);
+    r.hold_s = k.Real("HOLD", Quantity::kDimensionless);   // s in both unit systems
+    if (r.hold_s) k.CheckNonNegative("HOLD", *r.hold_s);
+    r.signal = k.Text("SIGNAL").value_or("");
   }
 
   // INITIAL dof value [dof value …]: initial displacements (m or rad) of named DOFs.
@@ -1094,7 +1122,7 @@ class VehicleDeckParser {
                         "unknown card (expected BODY, WHEELSET, CONTACT, SPRING, ANTIROLL, "
                         "SERIES, ROD, BUMPSTOP, BLOCK, ASSEMBLY, PLACE, GRAVITY, SPEED, "
                         "CRITICAL, THRESHOLD, TOLERANCE, FMAX, PSD, PSDFREQ, PSDBAND, "
-                        "OCTAVE, RIDEPOINT, DURATION, OUTPUTSTEP, INITIAL, SHIFT, SEED)");
+                        "OCTAVE, RIDEPOINT, DURATION, OUTPUTSTEP, INITIAL, SHIFT, SEED, RAMP)");
       }
     }
   }

@@ -199,6 +199,51 @@ TEST(ProfileWheelsetContactTest, SmallAmplitudeLinearisationIsTheTangentLinearEl
   EXPECT_TRUE(CompareMatrices(spin.dqd, nl.dqd, 1e-6));
 }
 
+TEST(ProfileWheelsetContactTest, ContactSpringRiseOfTheLinearElementIsTheTableRollSlope) {
+  // Wheelset with y, z, roll, yaw and contact springs: the lateral–roll stiffness and the
+  // cross-level input of the springs in the nonlinear element (lateral force −s Q_σ tan δ_σ,
+  // penetrations against the table's rigid pose) against the linear element from the TANGENT
+  // quasi-linearisation, whose rise slope ε = ℓ dφ0/dy comes from the raw contact table's
+  // roll. Both are about 8 times smaller than they were with the conicity λ as the rise
+  // (tan δ0 = 0.02 against λ(0) = 0.07 and λ(3 mm) = 0.17 for S1002/UIC60): the bug this
+  // check found. Tolerance 1 %: ε = ℓ tan δ0/(ℓ − r0 tan δ0) differs from tan δ0 by 1.2 % (the
+  // nonlinear element's force direction uses tan δ0).
+  constexpr double kKn = 1.4e9;
+  ProfileWheelsetContactParameters p = Params(contact::CreepLaw::kLinear);
+  p.contact_angle_spin = false;
+  p.normal_contact_stiffness_n_per_m = kKn;
+  const auto r = MakeRig(p, {Axis::kY, Axis::kZ, Axis::kRoll, Axis::kYaw});
+  linearize::QuasiLinearContactOptions o;
+  o.method = linearize::ContactLinearisation::kTangent;
+  o.vertical_wheel_load_n = kWheelLoad;
+  o.table_step_m = SharedTable()->step_m();
+  WheelsetContactParameters lp =
+      linearize::QuasiLineariseContact(contact::ContactGeometry(S1002OnUic60()), o).parameters;
+  lp.normal_contact_stiffness_n_per_m = kKn;
+  ASSERT_TRUE(lp.rise_slope.has_value());
+  const double tan0 = std::tan(SharedTable()->Evaluate(0.0).wheel[0].contact_angle_rad);
+  EXPECT_NEAR(*lp.rise_slope, tan0, 0.02 * tan0) << "eps " << *lp.rise_slope << " lambda " << lp.conicity;
+  EXPECT_LT(*lp.rise_slope, 0.5 * lp.conicity);
+  Vehicle lin;
+  const int ws = lin.AddRigidBody("ws", 1813.0, {1120.0, 112.0, 1120.0}, {0, 0, 0.46},
+                                  {Axis::kY, Axis::kZ, Axis::kRoll, Axis::kYaw});
+  const int al = lin.AddTrackInput("align", 0.0, Axis::kY);
+  const int cr = lin.AddTrackInput("cross", 0.0, Axis::kRoll);
+  auto le = std::make_shared<WheelsetContact>("lin", ws, al, cr, lp);
+  lin.AddElement(le);
+  const Eigen::VectorXd z4 = Eigen::VectorXd::Zero(4), z2 = Eigen::VectorXd::Zero(2);
+  const ElementState s{z4, z4, z2, z2, kSpeed};
+  const ForceJacobians nl = linearize::FiniteDifferenceJacobians(r->v, r->element, s);
+  ForceJacobians ref = ForceJacobians::Zero(4, 2);
+  ASSERT_TRUE(le->AddJacobians(lin, s, &ref));
+  const int y = 0, roll = 2;
+  EXPECT_TRUE(CompareRelative(nl.dq(y, roll), ref.dq(y, roll), 1e-2)) << nl.dq(y, roll) << " vs " << ref.dq(y, roll);
+  EXPECT_TRUE(CompareRelative(nl.dq(roll, y), ref.dq(roll, y), 1e-2)) << nl.dq(roll, y) << " vs " << ref.dq(roll, y);
+  EXPECT_TRUE(CompareRelative(nl.dq(roll, roll), ref.dq(roll, roll), 1e-2));
+  EXPECT_TRUE(CompareRelative(nl.du(y, cr), ref.du(y, cr), 1e-2)) << nl.du(y, cr) << " vs " << ref.du(y, cr);
+  EXPECT_TRUE(CompareRelative(nl.du(roll, cr), ref.du(roll, cr), 1e-2));
+}
+
 TEST(ProfileWheelsetContactTest, CreepForcesSaturateAtTheFrictionLimit) {
   const auto r = MakeRig(Params());
   const auto* e = static_cast<const ProfileWheelsetContact*>(r->element);

@@ -4,6 +4,7 @@
 #include "railfreq/model/wheelset_contact.h"
 
 #include <cmath>
+#include <optional>
 #include <limits>
 #include <memory>
 #include <utility>
@@ -292,7 +293,11 @@ SixDofRig WheelsetUnderFrame(const WheelsetContactParameters& p) {
 }
 
 TEST(WheelsetContactTest, SixDofAnalyticJacobianMatchesCentralDifferences) {
-  const SixDofRig r = WheelsetUnderFrame(SixDofParams());
+  // With the rise slope ε = λ (a cone) and ε ≠ λ (profiles).
+  for (const std::optional<double> rise : {std::optional<double>(), std::optional<double>(0.021)}) {
+  WheelsetContactParameters params = SixDofParams();
+  params.rise_slope = rise;
+  const SixDofRig r = WheelsetUnderFrame(params);
   const int n = r.v.num_dofs(), m = r.v.num_inputs();
   const Eigen::VectorXd q = Eigen::VectorXd::Random(n) * 2e-3;
   const Eigen::VectorXd qd = Eigen::VectorXd::Random(n) * 0.02;
@@ -307,6 +312,7 @@ TEST(WheelsetContactTest, SixDofAnalyticJacobianMatchesCentralDifferences) {
     EXPECT_TRUE(CompareMatrices(analytic.dqd, fd.dqd, kFiniteDifferenceTol)) << e->name();
     EXPECT_TRUE(CompareMatrices(analytic.du, fd.du, kFiniteDifferenceTol)) << e->name();
     EXPECT_TRUE(CompareMatrices(analytic.dud, fd.dud, kFiniteDifferenceTol)) << e->name();
+  }
   }
 }
 

@@ -22,15 +22,24 @@
 /// Six-DOF wheelsets: terms added for each further DOF of the wheelset body that is active
 /// (longitudinal x, vertical z, roll φ, pitch β); a wheelset with only y and yaw is as above.
 /// (a) Vertical contact springs (when z or φ is a DOF and k_n > 0), contact points at y = ±ℓ
-///     under the axle; penetrations (positive = compressed) with the conical rise:
-///       δ_L = −(z + ℓ φ − λ y_r),   δ_R = −(z − ℓ φ + λ y_r),
+///     under the axle; penetrations (positive = compressed) with the rise of the rigid
+///     contact, ε = ℓ dφ0/dy (φ0(y) the roll of the wheelset in rigid contact at lateral y):
+///       δ_L = −(z + ℓ φ − ε y_r),   δ_R = −(z − ℓ φ + ε y_r),
 ///     normal force increments N = k_n δ upward on the wheelset. From the potential
 ///     V = ½ k_n (δ_L² + δ_R²), Q = −∂V/∂q:
-///       Q_z = k_n (δ_L + δ_R),  Q_φ = k_n ℓ (δ_L − δ_R),  Q_y = −k_n λ (δ_L − δ_R).
-///     (V = k_n z² + k_n (ℓ φ − λ y_r)²: a wheelset free to roll by λ y_r/ℓ gets no lateral
-///     stiffness from them. An inactive z or φ counts as 0: with roll blocked the conical
-///     rise compresses the springs, a lateral stiffness 2 k_n λ². Rail vertical motion,
-///     including the rails' rise ±ℓθ under cross-level, is not in δ.)
+///       Q_z = k_n (δ_L + δ_R),  Q_φ = k_n ℓ (δ_L − δ_R),  Q_y = −k_n ε (δ_L − δ_R).
+///     (V = k_n z² + k_n (ℓ φ − ε y_r)²: a wheelset free to roll by ε y_r/ℓ gets no lateral
+///     stiffness from them. An inactive z or φ counts as 0: with roll blocked the rise
+///     compresses the springs, a lateral stiffness 2 k_n ε². Rail vertical motion is added
+///     to δ through the vertical rail inputs.)
+///     For a cone on knife-edge rails ε = λ (the default). For profiles ε ≠ λ: the rigid
+///     roll is set by the contact angle, ε = ℓ tan δ0/(ℓ − r0 tan δ0) to first order, while
+///     λ = Δr'/2 also contains the contact points' travel across curved profiles (a factor
+///     R_w/(R_w − R_r) for circular-arc profiles: λ ≈ 8 tan δ0 for S1002/UIC60). Using λ
+///     for the rise made the roll of a profiled wheelset 8 times too large and its
+///     lateral–roll stiffness too large by the same factor (found in issue 7 against the
+///     nonlinear profile contact; linearize::QuasiLineariseContact now sets ε from the
+///     contact table's roll).
 /// (b) Longitudinal creepage from x and β: the contact points at r = (0, ±ℓ, −r0) slip by
 ///     ẋ + (β̇ ŷ × r)_x = ẋ − r0 β̇ on both wheels,
 ///       ξ_x,L = (ẋ − r0 β̇ − ℓ ψ̇)/V − λ y_r/r0,   ξ_x,R = (ẋ − r0 β̇ + ℓ ψ̇)/V + λ y_r/r0,
@@ -45,6 +54,7 @@
 /// Not modelled for a roll DOF: the lateral creepage and the conical rise use y_r with the
 /// track roll θ, not the wheelset's own φ (no r0 φ̇ in ξ_y, no roll moment r0 ΣF_y of the
 /// lateral creep forces).
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -69,6 +79,9 @@ struct WheelsetContactParameters {
   /// k_n ≥ 0 per wheel, the linearised Hertz stiffness dN/dδ (N/m); used only when the
   /// wheelset has a z or roll DOF (0: no contact springs).
   double normal_contact_stiffness_n_per_m = 0.0;
+  /// ε = ℓ dφ0/dy ≥ 0 of the contact springs' rise (see (a)); unset: λ (a cone).
+  std::optional<double> rise_slope;
+  double RiseSlope() const { return rise_slope.value_or(conicity); }
   contact::CreepLaw law = contact::CreepLaw::kLinear;
   double friction_coefficient = 0.3;          ///< μ, for saturation
   double normal_load_n = 0.0;                 ///< per wheel, > 0 for saturation

@@ -28,6 +28,7 @@
 
 #include <Eigen/Core>
 
+#include "railfreq/presets/critical_ramp.h"
 #include "railfreq/presets/vehicle_inputs.h"
 #include "railfreq/report/output_files.h"
 #include "railfreq/timesim/integrator.h"
@@ -62,6 +63,10 @@ struct TimesimOptions {
   double friction_coefficient = 0.4;                   ///< --mu
   double decay_amplitude = 1e-3;                       ///< largest component of the mode (m or rad)
   std::string decay_mode_filter;                       ///< --mode: label must contain this (case-insensitive)
+  /// --critical-ramp (or a RAMP card): the ramp method of presets/critical_ramp.h; `ramp`
+  /// holds the command line's values, which override the RAMP card's.
+  bool critical_ramp = false;
+  CriticalRampOptions ramp;
 };
 
 /// Frequency and damping from a decaying oscillation, against the eigenvalue.
@@ -111,11 +116,14 @@ struct TimesimRun {
   std::vector<PsdComparison> psd;
   double psd_band_lo_hz = 0.0, psd_band_hi_hz = 0.0;
   std::string frf_output;                        ///< e.g. "CAR.y per unit alignment (m/m)"
+  std::optional<CriticalRampComparison> critical_ramp;
   std::vector<std::string> warnings;
 };
 
 /// "V0:V1" → (V0, V1) in m/s (units as ParseSpeedWithUnit). @throws std::invalid_argument.
 std::pair<double, double> ParseSpeedRamp(const std::string& text);
+/// "VMIN:VUP:VMAX" → the ramp speeds (units as ParseSpeedWithUnit). @throws std::invalid_argument.
+void ParseRampSpeeds(const std::string& text, CriticalRampOptions* ramp);
 /// "NAME=VALUE" → (NAME upper-cased up to the axis, VALUE). @throws std::invalid_argument.
 std::pair<std::string, double> ParseInitial(const std::string& text);
 
@@ -125,7 +133,9 @@ TimesimRun RunTimesim(const VehicleInputs& inputs, const TimesimOptions& options
                       const timesim::OutputCallback& progress = {});
 
 void PrintTimesimReport(std::ostream& out, const TimesimRun& run);
-/// results.json, dofs.csv, lateral.csv, lateral_positions.svg.
+/// results.json, dofs.csv, lateral.csv, lateral_positions.svg; with the critical ramp
+/// ramp_down.csv, ramp_up.csv (t, V, signal), ramp_cycles.csv (per cycle: t, V, amplitude,
+/// frequency) and critical_ramp.svg (amplitude against speed, both ramps).
 std::vector<report::OutputFile> TimesimOutputFiles(const TimesimRun& run);
 
 /// Frequency (Hz) and damping ratio of a decaying oscillation y(t) (uniform samples) from

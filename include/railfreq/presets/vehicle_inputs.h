@@ -126,6 +126,15 @@ struct VehicleTimesimInput {
   double shift_amplitude_m = 0.0, shift_start_m = 0.0, shift_length_m = 0.0;
   deck::SourceLocation shift_where;
   long seed = 1;                        ///< SEED of a random realisation (PSD card)
+  /// RAMP [VMAX=] [VMIN=] [VUP=] [RATE=] [HOLD=] [DOWN=] [UP=] [SIGNAL=]: run the critical-speed
+  /// ramps (presets/critical_ramp.h; unset fields take its defaults). SI.
+  struct Ramp {
+    bool given = false;
+    std::optional<double> v_max_mps, v_min_mps, v_up_start_mps, rate_mps2, hold_s,
+        down_amplitude_m, up_amplitude_m;
+    std::string signal;
+    deck::SourceLocation where;
+  } ramp;
 };
 
 struct VehicleInputs {
