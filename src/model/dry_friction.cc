@@ -1,0 +1,67 @@
+#include "railfreq/model/dry_friction.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "railfreq/model/vehicle.h"
+
+namespace railfreq::model {
+
+DryFriction::DryFriction(std::string name, Attachment a, Attachment b,
+                         const Eigen::Vector3d& direction, double friction_force_n,
+                         double regularisation_velocity_mps, double stiffness_n_per_m)
+    : name_(std::move(name)),
+      a_(a),
+      b_(b),
+      f0_(friction_force_n),
+      v0_(regularisation_velocity_mps),
+      k_(stiffness_n_per_m) {
+  auto fail = [&](const std::string& why) {
+    throw std::invalid_argument(fmt::format("dry friction '{}': {}", name_, why));
+  };
+  const double length = direction.norm();
+  if (!direction.allFinite() || !(length > 0.0)) fail("direction must be finite and non-zero");
+  n_ = direction / length;
+  if (a_.kind == Attachment::Kind::kInternalNode || b_.kind == Attachment::Kind::kInternalNode) {
+    fail("an end cannot be an internal node (the massless nodes must stay affine)");
+  }
+  if (!(f0_ >= 0.0) || !std::isfinite(f0_)) fail("the friction force F0 must be finite and >= 0");
+  if (!(v0_ > 0.0) || !std::isfinite(v0_)) {
+    fail("the regularisation velocity v0 must be finite and > 0");
+  }
+  if (!(k_ >= 0.0) || !std::isfinite(k_)) fail("the stiffness must be finite and >= 0");
+}
+
+double DryFriction::FrictionForce(double v) const { return f0_ * std::tanh(v / v0_); }
+
+double DryFriction::TangentDamping(double v) const {
+  const double sech = 1.0 / std::cosh(v / v0_);   // cosh overflows to inf far out: sech → 0
+  return f0_ / v0_ * sech * sech;
+}
+
+void DryFriction::AddForces(const Vehicle& vehicle, const ElementState& s,
+                            Eigen::VectorXd* f) const {
+  const PointKinematics ka = vehicle.Kinematics(a_), kb = vehicle.Kinematics(b_);
+  const Eigen::RowVectorXd g = n_.transpose() * (kb.Jq - ka.Jq);
+  const Eigen::RowVectorXd gu = n_.transpose() * (kb.Ju - ka.Ju);
+  const double elongation = g.dot(s.q) + gu.dot(s.u);
+  const double rate = g.dot(s.qd) + gu.dot(s.ud);
+  *f -= g.transpose() * (FrictionForce(rate) + k_ * elongation);
+}
+
+bool DryFriction::AddJacobians(const Vehicle& vehicle, const ElementState& s,
+                               ForceJacobians* jac) const {
+  const PointKinematics ka = vehicle.Kinematics(a_), kb = vehicle.Kinematics(b_);
+  const Eigen::RowVectorXd g = n_.transpose() * (kb.Jq - ka.Jq);
+  const Eigen::RowVectorXd gu = n_.transpose() * (kb.Ju - ka.Ju);
+  const double ct = TangentDamping(g.dot(s.qd) + gu.dot(s.ud));
+  jac->dq -= k_ * g.transpose() * g;
+  jac->du -= k_ * g.transpose() * gu;
+  jac->dqd -= ct * g.transpose() * g;
+  jac->dud -= ct * g.transpose() * gu;
+  return true;
+}
+
+}  // namespace railfreq::model

@@ -1,0 +1,77 @@
+#include "railfreq/model/tabulated_damper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "railfreq/model/vehicle.h"
+
+namespace railfreq::model {
+
+TabulatedDamper::TabulatedDamper(std::string name, Attachment a, Attachment b,
+                                 const Eigen::Vector3d& direction, std::vector<double> velocity_mps,
+                                 std::vector<double> force_n)
+    : name_(std::move(name)), a_(a), b_(b), v_(std::move(velocity_mps)), f_(std::move(force_n)) {
+  auto fail = [&](const std::string& why) {
+    throw std::invalid_argument(fmt::format("tabulated damper '{}': {}", name_, why));
+  };
+  const double length = direction.norm();
+  if (!direction.allFinite() || !(length > 0.0)) fail("direction must be finite and non-zero");
+  n_ = direction / length;
+  if (a_.kind == Attachment::Kind::kInternalNode || b_.kind == Attachment::Kind::kInternalNode) {
+    fail("an end cannot be an internal node (the massless nodes must stay affine)");
+  }
+  if (v_.size() < 2) fail("the force-velocity table needs at least 2 points");
+  if (v_.size() != f_.size()) fail("velocity and force tables differ in length");
+  double scale = 0.0;
+  for (size_t i = 0; i < v_.size(); ++i) {
+    if (!std::isfinite(v_[i]) || !std::isfinite(f_[i])) fail("table values must be finite");
+    if (i > 0 && !(v_[i] > v_[i - 1])) fail("velocities must be strictly increasing");
+    if (i > 0 && f_[i] < f_[i - 1]) fail("forces must be non-decreasing (a passive damper)");
+    scale = std::max(scale, std::abs(f_[i]));
+  }
+  const double f0 = Force(0.0);
+  if (!(std::abs(f0) <= 1e-9 * scale)) {
+    fail(fmt::format("the table must give F(0) = 0, it gives {} N", f0));
+  }
+}
+
+int TabulatedDamper::Segment(double v) const {
+  // Largest i with v_i ≤ v, clamped to [0, n − 2]: at a node, the segment above it.
+  const auto it = std::upper_bound(v_.begin(), v_.end(), v);
+  const int i = static_cast<int>(it - v_.begin()) - 1;
+  return std::clamp(i, 0, static_cast<int>(v_.size()) - 2);
+}
+
+double TabulatedDamper::Force(double v) const {
+  const int i = Segment(v);
+  return f_[i] + (v - v_[i]) * (f_[i + 1] - f_[i]) / (v_[i + 1] - v_[i]);
+}
+
+double TabulatedDamper::TangentDamping(double v) const {
+  const int i = Segment(v);
+  return (f_[i + 1] - f_[i]) / (v_[i + 1] - v_[i]);
+}
+
+void TabulatedDamper::AddForces(const Vehicle& vehicle, const ElementState& s,
+                                Eigen::VectorXd* f) const {
+  const PointKinematics ka = vehicle.Kinematics(a_), kb = vehicle.Kinematics(b_);
+  const Eigen::RowVectorXd g = n_.transpose() * (kb.Jq - ka.Jq);
+  const Eigen::RowVectorXd gu = n_.transpose() * (kb.Ju - ka.Ju);
+  *f -= g.transpose() * Force(g.dot(s.qd) + gu.dot(s.ud));
+}
+
+bool TabulatedDamper::AddJacobians(const Vehicle& vehicle, const ElementState& s,
+                                   ForceJacobians* jac) const {
+  const PointKinematics ka = vehicle.Kinematics(a_), kb = vehicle.Kinematics(b_);
+  const Eigen::RowVectorXd g = n_.transpose() * (kb.Jq - ka.Jq);
+  const Eigen::RowVectorXd gu = n_.transpose() * (kb.Ju - ka.Ju);
+  const double ct = TangentDamping(g.dot(s.qd) + gu.dot(s.ud));
+  jac->dqd -= ct * g.transpose() * g;
+  jac->dud -= ct * g.transpose() * gu;
+  return true;
+}
+
+}  // namespace railfreq::model
