@@ -15,9 +15,11 @@
 #include "railfreq/model/axial_spring_damper.h"
 #include "railfreq/model/bumpstop.h"
 #include "railfreq/model/bushing.h"
+#include "railfreq/model/dry_friction.h"
 #include "railfreq/model/profile_wheelset_contact.h"
 #include "railfreq/model/rotational_spring_damper.h"
 #include "railfreq/model/series_spring_damper.h"
+#include "railfreq/model/tabulated_damper.h"
 
 namespace railfreq::presets {
 namespace {
@@ -243,6 +245,32 @@ class Builder {
           v.AddElement(std::make_shared<model::Bumpstop>(e.name, Point(e.body_a, e.point_m),
                                                          Point(e.body_b, e.point_m), e.axis,
                                                          e.table_deflection_m, e.table_force_n));
+          break;
+        case Kind::kDamper: {
+          const auto damper = std::make_shared<model::TabulatedDamper>(
+              e.name, Point(e.body_a, e.point_m), Point(e.body_b, e.point_b_m), e.direction,
+              e.table_velocity_mps, e.table_force_n);
+          v.AddElement(damper);
+          const double below = damper->TangentDamping(-1e-12), at = damper->TangentDamping(0.0);
+          if (below != at) {
+            out_.linearisation_notes.push_back(fmt::format(
+                "DAMPER {}: the table's slope changes at v = 0 ({:.6g} N s/m below, {:.6g} N s/m "
+                "above); the linear analyses use the slope above (extension)",
+                e.name, below, at));
+          }
+          break;
+        }
+        case Kind::kFriction:
+          v.AddElement(std::make_shared<model::DryFriction>(
+              e.name, Point(e.body_a, e.point_m), Point(e.body_b, e.point_b_m), e.direction,
+              e.friction_force_n, e.regularisation_velocity_mps, e.k));
+          out_.linearisation_notes.push_back(fmt::format(
+              "FRICTION {}: the linear analyses see the regularised friction F0 tanh(v/v0) as a "
+              "viscous damper c = F0/v0 = {:.6g} N s/m (F0 = {:.6g} N, v0 = {:.6g} m/s), a stuck "
+              "(near-rigid) element, not a slipping one; railfreq-timesim integrates the "
+              "friction itself",
+              e.name, e.friction_force_n / e.regularisation_velocity_mps, e.friction_force_n,
+              e.regularisation_velocity_mps));
           break;
       }
     } catch (const std::invalid_argument& ex) {

@@ -166,6 +166,7 @@ PsdProblem BuildPsdProblem(const VehicleInputs& in, const PsdOptions& options) {
       in.deck_file.empty() ? std::filesystem::path() : std::filesystem::path(in.deck_file).parent_path();
 
   const GeneralVehicle gv = BuildGeneralVehicle(in);
+  for (const std::string& note : gv.linearisation_notes) run.warnings.push_back(note);
   analysis::LinearSystem& sys = problem.system;
   sys = StabilitySystem(gv, run.speed_mps, {});   // Linearize, BLOCK DOFs removed
   // A random response is a steady state only for a stable system.

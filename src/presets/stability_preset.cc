@@ -185,6 +185,7 @@ StabilityRun RunStability(const VehicleInputs& inputs, const StabilityOptions& o
   run.inputs = inputs;
   run.options = options;
   run.model = BuildGeneralVehicle(inputs);
+  run.warnings = run.model.linearisation_notes;   // what the linearisation makes of FRICTION, DAMPER
   run.threshold = options.threshold.value_or(inputs.damping_threshold);
   const bool has_contact = !run.model.wheelset_dofs.empty() && !options.block_wheelsets;
   if (options.speed_mps) {

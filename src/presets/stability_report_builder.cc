@@ -66,6 +66,18 @@ std::string ElementValues(const VehicleElementInput& e) {
                       model::AxisName(e.axis), G(e.table_deflection_m.front() * 1e3),
                       e.table_deflection_m.size()));
       break;
+    case Kind::kDamper:
+      add(fmt::format("force-velocity table, {} points, {} to {} N at {} to {} m/s",
+                      e.table_velocity_mps.size(), G(e.table_force_n.front()),
+                      G(e.table_force_n.back()), G(e.table_velocity_mps.front()),
+                      G(e.table_velocity_mps.back())));
+      break;
+    case Kind::kFriction:
+      add(fmt::format("dry friction F0 {} N, v0 {} m/s (linear: c = F0/v0 = {} N s/m)",
+                      G(e.friction_force_n), G(e.regularisation_velocity_mps),
+                      G(e.friction_force_n / e.regularisation_velocity_mps)));
+      if (e.k != 0.0) add(fmt::format("parallel k {} N/m", G(e.k)));
+      break;
   }
   return s;
 }

@@ -826,6 +826,7 @@ class VehicleDeckParser {
     VehicleElementInput mirror = e;
     mirror.point_m.y() = -e.point_m.y();
     mirror.point_b_m.y() = -e.point_b_m.y();
+    mirror.direction.y() = -e.direction.y();
     // Reflection y → −y: entries coupling an odd number of {y, roll, yaw} change sign.
     const int odd[6] = {0, 1, 0, 1, 0, 1};
     for (int i = 0; i < 6; ++i) {
@@ -1005,6 +1006,115 @@ class VehicleDeckParser {
     AddElement(k, std::move(e));
   }
 
+  // The geometry of DAMPER and FRICTION: AXIS=x|y|z with both ends at X= Y= Z=, or the line
+  // from the A point X= Y= Z= to the B point XB= YB= ZB= (each defaulting to the A point's).
+  void AxisOrLine(const KeyedCard& k, const Scope& s, VehicleElementInput* e) const {
+    e->point_m = Point(k, s, "X", "Y", "Z", s.offset);
+    const Field* axis = k.Find("AXIS");
+    const Field* line = nullptr;
+    for (const char* key : {"XB", "YB", "ZB"}) {
+      if (!line) line = k.Find(key);
+    }
+    if (axis && line) {
+      throw k.Error(*line, line->key, "give AXIS= or the B point XB= YB= ZB=, not both");
+    }
+    if (!axis && !line) {
+      throw k.CardError("missing field AXIS= (x, y or z) or XB= YB= ZB= (the B point of a line)");
+    }
+    if (axis) {
+      e->axis = TranslationAxis(k);
+      e->point_b_m = e->point_m;
+      e->direction = Eigen::Vector3d::Unit(static_cast<int>(e->axis));
+      return;
+    }
+    e->point_b_m = Point(k, s, "XB", "YB", "ZB", e->point_m);
+    if ((e->point_b_m - e->point_m).norm() < 1e-9) {
+      throw k.Error(*line, line->key, "the B point coincides with the A point X= Y= Z=");
+    }
+    e->direction = (e->point_b_m - e->point_m).normalized();
+  }
+
+  // F(v) of a DAMPER table at v, linear between the points and beyond the ends.
+  static double TableForce(const std::vector<double>& v, const std::vector<double>& f, double x) {
+    size_t i = 0;
+    while (i + 2 < v.size() && v[i + 1] <= x) ++i;
+    return f[i] + (x - v[i]) * (f[i + 1] - f[i]) / (v[i + 1] - v[i]);
+  }
+
+  void ParseDamper(const Card& c, const Scope& s) {
+    KeyedCard k = Keyed(c, {"A", "B", "X", "Y", "Z", "XB", "YB", "ZB", "AXIS", "MIRROR"});
+    VehicleElementInput e;
+    e.kind = VehicleElementInput::Kind::kDamper;
+    e.card = c.name;
+    e.name = s.prefix + Upper(k.Name());
+    e.where = c.where;
+    Ends(k, s, &e);
+    AxisOrLine(k, s, &e);
+    const auto& pos = k.positional();
+    const size_t n = pos.size() - 1;
+    if (n < 4 || n % 2 != 0) {
+      throw k.CardError(fmt::format(
+          "expected the force-velocity table as pairs v1 F1 v2 F2 … (at least 2 pairs), got {} "
+          "values",
+          n));
+    }
+    for (size_t i = 1; i < pos.size(); ++i) {
+      const std::string label = fmt::format("value {}", i + 1);
+      const auto v = deck::ParseReal(pos[i]->text);
+      if (!v) {
+        throw k.Error(*pos[i], label,
+                      deck::TypeMismatchMessage(deck::FieldType::kReal, pos[i]->text));
+      }
+      const bool velocity = (i % 2) == 1;
+      // US decks: velocities in in/s (the length unit per second), forces in lb.
+      const double si = units::ToSi(velocity ? Quantity::kLengthInches : Quantity::kForce,
+                                    deck_.units, *v, in_.gravity_mps2);
+      if (velocity) {
+        if (!e.table_velocity_mps.empty() && !(si > e.table_velocity_mps.back())) {
+          throw k.Error(*pos[i], label, "velocities must be strictly increasing");
+        }
+        e.table_velocity_mps.push_back(si);
+      } else {
+        if (!e.table_force_n.empty() && si < e.table_force_n.back()) {
+          throw k.Error(*pos[i], label, "forces must not decrease (a passive damper)");
+        }
+        e.table_force_n.push_back(si);
+      }
+    }
+    double scale = 0.0;
+    for (double f : e.table_force_n) scale = std::max(scale, std::abs(f));
+    const double f0 = TableForce(e.table_velocity_mps, e.table_force_n, 0.0);
+    if (!(std::abs(f0) <= 1e-9 * scale)) {
+      throw k.CardError(fmt::format(
+          "the table must pass through F(0) = 0 (a point 0 0, or a segment through 0); it gives "
+          "F(0) = {:.6g} {}",
+          units::FromSi(Quantity::kForce, deck_.units, f0, in_.gravity_mps2),
+          units::DeckUnitName(Quantity::kForce, deck_.units)));
+    }
+    AddElement(k, std::move(e));
+  }
+
+  void ParseFriction(const Card& c, const Scope& s) {
+    KeyedCard k = Keyed(c, {"A", "B", "X", "Y", "Z", "XB", "YB", "ZB", "AXIS", "F0", "V0", "K",
+                            "MIRROR"});
+    k.NoPositionalAfterName();
+    VehicleElementInput e;
+    e.kind = VehicleElementInput::Kind::kFriction;
+    e.card = c.name;
+    e.name = s.prefix + Upper(k.Name());
+    e.where = c.where;
+    Ends(k, s, &e);
+    AxisOrLine(k, s, &e);
+    e.friction_force_n = k.Required("F0", Quantity::kForce, "sliding friction force");
+    k.CheckNonNegative("F0", e.friction_force_n);
+    // V0: a velocity, US in/s (the length unit per second); default 1 mm/s.
+    e.regularisation_velocity_mps = k.RealOr("V0", Quantity::kLengthInches, 1e-3);
+    k.CheckPositive("V0", e.regularisation_velocity_mps);
+    e.k = k.RealOr("K", Quantity::kStiffness, 0.0);
+    k.CheckNonNegative("K", e.k);
+    AddElement(k, std::move(e));
+  }
+
   void ParseBlock(const Card& c, const Scope& s) {
     if (c.fields.size() < 2) {
       throw DeckError(c.where, c.name, "", "expected a body name and at least one axis (or ALL)");
@@ -1085,6 +1195,10 @@ class VehicleDeckParser {
         ParseRod(c, s);
       } else if (c.name == "BUMPSTOP") {
         ParseBumpstop(c, s);
+      } else if (c.name == "DAMPER") {
+        ParseDamper(c, s);
+      } else if (c.name == "FRICTION") {
+        ParseFriction(c, s);
       } else if (c.name == "BLOCK") {
         ParseBlock(c, s);
       } else if (c.name == "PLACE") {
@@ -1092,9 +1206,10 @@ class VehicleDeckParser {
       } else {
         throw DeckError(c.where, c.name, "",
                         "unknown card (expected BODY, WHEELSET, CONTACT, SPRING, ANTIROLL, "
-                        "SERIES, ROD, BUMPSTOP, BLOCK, ASSEMBLY, PLACE, GRAVITY, SPEED, "
-                        "CRITICAL, THRESHOLD, TOLERANCE, FMAX, PSD, PSDFREQ, PSDBAND, "
-                        "OCTAVE, RIDEPOINT, DURATION, OUTPUTSTEP, INITIAL, SHIFT, SEED)");
+                        "SERIES, ROD, BUMPSTOP, DAMPER, FRICTION, BLOCK, ASSEMBLY, PLACE, "
+                        "GRAVITY, SPEED, CRITICAL, THRESHOLD, TOLERANCE, FMAX, PSD, PSDFREQ, "
+                        "PSDBAND, OCTAVE, RIDEPOINT, DURATION, OUTPUTSTEP, INITIAL, SHIFT, "
+                        "SEED)");
       }
     }
   }

@@ -162,6 +162,105 @@ TEST(VehicleDeckTest, ErrorsNameFileLineColumnCardAndField) {
             "e.deck:3:13: error: CRITICAL value 2: the highest speed must be greater than the lowest");
 }
 
+TEST(VehicleDeckTest, DamperAndFrictionCards) {
+  const VehicleInputs in = ParseVehicleDeck(
+      "UNITS SI\nBODY a MASS=1 IXX=1 IYY=1 IZZ=1\n"
+      "DAMPER yaw A=GROUND B=a X=0.5 Y=1.2 Z=0.3 AXIS=x -0.1 -11000 0 0 0.02 8000 MIRROR=Y\n"
+      "DAMPER lat A=GROUND B=a Y=1 AXIS=y 0 0 0.1 1000 MIRROR=Y\n"
+      "FRICTION wedge A=GROUND B=a AXIS=z F0=500 K=1e5\n"
+      "FRICTION line A=GROUND B=a X=1 Y=0.5 Z=0.2 XB=4 ZB=4.2 F0=10 V0=0.002\n",
+      "d.deck");
+  ASSERT_EQ(in.elements.size(), 6u);
+  const VehicleElementInput* left = FindElement(in, "YAW.left");
+  const VehicleElementInput* right = FindElement(in, "YAW.right");
+  ASSERT_NE(left, nullptr);
+  ASSERT_NE(right, nullptr);
+  EXPECT_EQ(left->kind, VehicleElementInput::Kind::kDamper);
+  EXPECT_EQ(left->table_velocity_mps, (std::vector<double>{-0.1, 0.0, 0.02}));
+  EXPECT_EQ(left->table_force_n, (std::vector<double>{-11000, 0, 8000}));
+  EXPECT_EQ(left->direction, Eigen::Vector3d::UnitX());
+  EXPECT_EQ(right->direction, Eigen::Vector3d::UnitX());   // x is unchanged by y → −y
+  EXPECT_EQ(left->point_b_m, left->point_m);                // AXIS=: both ends at the point
+  EXPECT_DOUBLE_EQ(right->point_m.y(), -1.2);
+  // A lateral damper's mirror image acts along −y: its "extension" is the mirrored motion.
+  EXPECT_EQ(FindElement(in, "LAT.left")->direction, Eigen::Vector3d::UnitY());
+  EXPECT_EQ(FindElement(in, "LAT.right")->direction, -Eigen::Vector3d::UnitY());
+  const VehicleElementInput* wedge = FindElement(in, "WEDGE");
+  ASSERT_NE(wedge, nullptr);
+  EXPECT_EQ(wedge->kind, VehicleElementInput::Kind::kFriction);
+  EXPECT_DOUBLE_EQ(wedge->friction_force_n, 500.0);
+  EXPECT_DOUBLE_EQ(wedge->regularisation_velocity_mps, 1e-3);   // the default, 1 mm/s
+  EXPECT_DOUBLE_EQ(wedge->k, 1e5);
+  EXPECT_EQ(wedge->direction, Eigen::Vector3d::UnitZ());
+  const VehicleElementInput* line = FindElement(in, "LINE");
+  ASSERT_NE(line, nullptr);
+  EXPECT_DOUBLE_EQ(line->regularisation_velocity_mps, 0.002);
+  EXPECT_DOUBLE_EQ(line->point_b_m.y(), 0.5);   // YB defaults to Y
+  EXPECT_NEAR((line->direction - Eigen::Vector3d(0.6, 0.0, 0.8)).norm(), 0.0, 1e-15);
+}
+
+TEST(VehicleDeckTest, DamperAndFrictionInUsUnits) {
+  // Velocities in in/s (0.0254 m/s), forces in lb (4.4482216152605 N).
+  const VehicleInputs in = ParseVehicleDeck(
+      "UNITS US\nBODY a MASS=386.4 IXX=1 IYY=1 IZZ=1\n"
+      "DAMPER d A=GROUND B=a AXIS=z 0 0 10 1000\n"
+      "FRICTION f A=GROUND B=a AXIS=z F0=100 V0=0.04 K=1000\n",
+      "us.deck");
+  ASSERT_EQ(in.elements.size(), 2u);
+  EXPECT_NEAR(in.elements[0].table_velocity_mps[1], 0.254, 1e-15);
+  EXPECT_NEAR(in.elements[0].table_force_n[1], 4448.2216152605, 1e-9);
+  EXPECT_NEAR(in.elements[1].friction_force_n, 444.82216152605, 1e-10);
+  EXPECT_NEAR(in.elements[1].regularisation_velocity_mps, 0.04 * 0.0254, 1e-17);
+  EXPECT_NEAR(in.elements[1].k, 1000 * 4.4482216152605 / 0.0254, 1e-6);
+}
+
+TEST(VehicleDeckTest, DamperAndFrictionErrorsAreLocated) {
+  using testing::DeckErrorOf;
+  const std::string body = "UNITS SI\nBODY a MASS=1 IXX=1 IYY=1 IZZ=1\n";
+  auto error = [&](const std::string& card) {
+    return DeckErrorOf([&] { ParseVehicleDeck(body + card + "\n", "e.deck"); });
+  };
+  EXPECT_EQ(error("DAMPER d A=a B=GROUND AXIS=x 0 0 0.1 100 0.05 200"),
+            "e.deck:3:42: error: DAMPER value 6: velocities must be strictly increasing");
+  EXPECT_EQ(error("DAMPER d A=a B=GROUND AXIS=x 0 0 0 10"),
+            "e.deck:3:34: error: DAMPER value 4: velocities must be strictly increasing");
+  EXPECT_EQ(error("DAMPER d A=a B=GROUND AXIS=x -0.1 10 0 0 0.1 100"),
+            "e.deck:3:40: error: DAMPER value 5: forces must not decrease (a passive damper)");
+  EXPECT_EQ(error("DAMPER d A=a B=GROUND AXIS=x 0 0"),
+            "e.deck:3:1: error: DAMPER: expected the force-velocity table as pairs v1 F1 v2 F2 … "
+            "(at least 2 pairs), got 2 values");
+  EXPECT_EQ(error("DAMPER d A=a B=GROUND AXIS=x 0 0 0.1"),
+            "e.deck:3:1: error: DAMPER: expected the force-velocity table as pairs v1 F1 v2 F2 … "
+            "(at least 2 pairs), got 3 values");
+  EXPECT_EQ(error("DAMPER d A=a B=GROUND AXIS=x 0.1 100 0.2 150"),
+            "e.deck:3:1: error: DAMPER: the table must pass through F(0) = 0 (a point 0 0, or a "
+            "segment through 0); it gives F(0) = 50 N");
+  EXPECT_EQ(error("DAMPER d A=a B=GROUND AXIS=x -0.1 -90 0.1 110"),
+            "e.deck:3:1: error: DAMPER: the table must pass through F(0) = 0 (a point 0 0, or a "
+            "segment through 0); it gives F(0) = 10 N");
+  EXPECT_EQ(error("DAMPER d A=a B=GROUND AXIS=x 0.1 100 0.2 200"), "<no error>");   // through 0
+  EXPECT_EQ(error("DAMPER d A=a B=GROUND 0 0 1 1"),
+            "e.deck:3:1: error: DAMPER: missing field AXIS= (x, y or z) or XB= YB= ZB= (the B "
+            "point of a line)");
+  EXPECT_EQ(error("DAMPER d A=a B=GROUND AXIS=y 0 0 fast 100").substr(0, 36),
+            "e.deck:3:34: error: DAMPER value 4: ");
+  EXPECT_EQ(error("FRICTION f A=a B=GROUND AXIS=x XB=1 F0=1"),
+            "e.deck:3:32: error: FRICTION XB: give AXIS= or the B point XB= YB= ZB=, not both");
+  EXPECT_EQ(error("FRICTION f A=a B=GROUND X=1 XB=1 F0=1"),
+            "e.deck:3:29: error: FRICTION XB: the B point coincides with the A point X= Y= Z=");
+  EXPECT_EQ(error("FRICTION f A=a B=GROUND AXIS=x F0=-5"),
+            "e.deck:3:32: error: FRICTION F0: must be >= 0, got -5");
+  EXPECT_EQ(error("FRICTION f A=a B=GROUND AXIS=x F0=5 V0=0"),
+            "e.deck:3:37: error: FRICTION V0: must be > 0, got 0");
+  EXPECT_EQ(error("FRICTION f A=a B=GROUND AXIS=z"),
+            "e.deck:3:1: error: FRICTION: missing field F0= (sliding friction force, N)");
+  EXPECT_EQ(error("FRICTION f A=a B=GROUND AXIS=roll F0=5"),
+            "e.deck:3:25: error: FRICTION AXIS: expected x, y or z, got 'roll'");
+  EXPECT_EQ(error("FRICTION f 5 A=a B=GROUND AXIS=x F0=5"),
+            "e.deck:3:12: error: FRICTION value 2: unexpected value '5' (fields after the name "
+            "are NAME=value)");
+}
+
 TEST(VehicleDeckTest, TheManchesterDeckReads) {
   const VehicleInputs in =
       ReadVehicleDeck(std::string(RAILFREQ_SOURCE_DIR) + "/inputs/stability/manchester_vehicle1.deck");

@@ -15,6 +15,10 @@
 ///   SERIES           AddSeriesSpringDamper (a massless node, a first-order state);
 ///   ROD              model::AxialSpringDamper along the line of its two points;
 ///   BUMPSTOP         model::Bumpstop (tangent zero inside the clearance);
+///   DAMPER           model::TabulatedDamper (force–velocity table, tangent c at v = 0 from
+///                    above: a note when the slope changes at 0);
+///   FRICTION         model::DryFriction (F0 tanh(v/v0) + k s; linearised as the viscous
+///                    c = F0/v0: a note per element);
 ///   BLOCK            the DOFs listed in blocked_dofs (eliminated by the analyses).
 /// Static preload is not modelled: the reference configuration is taken as the static
 /// equilibrium, and the geometric (gravity) stiffness of preloaded elements is neglected.
@@ -64,6 +68,9 @@ struct GeneralVehicle {
   std::vector<GeneralContact> contacts;
   std::vector<GeneralWheelsetInputs> track_inputs;   ///< one per wheelset, deck order
   double total_mass_kg = 0.0;
+  /// What the linear analyses see of the nonlinear elements (FRICTION: c = F0/v0; DAMPER:
+  /// a slope change at v = 0): the linear programs print these as warnings.
+  std::vector<std::string> linearisation_notes;
 };
 
 /// How the wheel–rail contact is modelled.

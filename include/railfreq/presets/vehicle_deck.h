@@ -61,6 +61,12 @@
 ///   BUMPSTOP name A= B= AXIS= [X= Y= Z=] d1 F1 d2 F2 …   symmetric force table with
 ///     clearance d1 (F1 = 0); the linear analyses use the tangent at the reference
 ///     position, zero inside the clearance.
+///   DAMPER name A= B= AXIS=x|y|z [X= Y= Z=] v1 F1 v2 F2 …   force–velocity table (m/s, N;
+///     US in/s, lb), ≥ 2 pairs, v strictly increasing, F non-decreasing, F(0) = 0; or along
+///     the line X= Y= Z= → XB= YB= ZB= instead of AXIS= (model::TabulatedDamper).
+///   FRICTION name A= B= AXIS=x|y|z [X= Y= Z=] F0= [V0=0.001] [K=0]   dry friction
+///     F0 tanh(v/v0) (N, m/s; US lb, in/s) with a parallel spring K; or along a line as
+///     DAMPER (model::DryFriction). The linear analyses see the viscous c = F0/v0.
 ///   BLOCK body axis…                     eliminates those DOFs (held at rest)
 /// Sub-assemblies (defined once, placed any number of times):
 ///   ASSEMBLY name … END                  cards between are a template (BODY, WHEELSET,

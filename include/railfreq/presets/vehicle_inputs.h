@@ -67,6 +67,8 @@ struct VehicleElementInput {
     kSeries,      ///< SERIES: damper in series with a stiffness, one axis
     kRod,         ///< ROD: axial spring–damper between two points (traction rod)
     kBumpstop,    ///< BUMPSTOP: force table with clearance, one axis
+    kDamper,      ///< DAMPER: force–velocity table along an axis or a line
+    kFriction,    ///< FRICTION: regularised dry friction (+ parallel spring), axis or line
   };
   Kind kind = Kind::kSpring;
   std::string card;               ///< card name as written
@@ -75,12 +77,16 @@ struct VehicleElementInput {
   std::string body_a, body_b;     ///< full body names, "GROUND" for the ground
   deck::SourceLocation body_a_where, body_b_where;
   Eigen::Vector3d point_m = Eigen::Vector3d::Zero();     ///< element point (A end for ROD)
-  Eigen::Vector3d point_b_m = Eigen::Vector3d::Zero();   ///< ROD: B end
+  Eigen::Vector3d point_b_m = Eigen::Vector3d::Zero();   ///< ROD, DAMPER, FRICTION: B end
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  ///< DAMPER, FRICTION: n (unit)
   Eigen::Matrix<double, 6, 6> stiffness = Eigen::Matrix<double, 6, 6>::Zero();  ///< SPRING, ANTIROLL (roll entry)
   Eigen::Matrix<double, 6, 6> damping = Eigen::Matrix<double, 6, 6>::Zero();
   model::Axis axis = model::Axis::kZ;   ///< SERIES, BUMPSTOP
-  double k = 0.0, c = 0.0;              ///< SERIES (series stiffness, damping), ROD
-  std::vector<double> table_deflection_m, table_force_n;   ///< BUMPSTOP
+  double k = 0.0, c = 0.0;              ///< SERIES (series stiffness, damping), ROD; FRICTION k
+  std::vector<double> table_deflection_m, table_force_n;   ///< BUMPSTOP; DAMPER forces
+  std::vector<double> table_velocity_mps;                  ///< DAMPER
+  double friction_force_n = 0.0;             ///< FRICTION F0
+  double regularisation_velocity_mps = 0.0;  ///< FRICTION v0
 };
 
 /// DOFs removed by elimination (BLOCK card): the body is held at its reference position

@@ -1,0 +1,65 @@
+// The general vehicle's nonlinear dampers: DAMPER and FRICTION cards become the model
+// elements, their linearisation equals the linear SPRING the notes describe (an independent
+// deck), and the linear programs carry the notes as warnings.
+#include "railfreq/presets/general_vehicle.h"
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "railfreq/linearize/linearize.h"
+#include "railfreq/presets/stability_preset.h"
+#include "railfreq/presets/vehicle_deck.h"
+#include "support/compare_matrices.h"
+
+namespace railfreq::presets {
+namespace {
+
+using testing::CompareMatrices;
+using testing::kRoundoffTol;
+
+constexpr const char* kBody =
+    "UNITS SI\nBODY car MASS=1000 IXX=500 IYY=800 IZZ=900 Z=1 DOF=y+z+roll+yaw\n"
+    "SPRING base A=GROUND B=car KY=1e5 KZ=2e5 KROLL=1e4 KYAW=1e4\n";
+
+TEST(GeneralVehicleTest, DamperAndFrictionLineariseAsTheViscousSpringTheyDescribe) {
+  // FRICTION: c = F0/v0 = 400/0.002 = 2e5 N s/m with k = 3e4 in parallel; DAMPER: the slope
+  // above v = 0, 1500 N s/m (compression 500 N s/m).
+  const std::string nonlinear = std::string(kBody) +
+                                "FRICTION f A=GROUND B=car Y=0.8 Z=1.2 AXIS=z F0=400 V0=0.002 "
+                                "K=3e4\n"
+                                "DAMPER d A=GROUND B=car X=2 Y=0.5 Z=1 AXIS=y -0.2 -100 0 0 0.2 "
+                                "300\n";
+  const std::string linear = std::string(kBody) +
+                             "SPRING f A=GROUND B=car Y=0.8 Z=1.2 KZ=3e4 CZ=2e5\n"
+                             "SPRING d A=GROUND B=car X=2 Y=0.5 Z=1 CY=1500\n";
+  const GeneralVehicle gn = BuildGeneralVehicle(ParseVehicleDeck(nonlinear, "n.deck"));
+  const GeneralVehicle gl = BuildGeneralVehicle(ParseVehicleDeck(linear, "l.deck"));
+  const auto sn = linearize::Linearize(gn.vehicle, {}), sl = linearize::Linearize(gl.vehicle, {});
+  EXPECT_TRUE(CompareMatrices(sn.C, sl.C, kRoundoffTol));
+  EXPECT_TRUE(CompareMatrices(sn.K, sl.K, kRoundoffTol));
+  ASSERT_EQ(gn.linearisation_notes.size(), 2u);
+  EXPECT_EQ(gn.linearisation_notes[0],
+            "FRICTION F: the linear analyses see the regularised friction F0 tanh(v/v0) as a "
+            "viscous damper c = F0/v0 = 200000 N s/m (F0 = 400 N, v0 = 0.002 m/s), a stuck "
+            "(near-rigid) element, not a slipping one; railfreq-timesim integrates the friction "
+            "itself");
+  EXPECT_EQ(gn.linearisation_notes[1],
+            "DAMPER D: the table's slope changes at v = 0 (500 N s/m below, 1500 N s/m above); "
+            "the linear analyses use the slope above (extension)");
+  EXPECT_TRUE(gl.linearisation_notes.empty());
+  // railfreq-stability passes them on as warnings.
+  const StabilityRun run = RunStability(ParseVehicleDeck(nonlinear, "n.deck"), {});
+  ASSERT_GE(run.warnings.size(), 2u);
+  EXPECT_EQ(run.warnings[0], gn.linearisation_notes[0]);
+  EXPECT_EQ(run.warnings[1], gn.linearisation_notes[1]);
+}
+
+TEST(GeneralVehicleTest, ASymmetricDamperTableGivesNoNote) {
+  const GeneralVehicle g = BuildGeneralVehicle(ParseVehicleDeck(
+      std::string(kBody) + "DAMPER d A=GROUND B=car AXIS=y -0.2 -300 0 0 0.2 300\n", "s.deck"));
+  EXPECT_TRUE(g.linearisation_notes.empty());
+}
+
+}  // namespace
+}  // namespace railfreq::presets
