@@ -192,7 +192,8 @@ std::vector<Extremum> Extrema(const timesim::TimeHistory& h) {
 // friction opposes the spring: a ∈ [(kX − F0)/m, kX/m]; approaching one it adds:
 // a ∈ [kX/m, (kX + F0)/m]. Summed over the cycle's two half cycles, with X̲ ≤ X ≤ X̄ the
 // cycle's amplitudes, the per-cycle shortfall δ = 4F0/k − (X_n − X_{n+2}) lies in
-//   [(π²/12) F0 v0² m (1/(kX̄) + 1/(kX̄ + F0)) / (kX̄),  (π²/12) F0 v0² m (1/(kX̲ − F0) + 1/(kX̲)) / (kX̲)],
+//   [(π²/12) F0 v0² m (1/(kX̄) + 1/(kX̄ + F0)) / (kX̄),
+//    (π²/12) F0 v0² m (1/(kX̲ − F0) + 1/(kX̲)) / (kX̲)],
 // to first order in the window's length (τ ~ 3v0/a, where the spring force changes by
 // (ωτ)²/2 of itself: we widen the interval by 25 % for that). Measured (m = 100 kg,
 // k = 1e4 N/m, F0 = 20 N, X0 = 50 mm): v0 = 1 mm/s, 1.5e-8 m in [1.3e-8, 1.9e-8] for the
