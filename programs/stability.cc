@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
       "linear stability report. Without DECK the embedded Manchester benchmark vehicle 1 "
       "deck is run and its report written.",
       "railfreq-stability"};
-  std::string deck, out_dir, speeds, critical, report;
+  std::string deck, out_dir, speeds, critical, report, time_domain;
   std::optional<double> speed, threshold;
   bool undamped = false, block = false;
   app.add_option("deck", deck, "general vehicle deck (README: the general vehicle deck)");
@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
   app.add_flag("--undamped", undamped, "remove every damper: natural frequencies");
   app.add_flag("--block-wheelsets", block, "fix the wheelset DOFs: car body and bogie modes only");
   app.add_option("--report", report, "write the HTML linear stability report to this file");
+  app.add_option("--time-domain", time_domain,
+                 "results.json of a railfreq-timesim --critical-ramp run: the report gains the nonlinear "
+                 "critical speed against the linear one");
   app.add_option("--out,-o", out_dir, "output directory (default ./<deck-stem>.out)");
   try {
     app.parse(argc, argv);
@@ -67,10 +70,17 @@ int main(int argc, char** argv) {
     }
     const std::filesystem::path dir = out_dir.empty() ? std::filesystem::path(stem + ".out")
                                                       : std::filesystem::path(out_dir);
-    const railfreq::report::StabilityReport html = rp::MakeStabilityReport(run);
+    railfreq::report::StabilityReport html = rp::MakeStabilityReport(run);
+    if (!time_domain.empty()) {
+      rp::AddTimeDomainCriticalSpeed(time_domain, run, &html);
+      fmt::print(std::cout, "\nNONLINEAR CRITICAL SPEED (time domain, {}):\n", time_domain);
+      for (const auto& row : html.nonlinear_comparison.rows) {
+        fmt::print(std::cout, "  {:<92} {:>8} {:>12} {:>10}\n", row[0], row[1], row[2], row[3]);
+      }
+    }
     std::vector<railfreq::report::OutputFile> files = rp::StabilityOutputFiles(run);
     std::string report_path = report;
-    if (report_path.empty() && embedded) report_path = (dir / "stability_report.html").string();
+    if (report_path.empty() && (embedded || !time_domain.empty())) report_path = (dir / "stability_report.html").string();
     railfreq::report::WriteOutputFiles(files, dir);
     if (!report_path.empty()) railfreq::report::WriteStabilityReport(html, report_path);
     fmt::print(std::cout, "\nSUMMARY: {} modes, {} real roots at {:.4g} m/s; {} speeds swept; "

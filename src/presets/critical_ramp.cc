@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -45,9 +46,11 @@ int SignalDof(const GeneralVehicle& gv, const std::string& name) {
 }
 
 // One ramp from rest with the signal DOF displaced: V(t) = v0 for t < hold, then linear to v1.
+// `initial`: full-size (q, q̇) at t = 0; empty: the signal DOF displaced by `amplitude`.
 RampRecord Ramp(const GeneralVehicle& gv, int signal, double amplitude, double v0, double v1, double rate,
                 double hold, double output_step, const timesim::IntegratorOptions& io,
-                const timesim::OutputCallback& progress, bool stop_when_quiet) {
+                const timesim::OutputCallback& progress, bool stop_when_quiet,
+                const std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>>& initial = {}) {
   const model::Vehicle& v = gv.vehicle;
   const double ramp_time = std::abs(v1 - v0) / rate, duration = hold + ramp_time;
   const double dir = v1 >= v0 ? 1.0 : -1.0;
@@ -57,6 +60,10 @@ RampRecord Ramp(const GeneralVehicle& gv, int signal, double amplitude, double v
   const timesim::VehicleOde ode(v, gv.blocked_dofs, {}, speed);
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(v.num_dofs()), qd0 = q0;
   q0[signal] = amplitude;
+  if (initial) {
+    q0 = initial->first;
+    qd0 = initial->second;
+  }
   const int n = static_cast<int>(std::ceil(duration / output_step - 1e-9));
   std::vector<double> t(n + 1);
   for (int k = 0; k <= n; ++k) t[k] = std::min(duration, k * output_step);
@@ -256,10 +263,27 @@ CriticalRampComparison RunCriticalRamp(const VehicleInputs& in, const GeneralVeh
     // The envelope minimum (~1e-3 of the initial amplitude with the default VUP) must stand
     // well above the error tolerance: BDF's amplitude error at |x| ~ atol shifts the apparent
     // σ. Measured on the suspended wheelset (closed-form V_c 64.8434 m/s, rate 1 m/s²): atol
-    // 1e-6 A_up gives +0.12 %, 1e-7 A_up +0.04 %, 1e-8 A_up +0.03 % (the rate's own bias).
-    up_io.absolute_tolerance_m = std::min(io.absolute_tolerance_m, 1e-8 * c.up_amplitude_m);
+    // 1e-6 A_up gives +0.12 %, 1e-7 A_up +0.04 % (used), 1e-8 A_up +0.03 % (the rate's own bias).
+    up_io.absolute_tolerance_m = std::min(io.absolute_tolerance_m, 1e-7 * c.up_amplitude_m);
+    // The perturbed state: the critical mode's shape at V_c (Re φ, Re λφ), scaled so that its
+    // largest component is the up amplitude, so that the other modes (e.g. the second hunting
+    // mode of a two-bogie vehicle, close in frequency and damping) are hardly excited and the
+    // envelope minimum is the critical mode's. Without a linear critical speed: the signal DOF.
+    std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>> initial;
+    if (lin.found()) {
+      const analysis::LinearSystem sys = StabilitySystem(gv, lin.critical_speed_mps, {});
+      const analysis::Mode& m = lin.critical_mode;
+      const double scale = c.up_amplitude_m / m.shape.cwiseAbs().maxCoeff();
+      Eigen::VectorXd q = Eigen::VectorXd::Zero(gv.vehicle.num_dofs()), qd = q;
+      for (int i = 0; i < sys.num_dofs(); ++i) {
+        const int d = gv.vehicle.DofIndex(sys.dof_names[i]);
+        q[d] = scale * m.shape[i].real();
+        qd[d] = scale * (m.eigenvalue * m.shape[i]).real();
+      }
+      initial.emplace(q, qd);
+    }
     c.up = Ramp(gv, signal, c.up_amplitude_m, c.v_up_start_mps, c.v_max_mps, c.rate_mps2, 0.0, step, up_io,
-                progress, false);
+                progress, false, initial);
     const std::vector<timesim::EnvelopeCycle>& cy = c.up->cycles;
     const auto tmin = timesim::EnvelopeMinimumTime(cy);
     if (!tmin) {

@@ -1,8 +1,14 @@
 #include "railfreq/presets/stability_report_builder.h"
 
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "railfreq/analysis/mode_labels.h"
 
@@ -257,6 +263,116 @@ report::StabilityReport MakeStabilityReport(const StabilityRun& run) {
       "Not modelled: static preload and the geometric (gravity) stiffness of preloaded "
       "elements; flexibility of the bodies; track flexibility.");
   return r;
+}
+
+void AddTimeDomainCriticalSpeed(const std::filesystem::path& file, const StabilityRun& run,
+                                report::StabilityReport* r) {
+  std::ifstream in(file);
+  if (!in) throw std::invalid_argument(fmt::format("--time-domain: cannot read {}", file.string()));
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(fmt::format("--time-domain: {} is not JSON: {}", file.string(), e.what()));
+  }
+  if (!j.contains("critical_ramp")) {
+    throw std::invalid_argument(fmt::format(
+        "--time-domain: {} has no critical_ramp (run railfreq-timesim --critical-ramp)", file.string()));
+  }
+  const nlohmann::json& c = j["critical_ramp"];
+  auto num = [&](const char* key) -> std::optional<double> {
+    if (!c.contains(key) || !c[key].is_number()) return std::nullopt;
+    return c[key].get<double>();
+  };
+  auto speed = [](const std::optional<double>& v) { return v ? fmt::format("{:.2f}", *v) : std::string("-"); };
+  auto diff = [](const std::optional<double>& v, const std::optional<double>& ref) {
+    return v && ref && *ref != 0.0 ? fmt::format("{:+.2f} %", 100 * (*v / *ref - 1)) : std::string();
+  };
+  const std::optional<double> lin = num("linear_critical_speed_mps"), hopf = num("hopf_speed_mps"),
+                              nl = num("nonlinear_critical_speed_mps");
+  const std::optional<double> here =
+      run.critical && run.critical->found() ? std::optional<double>(run.critical->critical_speed_mps) : std::nullopt;
+  report::ReportTable& t = r->nonlinear_comparison;
+  t.caption = "Critical speeds: linear against the ramp method";
+  t.header = {"Quantity", "Linear", "Time domain", "Difference"};
+  t.rows.push_back({"Hopf point: ramp-up envelope minimum (m/s), against the linearised time-domain model",
+                    speed(lin), speed(hopf), diff(hopf, lin)});
+  t.rows.push_back({"  hunting frequency there (Hz)", fmt::format("{:.3f}", num("linear_frequency_hz").value_or(0)),
+                    fmt::format("{:.3f}", num("hopf_frequency_hz").value_or(0)),
+                    diff(num("hopf_frequency_hz"), num("linear_frequency_hz"))});
+  t.rows.push_back({"Nonlinear critical speed: ramp down (m/s), against the linearised time-domain model",
+                    speed(lin), speed(nl), diff(nl, lin)});
+  t.rows.push_back({"Nonlinear critical speed against this report's linear critical speed (m/s)", speed(here),
+                    speed(nl), diff(nl, here)});
+  if (nl) {
+    t.rows.push_back({"  hunting frequency there (Hz)",
+                      here ? fmt::format("{:.3f}", run.critical->critical_mode.damped_frequency_hz) : "-",
+                      fmt::format("{:.3f}", num("nonlinear_frequency_hz").value_or(0)),
+                      here ? diff(num("nonlinear_frequency_hz"), run.critical->critical_mode.damped_frequency_hz) : ""});
+  }
+  if (num("limit_cycle_amplitude_m").value_or(0) > 0) {
+    t.rows.push_back({fmt::format("Limit cycle at {} m/s: amplitude (mm), frequency (Hz)", speed(num("v_max_mps"))), "",
+                      fmt::format("{:.3f}, {:.3f}", 1e3 * *num("limit_cycle_amplitude_m"),
+                                  num("limit_cycle_frequency_hz").value_or(0)),
+                      ""});
+  }
+  const std::string title = j.value("title", std::string());
+  r->nonlinear_statement = fmt::format(
+      "From {} (railfreq-timesim, {}): ramp rate {:.3g} m/s per s, signal {}. The ramp up starts from the "
+      "critical mode at small amplitude; its envelope minimum is where the mode's damping crosses zero in the "
+      "nonlinear model, which must equal the linearised model's critical speed. The ramp down starts on a "
+      "hunting limit cycle; the speed where it is lost (amplitude below 0.1 of the limit cycle's) is the "
+      "nonlinear critical speed, which lies below the linear one when the bifurcation is subcritical. Both "
+      "are biased by the ramp rate (halve it to see the bias).{}",
+      file.filename().string(), j.value("contact", std::string("contact not stated")), num("rate_mps2").value_or(0),
+      c.value("signal", std::string("?")),
+      title == run.inputs.title ? "" : fmt::format(" Note: the time-domain run is of the deck titled '{}'.", title));
+  // The figure from ramp_cycles.csv.
+  std::ifstream csv(file.parent_path() / "ramp_cycles.csv");
+  if (!csv) return;
+  report::PlotSpec plot;
+  plot.title = "Hunting amplitude against speed (ramp method)";
+  plot.x_label = "Speed (m/s)";
+  plot.y_label = "Amplitude, half peak-to-peak (mm)";
+  plot.log_x = false;
+  plot.log_y = true;
+  plot.id = "railfreq-nonlinear-critical";
+  std::string line;
+  std::getline(csv, line);   // header
+  std::map<std::string, report::PlotCurve> curves;
+  while (std::getline(csv, line)) {
+    std::stringstream ss(line);
+    std::string ramp, t_s, v, a;
+    if (!std::getline(ss, ramp, ',') || !std::getline(ss, t_s, ',') || !std::getline(ss, v, ',') ||
+        !std::getline(ss, a, ',')) {
+      continue;
+    }
+    report::PlotCurve& curve = curves["ramp " + ramp];
+    curve.label = "ramp " + ramp;
+    curve.x.push_back(std::stod(v));
+    curve.y.push_back(1e3 * std::stod(a));
+  }
+  double lo = INFINITY, hi = 0.0;
+  for (auto& [name, curve] : curves) {
+    for (double y : curve.y) {
+      if (y > 0.0) {
+        lo = std::min(lo, y);
+        hi = std::max(hi, y);
+      }
+    }
+    plot.curves.push_back(curve);
+  }
+  if (plot.curves.empty()) return;
+  for (const auto& [label, v] : {std::pair<const char*, std::optional<double>>{"linear critical speed (this report)", here},
+                                 {"linearised time-domain model", lin}}) {
+    if (!v || !(hi > 0.0)) continue;
+    report::PlotCurve mark;
+    mark.label = label;
+    mark.x = {*v, *v};
+    mark.y = {lo, hi};
+    plot.curves.push_back(mark);
+  }
+  r->nonlinear_plot = plot;
 }
 
 }  // namespace railfreq::presets

@@ -654,7 +654,7 @@ void PrintCriticalRamp(std::ostream& out, const CriticalRampComparison& c) {
     fmt::print(out, "  {:<46} {:>10} {:>12} {:>11}\n", "  nonlinear critical speed against it (m/s)",
                Speed(c.deck_linear_critical_mps), Speed(c.nonlinear_critical_mps),
                Diff(c.nonlinear_critical_mps, c.deck_linear_critical_mps));
-    if (c.deck_linear_critical_mps) {
+    if (c.deck_linear_critical_mps && c.nonlinear_critical_mps) {
       fmt::print(out, "  {:<46} {:>10.3f} {:>12.3f} {:>11}\n", "  hunting frequency (Hz)", c.deck_linear_frequency_hz,
                  c.nonlinear_frequency_hz, Diff(c.nonlinear_frequency_hz, c.deck_linear_frequency_hz));
     }

@@ -463,6 +463,11 @@ std::string RenderStabilityReportHtml(const StabilityReport& report) {
           fmt::format("stability report: two plots have the id \"{}\"", p.id));
     }
   }
+  if (report.nonlinear_plot && !report.nonlinear_comparison.rows.empty() &&
+      !ids.insert(report.nonlinear_plot->id).second) {
+    throw std::invalid_argument(fmt::format(
+        "stability report: the nonlinear figure's id \"{}\" is also a plot id", report.nonlinear_plot->id));
+  }
   if (!report.onset_shape.empty() && ids.count(report.plan_view_id) > 0) {
     throw std::invalid_argument(fmt::format(
         "stability report: plan view id \"{}\" is also a plot id", report.plan_view_id));
@@ -558,6 +563,19 @@ std::string RenderStabilityReportHtml(const StabilityReport& report) {
                                     ? std::string("Mode shape at onset, plan view.")
                                     : report.onset_caption;
     out += fmt::format("\n<figcaption>{}</figcaption>\n</figure>\n", XmlEscape(caption));
+  }
+  if (!report.nonlinear_comparison.rows.empty()) {
+    out += "<h3 id=\"nonlinear-critical-speed\">Nonlinear critical speed (time domain)</h3>\n";
+    if (!report.nonlinear_statement.empty()) {
+      out += fmt::format("<p>{}</p>\n", XmlEscape(report.nonlinear_statement));
+    }
+    AppendTable(out, report.nonlinear_comparison, "Linear against time domain");
+    if (report.nonlinear_plot) {
+      const PlotSpec& p = *report.nonlinear_plot;
+      out += fmt::format("<figure id=\"figure-{}\">\n", p.id);
+      out += InlineSvg(RenderSvg(p));
+      out += fmt::format("\n<figcaption>{}</figcaption>\n</figure>\n", XmlEscape(p.title));
+    }
   }
   CloseSection(out);
 

@@ -5,13 +5,21 @@
 #include "railfreq/presets/critical_ramp.h"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
+
+#include <fmt/format.h>
 
 #include <gtest/gtest.h>
 
 #include "railfreq/presets/general_vehicle.h"
+#include "railfreq/presets/stability_preset.h"
+#include "railfreq/presets/stability_report_builder.h"
 #include "railfreq/presets/timesim_preset.h"
 #include "railfreq/presets/vehicle_deck.h"
+#include "railfreq/report/output_files.h"
+#include "railfreq/report/stability_report.h"
 #include "railfreq/timesim/integrator.h"
 #include "railfreq/timesim/vehicle_ode.h"
 #include "support/compare_matrices.h"
@@ -145,6 +153,45 @@ TEST(CriticalRampTest, RampCardFieldsAndErrors) {
   EXPECT_THROW(ParseRampSpeeds("40:90", &o), std::invalid_argument);
   ParseRampSpeeds("40:90:120", &o);
   EXPECT_DOUBLE_EQ(*o.v_up_start_mps, 90.0);
+}
+
+}  // namespace
+}  // namespace railfreq::presets
+
+namespace railfreq::presets {
+namespace {
+
+TEST(CriticalRampTest, StabilityReportGainsTheTimeDomainSection) {
+  // The suspended wheelset on linear creep: the ramp-up run's results.json (written by
+  // TimesimOutputFiles) read back into the stability report of the same deck.
+  const VehicleInputs in = ReadVehicleDeck(Input("stability/suspended_wheelset.deck"));
+  TimesimOptions o;
+  o.critical_ramp = true;
+  o.ramp.run_down = false;
+  const TimesimRun t = RunTimesim(in, o);
+  ASSERT_TRUE(t.critical_ramp.has_value());
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "railfreq_critical_ramp_report";
+  std::filesystem::remove_all(dir);
+  report::WriteOutputFiles(TimesimOutputFiles(t), dir);
+  ASSERT_TRUE(std::filesystem::exists(dir / "ramp_cycles.csv"));
+  const StabilityRun run = RunStability(in, {});
+  report::StabilityReport r = MakeStabilityReport(run);
+  AddTimeDomainCriticalSpeed(dir / "results.json", run, &r);
+  ASSERT_GE(r.nonlinear_comparison.rows.size(), 4u);
+  EXPECT_EQ(r.nonlinear_comparison.rows[0][1], fmt::format("{:.2f}", *t.critical_ramp->linear_critical_mps));
+  EXPECT_EQ(r.nonlinear_comparison.rows[0][2], fmt::format("{:.2f}", *t.critical_ramp->hopf_mps));
+  EXPECT_EQ(r.nonlinear_comparison.rows[3][1], fmt::format("{:.2f}", run.critical->critical_speed_mps));
+  EXPECT_EQ(r.nonlinear_comparison.rows[3][2], "-");   // no ramp down
+  ASSERT_TRUE(r.nonlinear_plot.has_value());
+  const std::string html = report::RenderStabilityReportHtml(r);
+  EXPECT_NE(html.find("id=\"nonlinear-critical-speed\""), std::string::npos);
+  EXPECT_NE(html.find("figure-railfreq-nonlinear-critical"), std::string::npos);
+  EXPECT_LT(html.find("id=\"nonlinear-critical-speed\""), html.find("id=\"notes\""));
+  // A results.json without the ramp is refused.
+  std::ofstream(dir / "plain.json") << "{\"program\": \"TIMESIM\"}";
+  EXPECT_THROW(AddTimeDomainCriticalSpeed(dir / "plain.json", run, &r), std::invalid_argument);
+  EXPECT_THROW(AddTimeDomainCriticalSpeed(dir / "missing.json", run, &r), std::invalid_argument);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

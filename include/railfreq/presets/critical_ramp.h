@@ -15,7 +15,8 @@
 ///   cycle whose amplitude is ≥ 0.1 of the mean amplitude A_LC of the last five cycles of the
 ///   hold (timesim::LastCycleAbove); the hunting frequency is the mean of the three cycles
 ///   up to it. A warning if A_LC differs by more than 10 % from the five cycles before.
-/// Ramp up (from a perturbed state): signal DOF displaced by `up_amplitude` at V_up, then
+/// Ramp up (from a perturbed state): the critical mode's shape at V_c (largest component
+///   `up_amplitude`; the signal DOF alone if there is no linear critical speed) at V_up, then
 ///   V(t) = V_up + a t up to V_max. The envelope's minimum is where the least-damped mode's
 ///   σ = Re λ crosses 0 (timesim::EnvelopeMinimumTime): the Hopf point of the nonlinear model
 ///   in the time domain, which must equal the linear critical speed when the amplitude there

@@ -16,6 +16,7 @@
 ///   Figures: <figure><svg …>…</svg><figcaption>…</figcaption></figure>.
 #include <complex>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,6 +55,12 @@ struct StabilityReport {
   ReportTable crossings;        ///< every threshold crossing in the range
   std::vector<PlanViewBody> onset_shape;   ///< mode shape at onset, plan view; empty: no drawing
   std::string onset_caption;
+  /// Optional, inside "critical-speed" after the onset shape, under
+  /// <h3 id="nonlinear-critical-speed">: the time-domain (ramp method) critical speeds
+  /// against the linear ones (railfreq-timesim --critical-ramp), with its figure.
+  std::string nonlinear_statement;
+  ReportTable nonlinear_comparison;        ///< no rows: the part is left out
+  std::optional<PlotSpec> nonlinear_plot;
   std::vector<std::string> notes;          ///< rendered as paragraphs
   std::string plan_view_id = "onset-shape";  ///< id prefix of the plan-view SVG
 };
