@@ -126,21 +126,6 @@ ContactLookupTable ContactLookupTable::Compute(const ContactGeometry& geometry,
   return t;
 }
 
-double ContactLookupTable::Interpolate(const Channel& c, int i, double t,
-                                       double* derivative) const {
-  // Cubic Hermite on [y_i, y_i+1], t ∈ [0, 1].
-  const double f0 = c.f[i], f1 = c.f[i + 1], d0 = c.d[i] * step_, d1 = c.d[i + 1] * step_;
-  const double t2 = t * t, t3 = t2 * t;
-  const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + t, h01 = -2 * t3 + 3 * t2,
-               h11 = t3 - t2;
-  if (derivative) {
-    const double g00 = 6 * t2 - 6 * t, g10 = 3 * t2 - 4 * t + 1, g01 = -6 * t2 + 6 * t,
-                 g11 = 3 * t2 - 2 * t;
-    *derivative = (g00 * f0 + g10 * d0 + g01 * f1 + g11 * d1) / step_;
-  }
-  return h00 * f0 + h10 * d0 + h01 * f1 + h11 * d1;
-}
-
 ContactTableSample ContactLookupTable::Evaluate(double y_m) const {
   if (!std::isfinite(y_m)) throw std::invalid_argument("contact lookup table: y is not finite");
   ContactTableSample s;
@@ -152,32 +137,55 @@ ContactTableSample ContactLookupTable::Evaluate(double y_m) const {
     y = std::copysign(y_max, y);
   }
   const int last = static_cast<int>(y_.size()) - 2;
-  int i = std::clamp(static_cast<int>(std::floor((y - y_.front()) / step_)), 0, last);
+  const int i = std::clamp(static_cast<int>(std::floor((y - y_.front()) / step_)), 0, last);
+  // Cubic Hermite on [y_i, y_i+1], t ∈ [0, 1]: basis and its derivative, once for all channels.
   const double t = std::clamp((y - y_[i]) / step_, 0.0, 1.0);
-  auto value = [&](const Channel& c, double* d = nullptr) {
-    const double v = Interpolate(c, i, t, d);
-    if (d && !s.inside) *d = 0.0;
-    return v;
+  const double t2 = t * t, t3 = t2 * t;
+  const double h00 = 2 * t3 - 3 * t2 + 1, h10 = (t3 - 2 * t2 + t) * step_, h01 = -2 * t3 + 3 * t2,
+               h11 = (t3 - t2) * step_;
+  // Slopes (1/step_ of d/dt); zero outside the table.
+  const double inside = s.inside ? 1.0 : 0.0;
+  const double g00 = inside * (6 * t2 - 6 * t) / step_, g10 = inside * (3 * t2 - 4 * t + 1),
+               g01 = -g00, g11 = inside * (3 * t2 - 2 * t);
+  auto value = [&](const Channel& c, double* slope) {
+    const double f0 = c.f[i], f1 = c.f[i + 1], d0 = c.d[i], d1 = c.d[i + 1];
+    *slope = g00 * f0 + g10 * d0 + g01 * f1 + g11 * d1;
+    return h00 * f0 + h10 * d0 + h01 * f1 + h11 * d1;
   };
-  s.roll_rad = value(channels_[kRoll]);
-  s.z_m = value(channels_[kZ]);
-  s.axle_y_m = value(channels_[kAxleY]);
-  if (!s.inside) s.axle_y_m += y_m - y;   // the axle keeps moving with y beyond the edge
+  s.roll_rad = value(channels_[kRoll], &s.d_roll_dy);
+  s.z_m = value(channels_[kZ], &s.d_z_dy);
+  // Second derivatives of the cubic (for the rate of the rigid pose, ProfileWheelsetContact).
+  const double k00 = inside * (12 * t - 6) / (step_ * step_), k10 = inside * (6 * t - 4) / step_,
+               k11 = inside * (6 * t - 2) / step_;
+  auto second = [&](const Channel& c) {
+    return k00 * (c.f[i] - c.f[i + 1]) + k10 * c.d[i] + k11 * c.d[i + 1];
+  };
+  s.d2_roll_dy2 = second(channels_[kRoll]);
+  s.d2_z_dy2 = second(channels_[kZ]);
+  s.axle_y_m = value(channels_[kAxleY], &s.d_axle_y_dy);
+  if (!s.inside) {   // the axle keeps moving with y beyond the edge
+    s.axle_y_m += y_m - y;
+    s.d_axle_y_dy = 1.0;
+  }
+  double unused = 0.0;
   for (int side = 0; side < 2; ++side) {
     WheelTableSample& w = s.wheel[side];
     w.rolling_radius_m = value(WheelChannel(side, kRadius), &w.d_rolling_radius_dy);
     w.contact_angle_rad = value(WheelChannel(side, kAngle), &w.d_contact_angle_dy);
-    w.track_y_m = value(WheelChannel(side, kTrackY));
-    if (!s.inside) w.track_y_m += y_m - y;
-    w.track_z_m = value(WheelChannel(side, kTrackZ));
-    w.wheel_curvature_per_m = value(WheelChannel(side, kWheelCurv));
-    w.rail_curvature_per_m = value(WheelChannel(side, kRailCurv));
-    w.hertz_a_m = value(WheelChannel(side, kA));
-    w.hertz_b_m = value(WheelChannel(side, kB));
-    w.creep.f11_n = value(WheelChannel(side, kF11));
-    w.creep.f22_n = value(WheelChannel(side, kF22));
-    w.creep.f23_nm = value(WheelChannel(side, kF23));
-    w.creep.f33_nm2 = value(WheelChannel(side, kF33));
+    w.track_y_m = value(WheelChannel(side, kTrackY), &w.d_track_y_dy);
+    if (!s.inside) {
+      w.track_y_m += y_m - y;
+      w.d_track_y_dy = 1.0;
+    }
+    w.track_z_m = value(WheelChannel(side, kTrackZ), &unused);
+    w.wheel_curvature_per_m = value(WheelChannel(side, kWheelCurv), &unused);
+    w.rail_curvature_per_m = value(WheelChannel(side, kRailCurv), &unused);
+    w.hertz_a_m = value(WheelChannel(side, kA), &unused);
+    w.hertz_b_m = value(WheelChannel(side, kB), &unused);
+    w.creep.f11_n = value(WheelChannel(side, kF11), &w.d_creep_dy.f11_n);
+    w.creep.f22_n = value(WheelChannel(side, kF22), &w.d_creep_dy.f22_n);
+    w.creep.f23_nm = value(WheelChannel(side, kF23), &w.d_creep_dy.f23_nm);
+    w.creep.f33_nm2 = value(WheelChannel(side, kF33), &w.d_creep_dy.f33_nm2);
   }
   return s;
 }

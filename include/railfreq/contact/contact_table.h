@@ -28,7 +28,9 @@
 /// with the same step (Fritsch–Carlson's harmonic mean differs from it by (Δm/m)², 0.3 %
 /// for S1002/UIC60 at the centre, which is why it is not used).
 /// Outside [−y_max, y_max]: the edge values are returned and `inside` is false; the
-/// caller (ProfileWheelsetContact) adds its stiff edge spring. Derivatives d/dy outside are 0.
+/// caller (ProfileWheelsetContact) adds its stiff edge spring. Derivatives d/dy outside are 0,
+/// except those of the positions that keep moving with y there (axle and contact-point y: 1).
+/// Evaluate computes the interval and its Hermite basis once for all channels.
 #include <array>
 #include <string>
 #include <vector>
@@ -61,6 +63,8 @@ struct WheelTableSample {
   CreepCoefficients creep;           ///< f_ij at N_ref
   double d_rolling_radius_dy = 0.0;  ///< dr_σ/dy of the interpolant
   double d_contact_angle_dy = 0.0;   ///< dδ_σ/dy, 1/m
+  double d_track_y_dy = 0.0;         ///< dY_σ/dy
+  CreepCoefficients d_creep_dy;      ///< df_ij/dy at N_ref (per m)
 };
 
 struct ContactTableSample {
@@ -69,6 +73,8 @@ struct ContactTableSample {
   double roll_rad = 0.0;   ///< φ(y), + left wheel up
   double z_m = 0.0;        ///< axle height above the rail tops
   double axle_y_m = 0.0;   ///< lateral position of the axle centre
+  double d_roll_dy = 0.0, d_z_dy = 0.0, d_axle_y_dy = 0.0;   ///< their d/dy (rad/m, 1, 1)
+  double d2_roll_dy2 = 0.0, d2_z_dy2 = 0.0;   ///< d²/dy² (piecewise linear; rad/m², 1/m)
   std::array<WheelTableSample, 2> wheel;   ///< indexed by Side
   double DeltaR() const { return wheel[0].rolling_radius_m - wheel[1].rolling_radius_m; }
 };
@@ -112,7 +118,6 @@ class ContactLookupTable {
     kRadius, kAngle, kTrackY, kTrackZ, kWheelCurv, kRailCurv, kA, kB, kF11, kF22, kF23, kF33,
     kNumWheel
   };
-  double Interpolate(const Channel& c, int i, double t, double* derivative) const;
   void Finish(Channel* c) const;
   const Channel& WheelChannel(int side, int q) const { return channels_[kNumCommon + side * kNumWheel + q]; }
 
