@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <unsupported/Eigen/AutoDiff>
 
 #include "railfreq/model/vehicle.h"
 
@@ -27,6 +28,10 @@ bool ProfileWheelsetContactParameters::IsValid(std::string* why) const {
   if (!(normal_contact_stiffness_n_per_m >= 0.0) ||
       !std::isfinite(normal_contact_stiffness_n_per_m)) {
     return fail("normal contact stiffness must be finite and >= 0");
+  }
+  if (!(normal_contact_damping_n_s_per_m >= 0.0) ||
+      !std::isfinite(normal_contact_damping_n_s_per_m)) {
+    return fail("normal contact damping must be finite and >= 0");
   }
   return true;
 }
@@ -65,107 +70,318 @@ void ProfileWheelsetContact::SetVerticalRailInputs(int left_input, int right_inp
 void ProfileWheelsetContact::SetVerticalProfileInput(int input) { terms_.AddVerticalProfile(input); }
 
 
-ProfileContactEvaluation ProfileWheelsetContact::Compute(const Vehicle& v, const ElementState& s,
-                                                         Eigen::VectorXd* f) const {
-  const WheelsetDofs ix = ResolveWheelsetDofs(v, wheelset_, "profile wheelset contact '" + name_ + "'");
+namespace {
+
+// Forward-mode derivatives of the contact forces with respect to the element's local
+// variables (Eigen's AutoDiffScalar, fixed size: no allocation).
+enum Local : int {
+  kYr, kVc, kPsi, kPsiD, kPsiR, kXd, kPitchD, kZ, kRoll, kRailL, kRailR,   // forces
+  kYrD, kZd, kRollD, kRailLD, kRailRD,                                    // contact damping
+  kNumLocal
+};
+using Gradient = Eigen::Matrix<double, kNumLocal, 1>;
+using Ad = Eigen::AutoDiffScalar<Gradient>;
+
+double Value(double x) { return x; }
+double Value(const Ad& x) { return x.value(); }
+// A tabulated channel at y_r: its value and, for Ad, slope · ∂y_r.
+double Channel(double value, double, double) { return value; }
+Ad Channel(double value, double slope, const Ad& y_r) {
+  return Ad(value, Gradient(slope * y_r.derivatives()));
+}
+// (N/N_ref)^{2/3}: as ContactLookupTable::CreepCoefficientsAt for double.
+double TwoThirdsPower(double ratio) { return std::cbrt(ratio * ratio); }
+Ad TwoThirdsPower(const Ad& ratio) {
+  const double v = TwoThirdsPower(ratio.value());
+  return Ad(v, Gradient(ratio.derivatives() * (2.0 / 3.0 * v / ratio.value())));
+}
+// Shen–Hedrick–Elkins ε at the linear forces (F_x, F_t) and limit μN: the library function
+// for double; its formula for Ad (at F_R = 0, ε = 1 with no gradient: F ε has slope ε dF).
+double Saturation(double fx, double ft, double limit) {
+  return limit > 0.0 ? contact::ShenHedrickElkinsFactor(std::hypot(fx, ft), limit) : 0.0;
+}
+Ad Saturation(const Ad& fx, const Ad& ft, const Ad& limit) {
+  if (!(limit.value() > 0.0)) return Ad(0.0);
+  if (fx.value() == 0.0 && ft.value() == 0.0) return Ad(1.0);
+  const Ad f_r = sqrt(fx * fx + ft * ft);
+  const Ad u = f_r / limit;
+  if (u.value() >= 3.0) return limit / f_r;
+  return 1.0 - u / 3.0 + u * u / 27.0;
+}
+
+template <class S>
+struct LocalState {
+  S y_r, v_c, psi, psi_d, psi_r, x_d, pitch_d, z, roll, rail[2];
+  S y_r_d, z_d, roll_d, rail_d[2];   // rates for the contact damping: ẏ_r = v_c − δ̇_a
+};
+
+template <class S>
+struct LocalForces {
+  S q_y, q_yaw, q_x, q_pitch;
+  S load_increment[2];   // Q_σ − Q after the lift-off clamp
+};
+
+struct Constants {
+  const contact::ContactLookupTable& table;
+  const ProfileWheelsetContactParameters& p;
+  double r0, l, z_centre, speed;
+  bool springs;
+};
+
+// The file comment's forces at the local state; *out (double only) gets the per-wheel values.
+template <class S>
+LocalForces<S> ContactForces(const Constants& c, const LocalState<S>& x,
+                             ProfileContactEvaluation* out) {
+  using std::cos;
+  using std::sin;
+  using std::tan;
+  const ProfileWheelsetContactParameters& p = c.p;
+  const contact::ContactTableSample g = c.table.Evaluate(Value(x.y_r));
+  const double y_max = c.table.half_range_m();
+  LocalForces<S> f;
+  f.q_y = S(0.0);
+  if (std::abs(Value(x.y_r)) > y_max) {   // −k_e (y_r − clamp(y_r, ±y_max))
+    f.q_y = -p.edge_stiffness_n_per_m * (x.y_r - std::copysign(y_max, Value(x.y_r)));
+  }
+  if (out) {
+    out->y_r_m = Value(x.y_r);
+    out->inside_table = g.inside;
+    out->edge_force_n = Value(f.q_y);
+  }
+  f.q_yaw = f.q_x = f.q_pitch = S(0.0);
+  const S z_rigid = Channel(g.z_m, g.d_z_dy, x.y_r), roll_rigid = Channel(g.roll_rad, g.d_roll_dy, x.y_r);
+  const S axle_y = Channel(g.axle_y_m, g.d_axle_y_dy, x.y_r);
+  for (int w = 0; w < 2; ++w) {
+    const double sign = w == 0 ? 1.0 : -1.0;
+    const contact::WheelTableSample& t = g.wheel[w];
+    const S delta = Channel(t.contact_angle_rad, t.d_contact_angle_dy, x.y_r);
+    const S r = Channel(t.rolling_radius_m, t.d_rolling_radius_dy, x.y_r);
+    const S cos_d = cos(delta), sin_d = sin(delta), tan_d = tan(delta);
+    const S lever = Channel(t.track_y_m, t.d_track_y_dy, x.y_r) - axle_y;   // d_σ
+    S load = S(p.wheel_load_n);
+    if (c.springs) {   // compression beyond the rigid pose
+      const S pen = -(x.z - (z_rigid - c.z_centre)) - sign * c.l * (x.roll - roll_rigid) + x.rail[w];
+      load = load + p.normal_contact_stiffness_n_per_m * pen;
+      if (p.normal_contact_damping_n_s_per_m > 0.0) {
+        const S z_slope = Channel(g.d_z_dy, g.d2_z_dy2, x.y_r);
+        const S roll_slope = Channel(g.d_roll_dy, g.d2_roll_dy2, x.y_r);
+        const S pen_rate = -(x.z_d - z_slope * x.y_r_d) - sign * c.l * (x.roll_d - roll_slope * x.y_r_d) +
+                           x.rail_d[w];
+        load = load + p.normal_contact_damping_n_s_per_m * pen_rate;
+      }
+      if (!(Value(load) > 0.0)) load = S(0.0);
+    }
+    f.load_increment[w] = load - p.wheel_load_n;
+    const S normal = load / cos_d;
+    const S xi = (x.x_d - r * x.pitch_d - lever * x.psi_d) / c.speed - (r - c.r0) / c.r0;
+    const S eta = (x.v_c / c.speed - x.psi) / cos_d;
+    S phi = x.psi_d * cos_d / c.speed;
+    if (p.contact_angle_spin) phi = phi - sign * sin_d / c.r0;
+    // Kalker at N: f11, f22 ∝ N^{2/3}, f23 ∝ N, f33 ∝ N^{4/3} (CreepCoefficientsAt).
+    S f11(0.0), f22(0.0), f23(0.0), f33(0.0);
+    if (Value(normal) > 0.0) {
+      const S ratio = normal / c.table.reference_normal_load_n();
+      const S s23 = TwoThirdsPower(ratio);
+      f11 = Channel(t.creep.f11_n, t.d_creep_dy.f11_n, x.y_r) * s23;
+      f22 = Channel(t.creep.f22_n, t.d_creep_dy.f22_n, x.y_r) * s23;
+      f23 = Channel(t.creep.f23_nm, t.d_creep_dy.f23_nm, x.y_r) * ratio;
+      f33 = Channel(t.creep.f33_nm2, t.d_creep_dy.f33_nm2, x.y_r) * s23 * s23;
+    }
+    const double cf = p.creep_factor;
+    S fx = -cf * f11 * xi;
+    S ft = -cf * (f22 * eta + f23 * phi);
+    S mn = cf * (f23 * eta - f33 * phi);
+    S saturation(1.0);
+    if (p.law == contact::CreepLaw::kShenHedrickElkins) {
+      saturation = Saturation(fx, ft, S(p.friction_coefficient * normal));
+      fx = fx * saturation;
+      ft = ft * saturation;
+      mn = mn * saturation;
+    }
+    const S lateral = -sign * load * tan_d + ft * cos_d;
+    const S x_contact = -x.psi_r * (lever - sign * r * tan_d);
+    f.q_y = f.q_y + lateral;
+    f.q_yaw = f.q_yaw - lever * fx + x_contact * lateral + mn * cos_d;
+    f.q_x = f.q_x + fx;
+    f.q_pitch = f.q_pitch - r * fx;
+    if (out) {
+      ProfileWheelContactState& o = out->wheel[w];
+      o.contact_angle_rad = Value(delta);
+      o.rolling_radius_m = Value(r);
+      o.wheel_load_n = Value(load);
+      o.normal_force_n = Value(normal);
+      o.xi = Value(xi);
+      o.eta = Value(eta);
+      o.phi_per_m = Value(phi);
+      o.fx_n = Value(fx);
+      o.ft_n = Value(ft);
+      o.mn_nm = Value(mn);
+      o.saturation = Value(saturation);
+      o.lateral_force_n = Value(lateral);
+    }
+  }
+  return f;
+}
+
+}  // namespace
+
+void ProfileWheelsetContact::Prepare(const Vehicle& v, const ElementState& s, WheelsetDofs* ix,
+                                     double* theta, double* theta_d) const {
+  *ix = ResolveWheelsetDofs(v, wheelset_, "profile wheelset contact '" + name_ + "'");
   if (!(s.speed_mps > 0.0)) {
     throw std::invalid_argument(fmt::format(
         "profile wheelset contact '{}': creep forces need a forward speed V > 0, got {}", name_,
         s.speed_mps));
   }
-  const double speed = s.speed_mps;
-  double theta = 0.0, theta_d = 0.0;
+  *theta = *theta_d = 0.0;
   for (const auto& [input, c] : terms_.roll) {
-    theta += c * s.u[input];
-    theta_d += c * s.ud[input];
+    *theta += c * s.u[input];
+    *theta_d += c * s.ud[input];
   }
+}
+
+bool ProfileWheelsetContact::HasSprings(const WheelsetDofs& ix) const {
+  return p_.normal_contact_stiffness_n_per_m > 0.0 && (ix.z >= 0 || ix.roll >= 0);
+}
+
+ProfileContactEvaluation ProfileWheelsetContact::Compute(const Vehicle& v, const ElementState& s,
+                                                         Eigen::VectorXd* f) const {
+  WheelsetDofs ix;
+  double theta = 0.0, theta_d = 0.0;
+  Prepare(v, s, &ix, &theta, &theta_d);
+  const double speed = s.speed_mps;
   const double delta_a = alignment_ >= 0 ? s.u[alignment_] : 0.0;
   const double delta_a_d = alignment_ >= 0 ? s.ud[alignment_] : 0.0;
-  const double y_r = s.q[ix.y] + r0_ * theta - delta_a;
-  const double v_c = s.qd[ix.y] + r0_ * theta_d;
-  const double psi = s.q[ix.yaw], psi_d = s.qd[ix.yaw];
-  const double psi_r = psi - delta_a_d / speed;
-  const double x_d = ValueOrZero(s.qd, ix.x), pitch_d = ValueOrZero(s.qd, ix.pitch);
-
-  const contact::ContactTableSample g = table_->Evaluate(y_r);
-  ProfileContactEvaluation out;
-  out.y_r_m = y_r;
-  out.inside_table = g.inside;
-  const double y_max = table_->half_range_m();
-  out.edge_force_n = -p_.edge_stiffness_n_per_m * (y_r - std::clamp(y_r, -y_max, y_max));
-
-  // Contact springs: compression beyond the rigid pose.
-  const bool springs =
-      p_.normal_contact_stiffness_n_per_m > 0.0 && (ix.z >= 0 || ix.roll >= 0);
-  double spring_force[2] = {0.0, 0.0};
+  LocalState<double> x;
+  x.y_r = s.q[ix.y] + r0_ * theta - delta_a;
+  x.v_c = s.qd[ix.y] + r0_ * theta_d;
+  x.psi = s.q[ix.yaw];
+  x.psi_d = s.qd[ix.yaw];
+  x.psi_r = x.psi - delta_a_d / speed;
+  x.x_d = ValueOrZero(s.qd, ix.x);
+  x.pitch_d = ValueOrZero(s.qd, ix.pitch);
+  x.z = ValueOrZero(s.q, ix.z);
+  x.roll = ValueOrZero(s.q, ix.roll);
+  x.y_r_d = x.v_c - delta_a_d;
+  x.z_d = ValueOrZero(s.qd, ix.z);
+  x.roll_d = ValueOrZero(s.qd, ix.roll);
+  x.rail[0] = x.rail[1] = x.rail_d[0] = x.rail_d[1] = 0.0;
+  const bool springs = HasSprings(ix);
   if (springs) {
-    double rail[2] = {0.0, 0.0};
     for (const WheelsetTrackTerms::RailTerm& t : terms_.rail) {
-      rail[0] += t.left * s.u[t.input];
-      rail[1] += t.right * s.u[t.input];
-    }
-    const double z = ValueOrZero(s.q, ix.z), roll = ValueOrZero(s.q, ix.roll);
-    for (int w = 0; w < 2; ++w) {
-      const double sign = w == 0 ? 1.0 : -1.0;
-      const double pen = -(z - (g.z_m - z_centre_)) - sign * l_ * (roll - g.roll_rad) + rail[w];
-      spring_force[w] = p_.normal_contact_stiffness_n_per_m * pen;
+      x.rail[0] += t.left * s.u[t.input];
+      x.rail[1] += t.right * s.u[t.input];
+      x.rail_d[0] += t.left * s.ud[t.input];
+      x.rail_d[1] += t.right * s.ud[t.input];
     }
   }
-
-  double q_y = out.edge_force_n, q_yaw = 0.0, q_x = 0.0, q_pitch = 0.0;
-  for (int w = 0; w < 2; ++w) {
-    const double sign = w == 0 ? 1.0 : -1.0;
-    const contact::WheelTableSample& c = g.wheel[w];
-    ProfileWheelContactState& o = out.wheel[w];
-    const double delta = c.contact_angle_rad, r = c.rolling_radius_m;
-    const double cos_d = std::cos(delta), sin_d = std::sin(delta);
-    const double lever = c.track_y_m - g.axle_y_m;   // d_σ
-    o.contact_angle_rad = delta;
-    o.rolling_radius_m = r;
-    o.wheel_load_n = std::max(0.0, p_.wheel_load_n + spring_force[w]);
-    o.normal_force_n = o.wheel_load_n / cos_d;
-    o.xi = (x_d - r * pitch_d - lever * psi_d) / speed - (r - r0_) / r0_;
-    o.eta = (v_c / speed - psi) / cos_d;
-    o.phi_per_m = psi_d * cos_d / speed - (p_.contact_angle_spin ? sign * sin_d / r0_ : 0.0);
-    contact::CreepCoefficients k = table_->CreepCoefficientsAt(c, o.normal_force_n);
-    const double cf = p_.creep_factor;
-    o.fx_n = -cf * k.f11_n * o.xi;
-    o.ft_n = -cf * (k.f22_n * o.eta + k.f23_nm * o.phi_per_m);
-    o.mn_nm = cf * (k.f23_nm * o.eta - k.f33_nm2 * o.phi_per_m);
-    if (p_.law == contact::CreepLaw::kShenHedrickElkins) {
-      const double limit = p_.friction_coefficient * o.normal_force_n;
-      o.saturation = limit > 0.0 ? contact::ShenHedrickElkinsFactor(std::hypot(o.fx_n, o.ft_n), limit)
-                                 : 0.0;
-      o.fx_n *= o.saturation;
-      o.ft_n *= o.saturation;
-      o.mn_nm *= o.saturation;
-    }
-    o.lateral_force_n = -sign * o.wheel_load_n * std::tan(delta) + o.ft_n * cos_d;
-    const double x_contact = -psi_r * (lever - sign * r * std::tan(delta));
-    q_y += o.lateral_force_n;
-    q_yaw += -lever * o.fx_n + x_contact * o.lateral_force_n + o.mn_nm * cos_d;
-    q_x += o.fx_n;
-    q_pitch += -r * o.fx_n;
-  }
+  ProfileContactEvaluation out;
+  const LocalForces<double> q =
+      ContactForces(Constants{*table_, p_, r0_, l_, z_centre_, speed, springs}, x, &out);
   if (f) {
     const double i0_omega = p_.spin_inertia_kg_m2 * speed / r0_;
-    (*f)[ix.y] += q_y;
-    (*f)[ix.yaw] += q_yaw - i0_omega * theta_d;
-    if (ix.x >= 0) (*f)[ix.x] += q_x;
-    if (ix.pitch >= 0) (*f)[ix.pitch] += q_pitch;
+    (*f)[ix.y] += q.q_y;
+    (*f)[ix.yaw] += q.q_yaw - i0_omega * theta_d;
+    if (ix.x >= 0) (*f)[ix.x] += q.q_x;
+    if (ix.pitch >= 0) (*f)[ix.pitch] += q.q_pitch;
     if (springs) {
-      // Load increments after the lift-off clamp Q_σ ≥ 0.
-      const double dq_left = out.wheel[0].wheel_load_n - p_.wheel_load_n;
-      const double dq_right = out.wheel[1].wheel_load_n - p_.wheel_load_n;
-      if (ix.z >= 0) (*f)[ix.z] += dq_left + dq_right;
-      if (ix.roll >= 0) (*f)[ix.roll] += l_ * (dq_left - dq_right);
+      if (ix.z >= 0) (*f)[ix.z] += q.load_increment[0] + q.load_increment[1];
+      if (ix.roll >= 0) (*f)[ix.roll] += l_ * (q.load_increment[0] - q.load_increment[1]);
     }
     if (ix.roll >= 0) {
       (*f)[ix.yaw] += -i0_omega * s.qd[ix.roll];
-      (*f)[ix.roll] += i0_omega * psi_d;
+      (*f)[ix.roll] += i0_omega * x.psi_d;
     }
   }
   return out;
+}
+
+bool ProfileWheelsetContact::AddJacobians(const Vehicle& v, const ElementState& s,
+                                          ForceJacobians* jac) const {
+  WheelsetDofs ix;
+  double theta = 0.0, theta_d = 0.0;
+  Prepare(v, s, &ix, &theta, &theta_d);
+  const double speed = s.speed_mps;
+  const double delta_a = alignment_ >= 0 ? s.u[alignment_] : 0.0;
+  const double delta_a_d = alignment_ >= 0 ? s.ud[alignment_] : 0.0;
+  const bool springs = HasSprings(ix);
+  auto seed = [](double value, int k) { return Ad(value, kNumLocal, k); };
+  LocalState<Ad> x;
+  x.y_r = seed(s.q[ix.y] + r0_ * theta - delta_a, kYr);
+  x.v_c = seed(s.qd[ix.y] + r0_ * theta_d, kVc);
+  x.psi = seed(s.q[ix.yaw], kPsi);
+  x.psi_d = seed(s.qd[ix.yaw], kPsiD);
+  x.psi_r = seed(s.q[ix.yaw] - delta_a_d / speed, kPsiR);
+  x.x_d = seed(ValueOrZero(s.qd, ix.x), kXd);
+  x.pitch_d = seed(ValueOrZero(s.qd, ix.pitch), kPitchD);
+  x.z = seed(ValueOrZero(s.q, ix.z), kZ);
+  x.roll = seed(ValueOrZero(s.q, ix.roll), kRoll);
+  x.y_r_d = seed(s.qd[ix.y] + r0_ * theta_d - delta_a_d, kYrD);
+  x.z_d = seed(ValueOrZero(s.qd, ix.z), kZd);
+  x.roll_d = seed(ValueOrZero(s.qd, ix.roll), kRollD);
+  double rail[2] = {0.0, 0.0}, rail_d[2] = {0.0, 0.0};
+  if (springs) {
+    for (const WheelsetTrackTerms::RailTerm& t : terms_.rail) {
+      rail[0] += t.left * s.u[t.input];
+      rail[1] += t.right * s.u[t.input];
+      rail_d[0] += t.left * s.ud[t.input];
+      rail_d[1] += t.right * s.ud[t.input];
+    }
+  }
+  x.rail[0] = seed(rail[0], kRailL);
+  x.rail[1] = seed(rail[1], kRailR);
+  x.rail_d[0] = seed(rail_d[0], kRailLD);
+  x.rail_d[1] = seed(rail_d[1], kRailRD);
+  const LocalForces<Ad> q =
+      ContactForces(Constants{*table_, p_, r0_, l_, z_centre_, speed, springs}, x, nullptr);
+  // Chain rule from the local variables to q, q̇, u, u̇ (file comment: y_r, v_c, ψ_r).
+  auto add = [&](int row, const Gradient& g) {
+    jac->dq(row, ix.y) += g[kYr];
+    jac->dqd(row, ix.y) += g[kVc] + g[kYrD];
+    jac->dq(row, ix.yaw) += g[kPsi] + g[kPsiR];
+    jac->dqd(row, ix.yaw) += g[kPsiD];
+    if (ix.x >= 0) jac->dqd(row, ix.x) += g[kXd];
+    if (ix.pitch >= 0) jac->dqd(row, ix.pitch) += g[kPitchD];
+    if (ix.z >= 0) {
+      jac->dq(row, ix.z) += g[kZ];
+      jac->dqd(row, ix.z) += g[kZd];
+    }
+    if (ix.roll >= 0) {
+      jac->dq(row, ix.roll) += g[kRoll];
+      jac->dqd(row, ix.roll) += g[kRollD];
+    }
+    for (const auto& [input, c] : terms_.roll) {
+      jac->du(row, input) += g[kYr] * r0_ * c;
+      jac->dud(row, input) += (g[kVc] + g[kYrD]) * r0_ * c;
+    }
+    if (alignment_ >= 0) {
+      jac->du(row, alignment_) += -g[kYr];
+      jac->dud(row, alignment_) += -g[kPsiR] / speed - g[kYrD];
+    }
+    if (springs) {
+      for (const WheelsetTrackTerms::RailTerm& t : terms_.rail) {
+        jac->du(row, t.input) += g[kRailL] * t.left + g[kRailR] * t.right;
+        jac->dud(row, t.input) += g[kRailLD] * t.left + g[kRailRD] * t.right;
+      }
+    }
+  };
+  add(ix.y, q.q_y.derivatives());
+  add(ix.yaw, q.q_yaw.derivatives());
+  if (ix.x >= 0) add(ix.x, q.q_x.derivatives());
+  if (ix.pitch >= 0) add(ix.pitch, q.q_pitch.derivatives());
+  if (springs) {
+    const Gradient dl = q.load_increment[0].derivatives(), dr = q.load_increment[1].derivatives();
+    if (ix.z >= 0) add(ix.z, dl + dr);
+    if (ix.roll >= 0) add(ix.roll, l_ * (dl - dr));
+  }
+  // Gyroscopic terms: Q_ψ −= I0 Ω (θ̇ + φ̇), Q_φ += I0 Ω ψ̇.
+  const double i0_omega = p_.spin_inertia_kg_m2 * speed / r0_;
+  for (const auto& [input, c] : terms_.roll) jac->dud(ix.yaw, input) += -i0_omega * c;
+  if (ix.roll >= 0) {
+    jac->dqd(ix.yaw, ix.roll) += -i0_omega;
+    jac->dqd(ix.roll, ix.yaw) += i0_omega;
+  }
+  return true;
 }
 
 void ProfileWheelsetContact::AddForces(const Vehicle& v, const ElementState& s,

@@ -25,6 +25,8 @@ namespace {
 
 using testing::CompareMatrices;
 using testing::CompareRelative;
+using testing::kFiniteDifferenceTol;
+using testing::kRoundoffTol;
 
 // Manchester Vehicle 1: (32000 + 2·2615 + 4·1813) kg · 9.81 / 8 wheels.
 constexpr double kWheelLoad = 44482.0 * 9.81 / 8.0;
@@ -246,19 +248,124 @@ TEST(ProfileWheelsetContactTest, FlangeForceGrowsSteeplyAndIsContinuousAtTheTabl
   EXPECT_TRUE(CompareRelative(fy(-0.013), -fy(0.013), 1e-9));
 }
 
-TEST(ProfileWheelsetContactTest, NoAnalyticJacobianSoTheLinearizerDifferences) {
+// The analytic Jacobians (forward-mode derivatives of the same computation) against
+// central differences of AddForces, kFiniteDifferenceTol of the largest entry of each
+// matrix. Step h = 1e-8 (not the linearizer's 1e-6): inside a cubic interval of the table
+// (Δ = 0.1 mm) the truncation error is O((h/Δ)²) relative, 1e-4 at h = 1e-6 where the
+// interpolant's curvature is large, 1e-8 here; round-off ε|f|/h ≈ 1e-4 N/m. The points are
+// off the nodes (there the C¹ interpolant's second derivative jumps and the central
+// difference is only O(h)). On the tread and on the flange
+// inside the table, beyond its edge, with saturation partly (u < 3) and fully (u ≥ 3)
+// active, with track inputs, and with contact springs (and their damping), spin inertia
+// and all six DOFs.
+TEST(ProfileWheelsetContactTest, AnalyticJacobiansMatchCentralDifferences) {
+  struct Case {
+    const char* what;
+    double y, psi, yd, psid;
+    bool six;
+    double contact_damping = 0.0;
+  };
+  const Case cases[] = {
+      {"tread, small creepage", 2.05e-3, 1e-4, 0.002, 0.001, false},
+      {"tread, partly saturated", -3.3e-3, 2e-3, 0.05, -0.02, false},
+      {"flange", 7.23e-3, 1e-3, 0.01, 0.02, false},
+      {"beyond the table edge", 1.27e-2, -1e-3, 0.01, 0.02, false},
+      {"fully saturated", 4.1e-3, 5e-2, -0.3, 0.1, false},
+      {"six DOFs, contact springs", 3.07e-3, 1.5e-3, 0.04, -0.03, true},
+      {"six DOFs, flange", -6.92e-3, -1e-3, 0.02, 0.01, true},
+      {"six DOFs, contact damping", 3.07e-3, 1.5e-3, 0.04, -0.03, true, 1e5},
+      {"six DOFs, flange, contact damping", -6.92e-3, -1e-3, 0.02, 0.01, true, 1e5},
+  };
+  constexpr double kStep = 1e-8;
+  ProfileWheelsetContactParameters p = Params();
+  p.spin_inertia_kg_m2 = 112.0;
+  p.normal_contact_stiffness_n_per_m = 1e9;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    p.normal_contact_damping_n_s_per_m = c.contact_damping;
+    const auto r = c.six ? MakeRig(p, {Axis::kX, Axis::kY, Axis::kZ, Axis::kRoll, Axis::kPitch,
+                                       Axis::kYaw})
+                         : MakeRig(p);
+    const auto* e = static_cast<const ProfileWheelsetContact*>(r->element);
+    const int n = r->v.num_dofs();
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(n), qd = q;
+    const WheelsetDofs ix = ResolveWheelsetDofs(r->v, r->ws, "test");
+    q[ix.y] = c.y;
+    q[ix.yaw] = c.psi;
+    qd[ix.y] = c.yd;
+    qd[ix.yaw] = c.psid;
+    Eigen::VectorXd u(r->v.num_inputs()), ud(r->v.num_inputs());
+    u << 2e-5, 1e-5;    // alignment (m), cross-level (rad): the rails ±7.5 µm
+    ud << 3e-3, -2e-3;
+    if (c.six) {   // near the rigid pose at y_r, both springs compressed by a few µm
+      const double y_r = c.y + e->rolling_radius_m() * u[1] - u[0];
+      const contact::ContactTableSample g = SharedTable()->Evaluate(y_r);
+      q[ix.z] = g.z_m - SharedTable()->Evaluate(0.0).z_m - 2e-6;
+      q[ix.roll] = g.roll_rad - 3e-6;
+      qd[ix.x] = 0.01;
+      qd[ix.pitch] = -0.02;
+      qd[ix.roll] = 0.01;
+      qd[ix.z] = -0.005;
+    }
+    const ElementState s{q, qd, u, ud, kSpeed};
+    const ProfileContactEvaluation ev = e->Evaluate(r->v, s);
+    ForceJacobians an = ForceJacobians::Zero(n, r->v.num_inputs());
+    ASSERT_TRUE(r->element->AddJacobians(r->v, s, &an));
+    const ForceJacobians fd = linearize::FiniteDifferenceJacobians(r->v, r->element, s, kStep);
+    std::cout << c.what << ": y_r " << ev.y_r_m * 1e3 << " mm, saturation "
+              << ev.wheel[0].saturation << " / " << ev.wheel[1].saturation << ", loads "
+              << ev.wheel[0].wheel_load_n << " / " << ev.wheel[1].wheel_load_n << " N, inside "
+              << ev.inside_table << "\n";
+    if (c.six) {   // the springs' branch, not a lifted wheel
+      EXPECT_GT(ev.wheel[0].wheel_load_n, 0.0);
+      EXPECT_GT(ev.wheel[1].wheel_load_n, 0.0);
+      EXPECT_NE(ev.wheel[0].wheel_load_n, kWheelLoad);
+    }
+    EXPECT_TRUE(CompareMatrices(an.dq, fd.dq, kFiniteDifferenceTol));
+    EXPECT_TRUE(CompareMatrices(an.dqd, fd.dqd, kFiniteDifferenceTol));
+    EXPECT_TRUE(CompareMatrices(an.du, fd.du, kFiniteDifferenceTol));
+    EXPECT_TRUE(CompareMatrices(an.dud, fd.dud, kFiniteDifferenceTol));
+  }
+}
+
+// The contact damper acts on the penetration rate: a centred wheelset moving down with ż
+// (both wheels compressed at ṗ = −ż) gets Q_z = −2 c_n ż, rolling with φ̇ gets
+// Q_φ = −2 ℓ² c_n φ̇ (ℓ the half contact distance); no damping force at rest.
+TEST(ProfileWheelsetContactTest, ContactDampingActsOnThePenetrationRate) {
+  ProfileWheelsetContactParameters p = Params();
+  p.normal_contact_stiffness_n_per_m = 1e9;
+  p.normal_contact_damping_n_s_per_m = 2e5;
+  const auto r = MakeRig(p, {Axis::kX, Axis::kY, Axis::kZ, Axis::kRoll, Axis::kPitch, Axis::kYaw});
+  const auto* e = static_cast<const ProfileWheelsetContact*>(r->element);
+  const WheelsetDofs ix = ResolveWheelsetDofs(r->v, r->ws, "test");
+  const Eigen::VectorXd z6 = Eigen::VectorXd::Zero(6);
+  EXPECT_LT(Forces(*r, z6, z6).cwiseAbs().maxCoeff(), 1e-3);
+  Eigen::VectorXd qd = z6;
+  qd[ix.z] = -0.01;   // m/s: each wheel +2 kN
+  EXPECT_TRUE(CompareRelative(Forces(*r, z6, qd)[ix.z], 2 * 2e5 * 0.01, 1e-12));
+  qd.setZero();
+  qd[ix.roll] = 0.02;   // rad/s
+  const double l = e->contact_half_distance_m();
+  EXPECT_TRUE(CompareRelative(Forces(*r, z6, qd)[ix.roll], -2 * l * l * 2e5 * 0.02, 1e-12));
+}
+
+// The linearizer takes the analytic Jacobian; its own differences (off a node, h = 1e-8 as
+// above) agree.
+TEST(ProfileWheelsetContactTest, TheLinearizerUsesTheAnalyticJacobian) {
   const auto r = MakeRig(Params(contact::CreepLaw::kLinear));
-  const Eigen::VectorXd q = Vec2(2e-3, 1e-3), qd = Vec2(0.01, 0.02), u = Eigen::VectorXd::Zero(2);
-  const ElementState s{q, qd, u, u, kSpeed};
-  ForceJacobians jac = ForceJacobians::Zero(2, 2);
-  EXPECT_FALSE(r->element->AddJacobians(r->v, s, &jac));
-  EXPECT_EQ(jac.dq.cwiseAbs().maxCoeff(), 0.0);
+  const Eigen::VectorXd u = Eigen::VectorXd::Zero(2);
   linearize::LinearizeOptions lo = linearize::LinearizeOptions::AtSpeed(kSpeed);
-  lo.q0 = Eigen::VectorXd::Zero(2);
+  lo.q0 = Vec2(2.03e-3, 1e-3);
   const analysis::LinearSystem ls = linearize::Linearize(r->v, lo);
-  const ForceJacobians fd = linearize::FiniteDifferenceJacobians(r->v, r->element,
-                                                                 {lo.q0, lo.q0, u, u, kSpeed});
-  EXPECT_TRUE(CompareMatrices(ls.K, (-fd.dq).eval(), 1e-9));
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(2);
+  ForceJacobians an = ForceJacobians::Zero(2, 2);
+  ASSERT_TRUE(r->element->AddJacobians(r->v, {lo.q0, z, u, u, kSpeed}, &an));
+  EXPECT_TRUE(CompareMatrices(ls.K, (-an.dq).eval(), kRoundoffTol));
+  lo.finite_difference_only = true;
+  lo.relative_step = 1e-8;
+  const analysis::LinearSystem fd = linearize::Linearize(r->v, lo);
+  EXPECT_TRUE(CompareMatrices(ls.K, fd.K, kFiniteDifferenceTol));
+  EXPECT_TRUE(CompareMatrices(ls.C, fd.C, kFiniteDifferenceTol));
 }
 
 TEST(ProfileWheelsetContactTest, FactoryAndValidation) {

@@ -14,12 +14,17 @@
 ///   A yawed wheel touches a prismatic rail where its normal has no x component, which
 ///   moves the contact point along the wheel by r_σ tan δ_σ ψ_r (first order in ψ_r):
 ///   x_σ = −ψ_r (d_σ − s_σ r_σ tan δ_σ).
-/// Normal forces: vertical equilibrium of each wheel under its load Q_σ = Q + k_n p_σ
-/// (≥ 0), the creep forces' vertical components neglected:
+/// Normal forces: vertical equilibrium of each wheel under its load Q_σ (Q without contact
+/// springs), the creep forces' vertical components neglected:
 ///   N_σ = Q_σ / cos δ_σ,   on the wheel along n_σ = (0, −s_σ sin δ_σ, cos δ_σ).
 ///   Contact springs (only when the wheelset has a z or roll DOF and k_n > 0), p_σ the
 ///   compression beyond the rigid contact pose z0(y_r), φ0(y_r) of the table:
-///   p_σ = −(z − z0(y_r) + z0(0)) − s_σ ℓ (φ − φ0(y_r)) + z_rail,σ.
+///   p_σ = −(z − z0(y_r) + z0(0)) − s_σ ℓ (φ − φ0(y_r)) + z_rail,σ,
+///   Q_σ = max(0, Q + k_n p_σ + c_n ṗ_σ),   ṗ_σ = −(ż − z0' ẏ_r) − s_σ ℓ (φ̇ − φ0' ẏ_r) + ż_rail,σ,
+///   ẏ_r = v_c − δ̇_a. Without damping (c_n = 0, the default) the wheelset's vertical and roll
+///   modes on the contact springs (≈ 150 Hz) ring undamped after a rigid-pose jump (a
+///   lateral track shift) and the wheels lift off (Q_σ = 0, a kink in the force); c_n
+///   damps them (critical, per wheel, ≈ 2 √(k_n m/2): 2e6 N·s/m for the Manchester wheelset).
 /// Creepages (contact frame x forward, t = n × x in the contact plane, n; wheel minus rail
 /// over V; Kalker's signs, creep_coefficients.h):
 ///   ξ_σ = (ẋ − r_σ β̇ − d_σ ψ̇)/V − (r_σ − r0)/r0,
@@ -77,6 +82,7 @@ struct ProfileWheelsetContactParameters {
   double edge_stiffness_n_per_m = 1e8;    ///< k_e beyond the table, ≥ 0
   double spin_inertia_kg_m2 = 0.0;        ///< I0 ≥ 0
   double normal_contact_stiffness_n_per_m = 0.0;   ///< k_n ≥ 0 per wheel (z/roll DOFs)
+  double normal_contact_damping_n_s_per_m = 0.0;   ///< c_n ≥ 0 per wheel, with the springs
   bool IsValid(std::string* why) const;
 };
 
@@ -127,7 +133,13 @@ class ProfileWheelsetContact final : public ForceElement {
   /// @throws std::invalid_argument if the speed is not > 0 or the wheelset lacks y/yaw.
   void AddForces(const Vehicle& vehicle, const ElementState& state,
                  Eigen::VectorXd* f) const override;
-  // No analytic Jacobian: AddJacobians returns false and the linearizer differences.
+  /// Analytic ∂f/∂q, ∂f/∂q̇, ∂f/∂u, ∂f/∂u̇ of AddForces: forward-mode derivatives of the same
+  /// computation (the C¹ table interpolant's slopes, the saturation's derivative; at F_R = 0
+  /// the slope of F ε is ε = 1), exact where the forces are differentiable (not at lift-off
+  /// Q_σ = 0 or at the table edge, where it is one-sided). Returns true.
+  /// @throws as AddForces.
+  bool AddJacobians(const Vehicle& vehicle, const ElementState& state,
+                    ForceJacobians* jac) const override;
 
   /// The per-wheel quantities at a state (same computation as AddForces).
   ProfileContactEvaluation Evaluate(const Vehicle& vehicle, const ElementState& state) const;
@@ -140,6 +152,10 @@ class ProfileWheelsetContact final : public ForceElement {
  private:
   ProfileContactEvaluation Compute(const Vehicle& vehicle, const ElementState& state,
                                    Eigen::VectorXd* f) const;
+  // Checks the speed and DOFs; track roll θ and its rate from the inputs.
+  void Prepare(const Vehicle& vehicle, const ElementState& state, WheelsetDofs* ix,
+               double* theta, double* theta_d) const;
+  bool HasSprings(const WheelsetDofs& ix) const;
   std::string name_;
   int wheelset_, alignment_;
   std::shared_ptr<const contact::ContactLookupTable> table_;
