@@ -12,6 +12,8 @@
 
 #include <fmt/format.h>
 
+#include "timesim/internal/reduced_newton_solver.h"
+
 namespace railfreq::timesim {
 namespace {
 
@@ -138,7 +140,8 @@ TimeHistory Integrate(const VehicleOde& ode, const Eigen::VectorXd& x0,
   if (flag == CV_SUCCESS) flag = CVodeSVtolerances(cv.mem, o.relative_tolerance, cv.atol);
   if (flag == CV_SUCCESS) flag = CVodeSetUserData(cv.mem, &data);
   cv.a = SUNDenseMatrix(n, n, cv.ctx);
-  cv.ls = SUNLinSol_Dense(cv.y, cv.a, cv.ctx);
+  cv.ls = o.reduced_newton_solve ? internal::MakeReducedNewtonLinearSolver(nm, cv.ctx)
+                                 : SUNLinSol_Dense(cv.y, cv.a, cv.ctx);
   if (flag == CV_SUCCESS) flag = CVodeSetLinearSolver(cv.mem, cv.ls, cv.a);
   if (flag == CV_SUCCESS && o.analytic_jacobian) flag = CVodeSetJacFn(cv.mem, JacobianCallback);
   if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(cv.mem, o.max_steps);

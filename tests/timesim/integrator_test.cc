@@ -3,6 +3,7 @@
 #include "railfreq/timesim/integrator.h"
 
 #include <cmath>
+#include <iostream>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -173,6 +174,30 @@ TEST(IntegratorTest, StateJacobianMatchesCentralDifferencesOfTheRightHandSide) {
   // Two runs at rtol 1e-6 with different Jacobians (same local error control): they differ
   // by the global integration error, here held to 1e-4 of the largest state.
   EXPECT_LT((a.states - b.states).cwiseAbs().maxCoeff(), 1e-4 * a.states.cwiseAbs().maxCoeff());
+}
+
+TEST(IntegratorTest, ReducedNewtonSolveGivesTheDenseSolversResult) {
+  // The full Manchester vehicle (contact, series nodes: 100 states, the Newton systems
+  // reduced to 58): the reduced LU and SUNDIALS' dense LU of the whole matrix solve the same
+  // Newton systems, so the runs differ only by round-off amplified through the step
+  // control; at rtol 1e-9 that stays below 1e-7 of the largest state.
+  const presets::GeneralVehicle gv = presets::BuildGeneralVehicle(presets::ReadVehicleDeck(
+      std::string(RAILFREQ_SOURCE_DIR) + "/inputs/stability/manchester_vehicle1.deck"));
+  const VehicleOde ode(gv.vehicle, gv.blocked_dofs, {}, Constant(45.0));
+  EXPECT_EQ(ode.size(), 100);
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(ode.size());
+  x0[0] = 1e-3;
+  x0[ode.num_massive() + 1] = 0.01;
+  IntegratorOptions reduced, dense;
+  reduced.relative_tolerance = dense.relative_tolerance = 1e-9;
+  reduced.absolute_tolerance_m = dense.absolute_tolerance_m = 1e-12;
+  dense.reduced_newton_solve = false;
+  const TimeHistory a = Integrate(ode, x0, Grid(0.5, 50), reduced);
+  const TimeHistory b = Integrate(ode, x0, Grid(0.5, 50), dense);
+  ASSERT_TRUE(a.ok() && b.ok()) << a.message << b.message;
+  EXPECT_LT((a.states - b.states).cwiseAbs().maxCoeff(), 1e-7 * a.states.cwiseAbs().maxCoeff());
+  std::cout << "reduced: " << a.stats.steps << " steps, " << a.wall_time_s << " s; dense: "
+            << b.stats.steps << " steps, " << b.wall_time_s << " s\n";
 }
 
 TEST(IntegratorTest, ElementFailureIsAStatusNotNaN) {

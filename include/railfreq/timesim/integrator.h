@@ -1,7 +1,8 @@
 #pragma once
 /// Time integration of a VehicleOde with SUNDIALS CVODE (variable-order, variable-step BDF
-/// for the stiff vehicle–contact system, or Adams–Moulton), Newton iterations on a dense
-/// Jacobian from CVODE's difference quotients. Local error control per step:
+/// for the stiff vehicle–contact system, or Adams–Moulton), Newton iterations on the
+/// VehicleOde's analytic Jacobian (or CVODE's difference quotients), the Newton systems
+/// solved by a dense LU reduced to the velocities and massless nodes. Local error control:
 ///   |e_i| ≤ rtol |x_i| + atol_i,
 /// atol_i = atol_position for positions (m, rad) and atol_position / time_scale for rates.
 /// Results are interpolated by CVODE to the requested output times (CV_NORMAL).
@@ -27,6 +28,10 @@ struct IntegratorOptions {
   /// true: VehicleOde::Jacobian (element Jacobians, chain rule); false: CVODE's difference
   /// quotients (one Rhs per state per Jacobian).
   bool analytic_jacobian = true;
+  /// true: the Newton systems (I − γJ) solved through q = b_q + γ v, an LU of size
+  /// n_m + n_0 instead of 2 n_m + n_0 (full LU where J's position rows are not exactly
+  /// [0, I, 0]); false: SUNDIALS' dense LU of the whole matrix. Same solution to round-off.
+  bool reduced_newton_solve = true;
   bool IsValid(std::string* why) const;
 };
 
