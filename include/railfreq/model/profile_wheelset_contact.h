@@ -22,9 +22,10 @@
 ///   p_σ = −(z − z0(y_r) + z0(0)) − s_σ ℓ (φ − φ0(y_r)) + z_rail,σ,
 ///   Q_σ = max(0, Q + k_n p_σ + c_n ṗ_σ),   ṗ_σ = −(ż − z0' ẏ_r) − s_σ ℓ (φ̇ − φ0' ẏ_r) + ż_rail,σ,
 ///   ẏ_r = v_c − δ̇_a. Without damping (c_n = 0, the default) the wheelset's vertical and roll
-///   modes on the contact springs (≈ 150 Hz) ring undamped after a rigid-pose jump (a
-///   lateral track shift) and the wheels lift off (Q_σ = 0, a kink in the force); c_n
-///   damps them (critical, per wheel, ≈ 2 √(k_n m/2): 2e6 N·s/m for the Manchester wheelset).
+///   modes on the contact springs (≈ 200 Hz for the Manchester wheelset, k_n = 1.44e9 N/m)
+///   ring undamped after a jump of the rigid pose (a lateral track shift) and the wheels lift
+///   off (Q_σ = 0, a kink in the force); c_n damps them (critical per wheel for the bounce
+///   √(2 k_n m): 2.3e6 N·s/m there).
 /// Creepages (contact frame x forward, t = n × x in the contact plane, n; wheel minus rail
 /// over V; Kalker's signs, creep_coefficients.h):
 ///   ξ_σ = (ẋ − r_σ β̇ − d_σ ψ̇)/V − (r_σ − r0)/r0,
