@@ -40,7 +40,8 @@ ProfileWheelsetContact::ProfileWheelsetContact(
     std::string name, int wheelset, int alignment_input, int cross_level_input,
     std::shared_ptr<const contact::ContactLookupTable> table,
     const ProfileWheelsetContactParameters& p)
-    : name_(std::move(name)), wheelset_(wheelset), alignment_(alignment_input),
+    : name_(std::move(name)), context_("profile wheelset contact '" + name_ + "'"),
+      wheelset_(wheelset), alignment_(alignment_input),
       table_(std::move(table)), p_(p) {
   std::string why;
   if (!p_.IsValid(&why)) {
@@ -227,7 +228,7 @@ LocalForces<S> ContactForces(const Constants& c, const LocalState<S>& x,
 
 void ProfileWheelsetContact::Prepare(const Vehicle& v, const ElementState& s, WheelsetDofs* ix,
                                      double* theta, double* theta_d) const {
-  *ix = ResolveWheelsetDofs(v, wheelset_, "profile wheelset contact '" + name_ + "'");
+  *ix = ResolveWheelsetDofs(v, wheelset_, context_);
   if (!(s.speed_mps > 0.0)) {
     throw std::invalid_argument(fmt::format(
         "profile wheelset contact '{}': creep forces need a forward speed V > 0, got {}", name_,

@@ -158,6 +158,7 @@ class ProfileWheelsetContact final : public ForceElement {
                double* theta, double* theta_d) const;
   bool HasSprings(const WheelsetDofs& ix) const;
   std::string name_;
+  std::string context_;   // "profile wheelset contact '<name>'" for messages (built once)
   int wheelset_, alignment_;
   std::shared_ptr<const contact::ContactLookupTable> table_;
   ProfileWheelsetContactParameters p_;
