@@ -70,7 +70,6 @@ void ProfileWheelsetContact::SetVerticalRailInputs(int left_input, int right_inp
 
 void ProfileWheelsetContact::SetVerticalProfileInput(int input) { terms_.AddVerticalProfile(input); }
 
-
 namespace {
 
 // Forward-mode derivatives of the contact forces with respect to the element's local
