@@ -26,11 +26,16 @@ PARAM ktr 5.0e6                $ ASSUMED: traction rod stiffness (N/m), "order 5
 PARAM ctr 20e3                 $ ASSUMED: traction rod parallel damping (N s/m)
 PARAM htr 0.6                  $ ASSUMED: traction rod height (bogie frame CoG height, m)
 PARAM creep 1.0                $ creep coefficient scaling (1 = Kalker)
+PARAM cdamp 1.0e5              $ ASSUMED: contact damping per wheel (N s/m), ~4 % of critical for
+                               $ the wheelset bounce on the Hertz springs (critical 2.3e6); the
+                               $ benchmark's track is rigid and gives none. Without it the ~200 Hz
+                               $ vertical/roll modes on the contact springs ring after a sudden
+                               $ lateral shift (rigid-pose jump) and the wheels lift off.
 
 $ ---- Wheel-rail contact ---------------------------------------------------------------
 CONTACT s1002_uic60 TYPE=PROFILE WPROF=../lateral/profiles/MBench_S1002_v3.prw &
         RPROF=../lateral/profiles/MBench_UIC60_v3.prr CANT=0 GAUGE=1.435 B2B=1.360 &
-        R0=0.46 METHOD=KINEMATIC YHAT=&yhat CREEP=&creep
+        R0=0.46 METHOD=KINEMATIC YHAT=&yhat CREEP=&creep CDAMP=&cdamp
 $ CANT=0: the UIC60 file is drawn already inclined 1:40.
 
 $ ---- Car body ------------------------------------------------------------------------

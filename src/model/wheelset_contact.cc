@@ -16,6 +16,9 @@ bool WheelsetContactParameters::IsValid(std::string* why) const {
   };
   if (!(rolling_radius_m > 0.0)) return fail("rolling radius r0 must be > 0");
   if (!(conicity >= 0.0)) return fail("conicity must be >= 0");
+  if (!(normal_contact_damping_n_s_per_m >= 0.0) || !std::isfinite(normal_contact_damping_n_s_per_m)) {
+    return fail("normal contact damping must be finite and >= 0");
+  }
   if (rise_slope && !(*rise_slope >= 0.0 && std::isfinite(*rise_slope))) {
     return fail("rise slope must be finite and >= 0");
   }
@@ -128,9 +131,23 @@ void WheelsetContact::AddForces(const Vehicle& v, const ElementState& s,
     }
     const double pen_left = -(z + l * roll - eps * y_r) + rail_left;
     const double pen_right = -(z - l * roll + eps * y_r) + rail_right;
-    (*f)[ix.y] += -kn * eps * (pen_left - pen_right);
-    if (ix.z >= 0) (*f)[ix.z] += kn * (pen_left + pen_right);
-    if (ix.roll >= 0) (*f)[ix.roll] += kn * l * (pen_left - pen_right);
+    // Contact damping on the penetration rates (ẏ_r = v_c − δ̇).
+    const double cn = p_.normal_contact_damping_n_s_per_m;
+    double rate_left = 0.0, rate_right = 0.0;
+    if (cn > 0.0) {
+      const double z_d = ValueOrZero(s.qd, ix.z), roll_d = ValueOrZero(s.qd, ix.roll);
+      const double y_r_d = v_c - delta_d;
+      rate_left = -(z_d + l * roll_d - eps * y_r_d);
+      rate_right = -(z_d - l * roll_d + eps * y_r_d);
+      for (const WheelsetTrackTerms::RailTerm& t : terms_.rail) {
+        rate_left += t.left * s.ud[t.input];
+        rate_right += t.right * s.ud[t.input];
+      }
+    }
+    const double n_left = kn * pen_left + cn * rate_left, n_right = kn * pen_right + cn * rate_right;
+    (*f)[ix.y] += -eps * (n_left - n_right);
+    if (ix.z >= 0) (*f)[ix.z] += n_left + n_right;
+    if (ix.roll >= 0) (*f)[ix.roll] += l * (n_left - n_right);
   }
   // (c) Gyroscopic coupling of yaw with the wheelset's own roll.
   if (ix.roll >= 0) {
@@ -205,6 +222,31 @@ bool WheelsetContact::AddJacobians(const Vehicle& v, const ElementState& s,
       jac->du(ix.y, t.input) += -kn * eps * (t.left - t.right);
       if (ix.z >= 0) jac->du(ix.z, t.input) += kn * (t.left + t.right);
       if (ix.roll >= 0) jac->du(ix.roll, t.input) += kn * l * (t.left - t.right);
+    }
+    // Contact damping: the same structure on the rates (ẏ_r = ẏ + r0 θ̇ − δ̇).
+    const double cn = p_.normal_contact_damping_n_s_per_m;
+    if (cn > 0.0) {
+      const double dy_yr = -2 * cn * eps * eps, droll_yr = 2 * cn * eps * l;
+      jac->dqd(ix.y, ix.y) += dy_yr;
+      if (ix.z >= 0) jac->dqd(ix.z, ix.z) += -2 * cn;
+      if (ix.roll >= 0) {
+        jac->dqd(ix.y, ix.roll) += 2 * cn * eps * l;
+        jac->dqd(ix.roll, ix.y) += droll_yr;
+        jac->dqd(ix.roll, ix.roll) += -2 * cn * l * l;
+      }
+      for (const auto& [input, c] : terms_.roll) {
+        jac->dud(ix.y, input) += c * dy_yr * r0;
+        if (ix.roll >= 0) jac->dud(ix.roll, input) += c * droll_yr * r0;
+      }
+      if (alignment_ >= 0) {
+        jac->dud(ix.y, alignment_) += -dy_yr;
+        if (ix.roll >= 0) jac->dud(ix.roll, alignment_) += -droll_yr;
+      }
+      for (const WheelsetTrackTerms::RailTerm& t : terms_.rail) {
+        jac->dud(ix.y, t.input) += -cn * eps * (t.left - t.right);
+        if (ix.z >= 0) jac->dud(ix.z, t.input) += cn * (t.left + t.right);
+        if (ix.roll >= 0) jac->dud(ix.roll, t.input) += cn * l * (t.left - t.right);
+      }
     }
   }
   // (c) Q_ψ = −I0 Ω φ̇, Q_φ = I0 Ω ψ̇.

@@ -100,6 +100,7 @@ GeneralContact ResolveContact(const VehicleContactInput& ci, double q, bool from
   // Hertz: δ ∝ N^(2/3), so dN/dδ = 1.5 N/δ.
   p.normal_contact_stiffness_n_per_m =
       ci.normal_stiffness_n_per_m.value_or(approach_m > 0.0 ? 1.5 * q / approach_m : 0.0);
+  p.normal_contact_damping_n_s_per_m = ci.normal_damping_n_s_per_m;
   return gc;
 }
 
@@ -171,6 +172,7 @@ class Builder {
             np.contact_angle_spin = options_.contact_angle_spin;
             np.spin_inertia_kg_m2 = p.spin_inertia_kg_m2;
             np.normal_contact_stiffness_n_per_m = p.normal_contact_stiffness_n_per_m;
+            np.normal_contact_damping_n_s_per_m = p.normal_contact_damping_n_s_per_m;
             auto contact = std::make_shared<model::ProfileWheelsetContact>(
                 b.name + ".contact", index, ti.alignment, ti.cross_level, gc->table, np);
             contact->SetVerticalProfileInput(ti.vertical);

@@ -704,7 +704,7 @@ class VehicleDeckParser {
   void ParseContact(const Card& c, const Scope& s) {
     KeyedCard k = Keyed(c, {"TYPE", "LAMBDA", "R0", "L", "F11", "F22", "F23", "F33", "KG",
                             "RRAIL", "WPROF", "RPROF", "WPROFL", "RPROFL", "GAUGE", "CANT",
-                            "B2B", "METHOD", "YHAT", "CREEP", "KA", "KN", "LOAD"});
+                            "B2B", "METHOD", "YHAT", "CREEP", "KA", "KN", "LOAD", "CDAMP"});
     k.NoPositionalAfterName();
     VehicleContactInput ci;
     ci.name = s.prefix + Upper(k.Name());
@@ -803,6 +803,8 @@ class VehicleDeckParser {
     ci.gravitational_yaw_stiffness_nm_per_rad = k.RealOr("KA", Quantity::kRotationalStiffness, 0.0);
     ci.normal_stiffness_n_per_m = k.Real("KN", Quantity::kStiffness);
     if (ci.normal_stiffness_n_per_m) k.CheckNonNegative("KN", *ci.normal_stiffness_n_per_m);
+    ci.normal_damping_n_s_per_m = k.RealOr("CDAMP", Quantity::kDamping, 0.0);
+    k.CheckNonNegative("CDAMP", ci.normal_damping_n_s_per_m);
     ci.wheel_load_n = k.Real("LOAD", Quantity::kForce);
     if (ci.wheel_load_n) k.CheckPositive("LOAD", *ci.wheel_load_n);
     in_.contacts.push_back(std::move(ci));

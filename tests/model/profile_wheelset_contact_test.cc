@@ -244,6 +244,26 @@ TEST(ProfileWheelsetContactTest, ContactSpringRiseOfTheLinearElementIsTheTableRo
   EXPECT_TRUE(CompareRelative(nl.dq(roll, roll), ref.dq(roll, roll), 1e-2));
   EXPECT_TRUE(CompareRelative(nl.du(y, cr), ref.du(y, cr), 1e-2)) << nl.du(y, cr) << " vs " << ref.du(y, cr);
   EXPECT_TRUE(CompareRelative(nl.du(roll, cr), ref.du(roll, cr), 1e-2));
+
+  // Contact damping c_n in both elements: the same structure on the rates.
+  p.normal_contact_damping_n_s_per_m = 1e5;
+  lp.normal_contact_damping_n_s_per_m = 1e5;
+  const auto rd = MakeRig(p, {Axis::kY, Axis::kZ, Axis::kRoll, Axis::kYaw});
+  Vehicle lind;
+  const int wsd = lind.AddRigidBody("ws", 1813.0, {1120.0, 112.0, 1120.0}, {0, 0, 0.46},
+                                    {Axis::kY, Axis::kZ, Axis::kRoll, Axis::kYaw});
+  lind.AddTrackInput("align", 0.0, Axis::kY);
+  lind.AddTrackInput("cross", 0.0, Axis::kRoll);
+  auto led = std::make_shared<WheelsetContact>("lin", wsd, 0, 1, lp);
+  lind.AddElement(led);
+  const ForceJacobians nld = linearize::FiniteDifferenceJacobians(rd->v, rd->element, s);
+  ForceJacobians refd = ForceJacobians::Zero(4, 2);
+  ASSERT_TRUE(led->AddJacobians(lind, s, &refd));
+  const int z = 1;
+  EXPECT_TRUE(CompareRelative(nld.dqd(z, z), refd.dqd(z, z), 1e-2)) << nld.dqd(z, z) << " vs " << refd.dqd(z, z);
+  EXPECT_NEAR(nld.dqd(z, z), -2e5, 2e3);
+  EXPECT_TRUE(CompareRelative(nld.dqd(roll, roll), refd.dqd(roll, roll), 1e-2));
+  EXPECT_TRUE(CompareRelative(nld.dqd(roll, y) - nl.dqd(roll, y), refd.dqd(roll, y) - ref.dqd(roll, y), 2e-2));
 }
 
 TEST(ProfileWheelsetContactTest, CreepForcesSaturateAtTheFrictionLimit) {

@@ -293,10 +293,11 @@ SixDofRig WheelsetUnderFrame(const WheelsetContactParameters& p) {
 }
 
 TEST(WheelsetContactTest, SixDofAnalyticJacobianMatchesCentralDifferences) {
-  // With the rise slope ε = λ (a cone) and ε ≠ λ (profiles).
+  // With the rise slope ε = λ (a cone), and ε ≠ λ (profiles) with contact damping.
   for (const std::optional<double> rise : {std::optional<double>(), std::optional<double>(0.021)}) {
   WheelsetContactParameters params = SixDofParams();
   params.rise_slope = rise;
+  if (rise) params.normal_contact_damping_n_s_per_m = 1e5;   // with contact damping too
   const SixDofRig r = WheelsetUnderFrame(params);
   const int n = r.v.num_dofs(), m = r.v.num_inputs();
   const Eigen::VectorXd q = Eigen::VectorXd::Random(n) * 2e-3;

@@ -79,6 +79,9 @@ struct WheelsetContactParameters {
   /// k_n ≥ 0 per wheel, the linearised Hertz stiffness dN/dδ (N/m); used only when the
   /// wheelset has a z or roll DOF (0: no contact springs).
   double normal_contact_stiffness_n_per_m = 0.0;
+  /// c_n ≥ 0 per wheel in parallel with k_n (N·s/m): N = k_n δ + c_n δ̇ in (a), δ̇ from the
+  /// rates (ż, φ̇, ẏ_r = ẏ + r0 θ̇ − δ̇_a, rail rates). 0: none.
+  double normal_contact_damping_n_s_per_m = 0.0;
   /// ε = ℓ dφ0/dy ≥ 0 of the contact springs' rise (see (a)); unset: λ (a cone).
   std::optional<double> rise_slope;
   double RiseSlope() const { return rise_slope.value_or(conicity); }

@@ -55,6 +55,7 @@ struct VehicleContactInput {
   double creep_factor = 1.0;                          ///< CREEP: scales f11…f33
   double gravitational_yaw_stiffness_nm_per_rad = 0.0;   ///< KA
   std::optional<double> normal_stiffness_n_per_m;     ///< KN per wheel; absent: Hertz, 1.5 N/δ
+  double normal_damping_n_s_per_m = 0.0;              ///< CDAMP per wheel, with KN (default 0)
   std::optional<double> wheel_load_n;                 ///< LOAD per wheel; absent: from the masses
   double rail_head_radius_m = 0.3;                    ///< RRAIL, conical Hertz/Kalker only
 };
