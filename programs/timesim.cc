@@ -14,6 +14,7 @@
 
 #include "railfreq/presets/program_main.h"
 #include "railfreq/presets/psd_preset.h"
+#include "railfreq/presets/stability_preset.h"
 #include "railfreq/presets/timesim_preset.h"
 #include "railfreq/presets/vehicle_deck.h"
 #include "railfreq/report/output_files.h"
@@ -35,7 +36,7 @@ int main(int argc, char** argv) {
   bool compare_decay = false, linear_contact = false, compare_psd = false;
   double mu = 0.4;
   bool critical_ramp = false;
-  std::string ramp_speeds, ramp_signal, ramp_only;
+  std::string ramp_speeds, ramp_signal, ramp_only, critical_range;
   std::optional<double> ramp_rate, ramp_hold;
   app.add_option("deck", deck, "general vehicle deck (README: the general vehicle deck)")->required();
   app.add_option("--speed", speed, "constant speed: 55 (m/s), 198km/h, 125mph");
@@ -70,6 +71,8 @@ int main(int argc, char** argv) {
   app.add_option("--ramp-hold", ramp_hold, "time at VMAX before the ramp down (s, default 5)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--ramp-signal", ramp_signal, "DOF whose cycles are measured (default: leading wheelset y)");
+  app.add_option("--critical", critical_range,
+                 "range of the linear critical-speed search V1:V2[:dV] (m/s; default the deck's CRITICAL)");
   app.add_option("--ramp-only", ramp_only, "down or up: run one of the two ramps")
       ->check(CLI::IsMember({"down", "up"}));
   app.add_option("--out,-o", out_dir, "output directory (default ./<deck-stem>.out)");
@@ -98,6 +101,12 @@ int main(int argc, char** argv) {
     o.critical_ramp = critical_ramp;
     if (!ramp_speeds.empty()) {
       rp::ParseRampSpeeds(ramp_speeds, &o.ramp);
+    }
+    if (!critical_range.empty()) {
+      const rp::SpeedRange r = rp::ParseSpeedRange(critical_range, false, "--critical");
+      o.ramp.linear_min_mps = r.min_mps;
+      o.ramp.linear_max_mps = r.max_mps;
+      o.ramp.linear_step_mps = r.step_mps;
     }
     o.ramp.rate_mps2 = ramp_rate;
     o.ramp.hold_s = ramp_hold;

@@ -144,9 +144,11 @@ CriticalRampComparison RunCriticalRamp(const VehicleInputs& in, const GeneralVeh
   c.signal = gv.vehicle.dofs()[signal].name;
   // Linear critical speed of the same model.
   analysis::CriticalSpeedOptions co;
-  co.v_min_mps = in.has_critical_range ? in.critical_min_mps : 10.0;
-  co.v_max_mps = in.has_critical_range ? in.critical_max_mps : 150.0;
-  co.v_step_mps = in.has_critical_range ? in.critical_step_mps : 2.0;
+  co.v_min_mps = o.linear_min_mps.value_or(in.has_critical_range ? in.critical_min_mps : 10.0);
+  co.v_max_mps = o.linear_max_mps.value_or(in.has_critical_range ? in.critical_max_mps : 150.0);
+  co.v_step_mps = o.linear_step_mps.value_or(in.has_critical_range ? in.critical_step_mps : 2.0);
+  std::string why;
+  if (!co.IsValid(&why)) throw std::invalid_argument("critical ramp: linear critical-speed range: " + why);
   co.damping_threshold = 0.0;
   co.tolerance_mps = in.tolerance_mps;
   co.max_frequency_hz = in.max_mode_frequency_hz;

@@ -465,6 +465,11 @@ TimesimRun RunTimesim(const VehicleInputs& in, const TimesimOptions& o,
     run.speed_start_mps = run.critical_ramp->v_max_mps;
     run.speed_end_mps = run.critical_ramp->v_min_mps;
     for (const std::string& w : run.critical_ramp->warnings) run.warnings.push_back(w);
+    if (!(gvo.nonlinear_profile_contact && any_profile) && run.critical_ramp->down) {
+      run.warnings.push_back(
+          "the contact is linear (no TYPE=PROFILE contact, or --linear-contact): there is no limit cycle, "
+          "the ramp down's loss speed only marks the linear decay, not a nonlinear critical speed");
+    }
     return run;
   }
   // Duration.

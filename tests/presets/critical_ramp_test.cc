@@ -59,6 +59,26 @@ TEST(CriticalRampTest, RampUpEnvelopeMinimumIsTheClosedFormCriticalSpeed) {
   EXPECT_TRUE(c.warnings.empty()) << c.warnings[0];
 }
 
+TEST(CriticalRampTest, LateralSampleHopfPointIsItsLinearCriticalSpeed) {
+  // The LATERAL sample vehicle (15 DOF, conical contact, linear creep) written as a general
+  // deck: its critical speed 132.85 m/s lies above the deck's CRITICAL range, so the search
+  // range is given. Measured +0.18 % at 1 m/s² (+0.10 %, +0.14 % at 0.5 and 0.25 m/s²: the
+  // cycle sampling's scatter); bound 0.5 %.
+  const VehicleInputs in = ReadVehicleDeck(Input("stability/lateral_15dof.deck"));
+  CriticalRampOptions o;
+  o.run_down = false;
+  o.linear_min_mps = 5.0;
+  o.linear_max_mps = 300.0;
+  o.linear_step_mps = 2.0;
+  const CriticalRampComparison c = RunCriticalRamp(in, BuildGeneralVehicle(in, {}), nullptr, o, {});
+  ASSERT_TRUE(c.linear_critical_mps && c.hopf_mps);
+  EXPECT_NEAR(*c.linear_critical_mps, 132.85, 0.01);
+  EXPECT_TRUE(CompareRelative(*c.hopf_mps, *c.linear_critical_mps, 5e-3)) << *c.hopf_mps;
+  EXPECT_TRUE(CompareRelative(c.hopf_frequency_hz, c.linear_frequency_hz, 2e-3)) << c.hopf_frequency_hz;
+  o.linear_max_mps = 1.0;   // below the minimum
+  EXPECT_THROW(RunCriticalRamp(in, BuildGeneralVehicle(in, {}), nullptr, o, {}), std::invalid_argument);
+}
+
 TEST(CriticalRampTest, ProfileContactHopfPointIsTheLinearisedCriticalSpeed) {
   // The same wheelset on S1002/UIC60 with the nonlinear profile contact: at the envelope
   // minimum the amplitude is ~0.5 µm, where the tables are linear, so the time-domain Hopf

@@ -45,6 +45,8 @@ struct CriticalRampOptions {
   std::optional<double> hold_s;           ///< ≥ 0
   std::optional<double> down_amplitude_m, up_amplitude_m;
   std::string signal;                     ///< DOF name; empty: leading wheelset's y
+  /// Range of the linear critical-speed search (m/s) instead of the deck's CRITICAL card.
+  std::optional<double> linear_min_mps, linear_max_mps, linear_step_mps;
   bool run_down = true, run_up = true;
 };
 
