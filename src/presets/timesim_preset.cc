@@ -14,6 +14,7 @@
 #include "railfreq/analysis/mode_labels.h"
 #include "railfreq/analysis/numerical_error.h"
 #include "railfreq/deck/deck_error.h"
+#include "railfreq/model/profile_wheelset_contact.h"
 #include "railfreq/presets/general_vehicle.h"
 #include "railfreq/presets/psd_preset.h"
 #include "railfreq/presets/stability_preset.h"
@@ -571,6 +572,52 @@ TimesimRun RunTimesim(const VehicleInputs& in, const TimesimOptions& o,
       run.lateral_relative(b, k) = (yd >= 0 ? q[yd] : 0.0) - delta;
     }
   }
+  // Wheel–rail quantities of the nonlinear profile contact elements.
+  std::vector<const model::ProfileWheelsetContact*> contacts;
+  for (const auto& e : v.elements()) {
+    if (const auto* c = dynamic_cast<const model::ProfileWheelsetContact*>(e.get())) contacts.push_back(c);
+  }
+  if (!contacts.empty()) {
+    const Eigen::Index nt = static_cast<Eigen::Index>(h.times_s.size()), nw = 2 * static_cast<Eigen::Index>(contacts.size());
+    for (Eigen::MatrixXd* m : {&run.wheel_y, &run.wheel_q, &run.wheel_xi, &run.wheel_eta, &run.wheel_phi}) m->resize(nw, nt);
+    run.axle_sum_y.resize(static_cast<Eigen::Index>(contacts.size()), nt);
+    for (const model::ProfileWheelsetContact* c : contacts) {
+      std::string ws = c->name();
+      if (ws.size() > 8 && ws.compare(ws.size() - 8, 8, ".contact") == 0) ws.resize(ws.size() - 8);
+      run.wheel_names.push_back(ws + ".left");
+      run.wheel_names.push_back(ws + ".right");
+      run.axle_names.push_back(ws);
+      run.prudhomme_limit_n.push_back(1e4 + 2.0 * c->parameters().wheel_load_n / 3.0);
+    }
+    Eigen::VectorXd u(v.num_inputs()), ud(v.num_inputs());
+    for (Eigen::Index k = 0; k < nt; ++k) {
+      Eigen::VectorXd q, qd;
+      const double t = h.times_s[static_cast<size_t>(k)];
+      ode.Expand(t, h.states.col(k), &q, &qd);
+      u.setZero();
+      ud.setZero();
+      ode.Inputs(t, &u, &ud);
+      const model::ElementState es{q, qd, u, ud, ode.Speed(t)};
+      for (size_t i = 0; i < contacts.size(); ++i) {
+        const model::ProfileContactEvaluation e = contacts[i]->Evaluate(v, es);
+        double sum = 0.0;
+        for (int w = 0; w < 2; ++w) {
+          const model::ProfileWheelContactState& st = e.wheel[w];
+          const Eigen::Index r = 2 * static_cast<Eigen::Index>(i) + w;
+          // Force on the rail = − force on the wheel; the edge spring is shared out by side.
+          double y = -st.lateral_force_n;
+          if ((w == 0) == (e.edge_force_n > 0.0)) y -= e.edge_force_n;
+          run.wheel_y(r, k) = y;
+          run.wheel_q(r, k) = st.wheel_load_n;
+          run.wheel_xi(r, k) = st.xi;
+          run.wheel_eta(r, k) = st.eta;
+          run.wheel_phi(r, k) = st.phi_per_m;
+          sum += y;
+        }
+        run.axle_sum_y(static_cast<Eigen::Index>(i), k) = sum;
+      }
+    }
+  }
   if (o.compare_psd) {
     if (track->random.empty()) throw std::invalid_argument("--compare-psd needs a random track (PSD card or --track)");
     if (o.speed_ramp) throw std::invalid_argument("--compare-psd needs a constant speed");
@@ -690,6 +737,22 @@ void PrintTimesimReport(std::ostream& out, const TimesimRun& run) {
     fmt::print(out, "  {:<24} {:>10.4f} {:>10.4f}\n", run.lateral_names[b], r.cwiseAbs().maxCoeff() * 1e3,
                r[r.size() - 1] * 1e3);
   }
+  if (!run.wheel_names.empty() && run.wheel_q.cols() > 0) {
+    fmt::print(out, "\nWheel-rail forces (Y: wheel on rail, + left; Q: wheel load): maxima over the run\n");
+    fmt::print(out, "  {:<24} {:>10} {:>10} {:>10} {:>8}\n", "wheel", "max|Y| kN", "min Q kN", "max Q kN", "max|Y/Q|");
+    for (size_t w = 0; w < run.wheel_names.size(); ++w) {
+      const Eigen::Index r = static_cast<Eigen::Index>(w);
+      const Eigen::RowVectorXd yq = run.wheel_y.row(r).array() / run.wheel_q.row(r).array().max(1.0);
+      fmt::print(out, "  {:<24} {:>10.2f} {:>10.2f} {:>10.2f} {:>8.3f}\n", run.wheel_names[w],
+                 run.wheel_y.row(r).cwiseAbs().maxCoeff() / 1e3, run.wheel_q.row(r).minCoeff() / 1e3,
+                 run.wheel_q.row(r).maxCoeff() / 1e3, yq.cwiseAbs().maxCoeff());
+    }
+    for (size_t a = 0; a < run.axle_names.size(); ++a) {
+      fmt::print(out, "  {:<24} max|sum Y| {:>8.2f} kN (Prud'homme limit 10 + P/3 = {:.2f} kN)\n", run.axle_names[a],
+                 run.axle_sum_y.row(static_cast<Eigen::Index>(a)).cwiseAbs().maxCoeff() / 1e3,
+                 run.prudhomme_limit_n[a] / 1e3);
+    }
+  }
   if (!run.frf.empty()) {
     fmt::print(out, "\nFRF COMPARISON: {} (steady state from rest, 3 periods fitted)\n", run.frf_output);
     fmt::print(out, "  {:>8} {:>12} {:>12} {:>9} {:>10} {:>10} {:>9}\n", "f (Hz)", "|H| linear",
@@ -762,6 +825,44 @@ void AddTimeHistoryFiles(const TimesimRun& run, std::vector<report::OutputFile>*
     plot.curves.push_back(c);
   }
   files.push_back({"lateral_positions.svg", report::RenderSvg(plot)});
+  if (run.wheel_names.empty()) return;
+  std::string w = "time_s";
+  for (const std::string& n : run.wheel_names) {
+    w += fmt::format(",{0}.Y [N],{0}.Q [N],{0}.Y/Q [-],{0}.xi [-],{0}.eta [-],{0}.phi [1/m]", n);
+  }
+  for (const std::string& n : run.axle_names) w += fmt::format(",{}.sumY [N]", n);
+  w += "\n";
+  for (size_t k = 0; k < run.times_s.size(); ++k) {
+    const Eigen::Index c = static_cast<Eigen::Index>(k);
+    w += fmt::format("{}", run.times_s[k]);
+    for (Eigen::Index r = 0; r < run.wheel_y.rows(); ++r) {
+      w += fmt::format(",{},{},{},{},{},{}", run.wheel_y(r, c), run.wheel_q(r, c),
+                       run.wheel_q(r, c) > 0.0 ? run.wheel_y(r, c) / run.wheel_q(r, c) : 0.0, run.wheel_xi(r, c),
+                       run.wheel_eta(r, c), run.wheel_phi(r, c));
+    }
+    for (Eigen::Index a = 0; a < run.axle_sum_y.rows(); ++a) w += fmt::format(",{}", run.axle_sum_y(a, c));
+    w += "\n";
+  }
+  files.push_back({"wheel_rail.csv", w});
+  report::PlotSpec yq;
+  yq.title = "Y/Q per wheel (lateral force on the rail over the wheel load)";
+  yq.subtitle = "TIMESIM: " + run.title;
+  yq.x_label = "Time (s)";
+  yq.y_label = "Y/Q (-)";
+  yq.log_x = yq.log_y = false;
+  yq.id = "railfreq-y-over-q";
+  yq.notes = {"Y: force of the wheel on the rail in the track frame, + left; a wheel without load (Q = 0) is drawn at 0"};
+  for (size_t i = 0; i < run.wheel_names.size(); ++i) {
+    report::PlotCurve c;
+    c.label = run.wheel_names[i];
+    c.x = run.times_s;
+    for (Eigen::Index k = 0; k < run.wheel_y.cols(); ++k) {
+      const double q = run.wheel_q(static_cast<Eigen::Index>(i), k);
+      c.y.push_back(q > 0.0 ? run.wheel_y(static_cast<Eigen::Index>(i), k) / q : 0.0);
+    }
+    yq.curves.push_back(c);
+  }
+  files.push_back({"y_over_q.svg", report::RenderSvg(yq)});
 }
 
 void AddCriticalRampFiles(const CriticalRampComparison& c, std::vector<report::OutputFile>* files) {
@@ -884,6 +985,26 @@ std::vector<report::OutputFile> TimesimOutputFiles(const TimesimRun& run) {
                    {"final_m", r[r.size() - 1]}});
   }
   j["lateral_relative"] = lat;
+  if (!run.wheel_names.empty() && run.wheel_q.cols() > 0) {
+    nlohmann::json wr = nlohmann::json::array();
+    for (size_t w = 0; w < run.wheel_names.size(); ++w) {
+      const Eigen::Index r = static_cast<Eigen::Index>(w);
+      const Eigen::RowVectorXd yq = run.wheel_y.row(r).array() / run.wheel_q.row(r).array().max(1.0);
+      wr.push_back({{"wheel", run.wheel_names[w]},
+                    {"max_abs_y_n", run.wheel_y.row(r).cwiseAbs().maxCoeff()},
+                    {"min_q_n", run.wheel_q.row(r).minCoeff()},
+                    {"max_q_n", run.wheel_q.row(r).maxCoeff()},
+                    {"max_abs_y_over_q", yq.cwiseAbs().maxCoeff()}});
+    }
+    j["wheel_rail"] = wr;
+    nlohmann::json ax = nlohmann::json::array();
+    for (size_t a = 0; a < run.axle_names.size(); ++a) {
+      ax.push_back({{"wheelset", run.axle_names[a]},
+                    {"max_abs_sum_y_n", run.axle_sum_y.row(static_cast<Eigen::Index>(a)).cwiseAbs().maxCoeff()},
+                    {"prudhomme_limit_n", run.prudhomme_limit_n[a]}});
+    }
+    j["axles"] = ax;
+  }
   if (run.decay) {
     const DecayComparison& d = *run.decay;
     j["decay_comparison"] = {{"mode", d.mode_label},

@@ -138,3 +138,44 @@ TEST(TimesimPresetTest, BadOptionsAreClearErrors) {
 
 }  // namespace
 }  // namespace railfreq::presets
+
+namespace railfreq::presets {
+namespace {
+
+TEST(TimesimPresetTest, WheelRailForcesAtRestAndAfterTheShift) {
+  // Track case 2 with the nonlinear profile contact. At t = 0 (centred, at rest) every wheel
+  // carries its static load Q0 and the normal force's lateral component, Y = ±Q0 tan δ0 (the
+  // left wheel pushes its rail to the left, the right one to the right), so ΣY = 0. At the
+  // end the vehicle runs on the shifted centre line: ΣY per axle back near 0 and
+  // Q_L + Q_R = 2 Q0 (vertical equilibrium of the wheelset under its static load).
+  TimesimRun run = RunTimesim(ReadVehicleDeck(Input("timesim/manchester_track_case2.deck")));
+  ASSERT_EQ(run.wheel_names.size(), 8u);
+  ASSERT_EQ(run.axle_names.size(), 4u);
+  const double q0 = (32000.0 + 2 * 2615.0 + 4 * 1813.0) * 9.81 / 8.0;   // N, the deck's masses
+  const Eigen::Index last = run.wheel_q.cols() - 1;
+  for (Eigen::Index w = 0; w < 8; w += 2) {
+    EXPECT_NEAR(run.wheel_q(w, 0), q0, 1e-6 * q0);
+    EXPECT_NEAR(run.wheel_q(w + 1, 0), q0, 1e-6 * q0);
+    EXPECT_GT(run.wheel_y(w, 0), 0.01 * q0);                 // tan δ0 ≈ 0.02
+    EXPECT_LT(run.wheel_y(w, 0), 0.03 * q0);
+    EXPECT_NEAR(run.wheel_y(w + 1, 0), -run.wheel_y(w, 0), 1e-9 * q0);
+    EXPECT_NEAR(run.wheel_q(w, last) + run.wheel_q(w + 1, last), 2 * q0, 0.01 * q0) << run.wheel_names[w];
+  }
+  for (Eigen::Index a = 0; a < 4; ++a) {
+    EXPECT_LT(std::abs(run.axle_sum_y(a, last)), 0.02 * q0) << run.axle_names[a];
+    EXPECT_GT(run.axle_sum_y.row(a).cwiseAbs().maxCoeff(), 0.1 * q0) << run.axle_names[a];   // the shift loads it
+    EXPECT_NEAR(run.prudhomme_limit_n[a], 1e4 + 2 * q0 / 3, 1e-6);
+  }
+  bool csv = false;
+  for (const report::OutputFile& f : TimesimOutputFiles(run)) {
+    if (f.name == "wheel_rail.csv") {
+      csv = true;
+      EXPECT_NE(f.content.find("BOGIE1.WS1.left.Y/Q [-]"), std::string::npos);
+      EXPECT_NE(f.content.find("BOGIE2.WS2.sumY [N]"), std::string::npos);
+    }
+  }
+  EXPECT_TRUE(csv);
+}
+
+}  // namespace
+}  // namespace railfreq::presets

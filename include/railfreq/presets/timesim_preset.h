@@ -107,6 +107,17 @@ struct TimesimRun {
   std::vector<std::string> dof_names;            ///< columns of q (rigid and modal DOFs)
   std::vector<double> times_s;
   Eigen::MatrixXd q;                             ///< dof_names × times
+  /// Wheel–rail quantities per wheel (nonlinear profile contact only), names
+  /// "<wheelset>.left"/".right"; rows of each matrix per wheel × times:
+  ///   Y: lateral force of the wheel on the rail in the track frame (N, + left),
+  ///   Q: vertical wheel load (N), Y/Q, creepages ξ, η (–) and ϕ (1/m).
+  std::vector<std::string> wheel_names;
+  Eigen::MatrixXd wheel_y, wheel_q, wheel_xi, wheel_eta, wheel_phi;
+  /// Per wheelset: ΣY (N) over time, and the Prud'homme limit 10 kN + P/3 (P = 2 Q0 the
+  /// static axle load, N) against which its maximum is reported.
+  std::vector<std::string> axle_names;
+  Eigen::MatrixXd axle_sum_y;
+  std::vector<double> prudhomme_limit_n;
   std::vector<std::string> lateral_names;        ///< bodies
   Eigen::MatrixXd lateral_relative;              ///< y − δ(track at the body) per body × times
   timesim::IntegratorStats stats;
@@ -133,7 +144,8 @@ TimesimRun RunTimesim(const VehicleInputs& inputs, const TimesimOptions& options
                       const timesim::OutputCallback& progress = {});
 
 void PrintTimesimReport(std::ostream& out, const TimesimRun& run);
-/// results.json, dofs.csv, lateral.csv, lateral_positions.svg; with the critical ramp
+/// results.json, dofs.csv, lateral.csv, lateral_positions.svg, with the profile contact
+/// wheel_rail.csv (Y, Q, Y/Q, ξ, η, ϕ per wheel, ΣY per wheelset) and y_over_q.svg; with the critical ramp
 /// ramp_down.csv, ramp_up.csv (t, V, signal), ramp_cycles.csv (per cycle: t, V, amplitude,
 /// frequency) and critical_ramp.svg (amplitude against speed, both ramps).
 std::vector<report::OutputFile> TimesimOutputFiles(const TimesimRun& run);
