@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
       "railfreq-timesim"};
   std::string deck, out_dir, speed, ramp, track, mode, frf_component = "alignment";
   std::vector<double> frf;
-  double frf_amplitude = 1e-3;
+  double frf_amplitude = 1e-3, decay_amplitude = 1e-3;
   std::optional<double> duration, tolerance, atol;
   std::vector<std::string> initial;
   bool compare_decay = false, linear_contact = false, compare_psd = false;
@@ -50,6 +50,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-15, 1e-2));
   app.add_flag("--compare-decay", compare_decay,
                "free decay of the least-damped mode: frequency and damping against the eigenvalue");
+  app.add_option("--decay-amplitude", decay_amplitude,
+                 "--compare-decay: largest component of the initial mode shape (m or rad, default 1e-3)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--mode", mode, "--compare-decay: the least-damped mode whose label contains this text (e.g. hunting)");
   app.add_option("--compare-frf", frf, "sinusoidal track input at these frequencies (Hz, comma-separated): "
                  "steady-state harmonic of the car body against the transfer function")->delimiter(',');
@@ -93,6 +96,7 @@ int main(int argc, char** argv) {
     o.compare_decay = compare_decay;
     o.linear_contact = linear_contact;
     o.decay_mode_filter = mode;
+    o.decay_amplitude = decay_amplitude;
     o.compare_frf_hz = frf;
     o.compare_psd = compare_psd;
     o.frf_component = frf_component;
