@@ -198,56 +198,37 @@ bool WheelsetContact::AddJacobians(const Vehicle& v, const ElementState& s,
       }
     }
   }
-  // (a) Q_y = 2 k_n ε ℓ φ − 2 k_n ε² y_r,  Q_z = −2 k_n z,  Q_φ = −2 k_n ℓ² φ + 2 k_n ε ℓ y_r.
+  // (a) Q_y = 2 k_n ε ℓ φ − 2 k_n ε² y_r,  Q_z = −2 k_n z,  Q_φ = −2 k_n ℓ² φ + 2 k_n ε ℓ y_r,
+  // and the same with c_n on the rates (ẏ_r = ẏ + r0 θ̇ − δ̇): one structure, applied to
+  // (dq, du) with k_n and to (dqd, dud) with c_n.
   if (HasContactSprings(p_, ix)) {
-    const double kn = p_.normal_contact_stiffness_n_per_m, eps = p_.RiseSlope();
-    const double dqy_dyr_n = -2 * kn * eps * eps, dqroll_dyr_n = 2 * kn * eps * l;
-    jac->dq(ix.y, ix.y) += dqy_dyr_n;
-    if (ix.z >= 0) jac->dq(ix.z, ix.z) += -2 * kn;
-    if (ix.roll >= 0) {
-      jac->dq(ix.y, ix.roll) += 2 * kn * eps * l;
-      jac->dq(ix.roll, ix.y) += dqroll_dyr_n;
-      jac->dq(ix.roll, ix.roll) += -2 * kn * l * l;
-    }
-    for (const auto& [input, c] : terms_.roll) {
-      jac->du(ix.y, input) += c * dqy_dyr_n * r0;
-      if (ix.roll >= 0) jac->du(ix.roll, input) += c * dqroll_dyr_n * r0;
-    }
-    if (alignment_ >= 0) {
-      jac->du(ix.y, alignment_) += -dqy_dyr_n;
-      if (ix.roll >= 0) jac->du(ix.roll, alignment_) += -dqroll_dyr_n;
-    }
-    // Rail heights: ∂δ_L/∂u = c_L, ∂δ_R/∂u = c_R.
-    for (const WheelsetTrackTerms::RailTerm& t : terms_.rail) {
-      jac->du(ix.y, t.input) += -kn * eps * (t.left - t.right);
-      if (ix.z >= 0) jac->du(ix.z, t.input) += kn * (t.left + t.right);
-      if (ix.roll >= 0) jac->du(ix.roll, t.input) += kn * l * (t.left - t.right);
-    }
-    // Contact damping: the same structure on the rates (ẏ_r = ẏ + r0 θ̇ − δ̇).
-    const double cn = p_.normal_contact_damping_n_s_per_m;
-    if (cn > 0.0) {
-      const double dy_yr = -2 * cn * eps * eps, droll_yr = 2 * cn * eps * l;
-      jac->dqd(ix.y, ix.y) += dy_yr;
-      if (ix.z >= 0) jac->dqd(ix.z, ix.z) += -2 * cn;
+    const double eps = p_.RiseSlope();
+    auto add = [&](double k, Eigen::MatrixXd& dq, Eigen::MatrixXd& du) {
+      const double dqy_dyr_n = -2 * k * eps * eps, dqroll_dyr_n = 2 * k * eps * l;
+      dq(ix.y, ix.y) += dqy_dyr_n;
+      if (ix.z >= 0) dq(ix.z, ix.z) += -2 * k;
       if (ix.roll >= 0) {
-        jac->dqd(ix.y, ix.roll) += 2 * cn * eps * l;
-        jac->dqd(ix.roll, ix.y) += droll_yr;
-        jac->dqd(ix.roll, ix.roll) += -2 * cn * l * l;
+        dq(ix.y, ix.roll) += 2 * k * eps * l;
+        dq(ix.roll, ix.y) += dqroll_dyr_n;
+        dq(ix.roll, ix.roll) += -2 * k * l * l;
       }
       for (const auto& [input, c] : terms_.roll) {
-        jac->dud(ix.y, input) += c * dy_yr * r0;
-        if (ix.roll >= 0) jac->dud(ix.roll, input) += c * droll_yr * r0;
+        du(ix.y, input) += c * dqy_dyr_n * r0;
+        if (ix.roll >= 0) du(ix.roll, input) += c * dqroll_dyr_n * r0;
       }
       if (alignment_ >= 0) {
-        jac->dud(ix.y, alignment_) += -dy_yr;
-        if (ix.roll >= 0) jac->dud(ix.roll, alignment_) += -droll_yr;
+        du(ix.y, alignment_) += -dqy_dyr_n;
+        if (ix.roll >= 0) du(ix.roll, alignment_) += -dqroll_dyr_n;
       }
+      // Rail heights: ∂δ_L/∂u = c_L, ∂δ_R/∂u = c_R.
       for (const WheelsetTrackTerms::RailTerm& t : terms_.rail) {
-        jac->dud(ix.y, t.input) += -cn * eps * (t.left - t.right);
-        if (ix.z >= 0) jac->dud(ix.z, t.input) += cn * (t.left + t.right);
-        if (ix.roll >= 0) jac->dud(ix.roll, t.input) += cn * l * (t.left - t.right);
+        du(ix.y, t.input) += -k * eps * (t.left - t.right);
+        if (ix.z >= 0) du(ix.z, t.input) += k * (t.left + t.right);
+        if (ix.roll >= 0) du(ix.roll, t.input) += k * l * (t.left - t.right);
       }
-    }
+    };
+    add(p_.normal_contact_stiffness_n_per_m, jac->dq, jac->du);
+    if (p_.normal_contact_damping_n_s_per_m > 0.0) add(p_.normal_contact_damping_n_s_per_m, jac->dqd, jac->dud);
   }
   // (c) Q_ψ = −I0 Ω φ̇, Q_φ = I0 Ω ψ̇.
   if (ix.roll >= 0) {
