@@ -18,6 +18,7 @@
 #include "railfreq/presets/general_vehicle.h"
 #include "railfreq/presets/psd_preset.h"
 #include "railfreq/presets/stability_preset.h"
+#include "railfreq/psd/tabulated_realisation.h"
 #include "railfreq/psd/track_realisation.h"
 #include "railfreq/psd/track_spectrum_spec.h"
 #include "railfreq/report/svg_plot.h"
@@ -53,6 +54,12 @@ struct Track {
   double v0 = 0.0, v1 = 0.0, duration = 1.0;
   Shift shift;
   std::vector<std::pair<psd::Irregularity, std::shared_ptr<psd::TrackRealisation>>> random;
+  std::vector<psd::TabulatedRealisation> tables;   // per random component, same order
+  // Tabulates every random component over [s_min, s_max] at λ_min/40 (psd/tabulated_realisation.h).
+  void Tabulate(double s_min, double s_max, double min_wavelength_m) {
+    tables.clear();
+    for (const auto& [c, r] : random) tables.emplace_back(r, s_min, s_max, min_wavelength_m / 40.0);
+  }
   double Speed(double t) const { return v0 + (v1 - v0) * std::clamp(t / duration, 0.0, 1.0); }
   double Path(double t) const {
     const double tc = std::clamp(t, 0.0, duration);
@@ -67,10 +74,17 @@ struct Track {
       *value += shift.Value(s);
       *slope += shift.Slope(s);
     }
-    for (const auto& [comp, r] : random) {
-      if (comp != c) continue;
-      *value += r->Evaluate(s, 0);
-      *slope += r->Evaluate(s, 1);
+    for (size_t k = 0; k < random.size(); ++k) {
+      if (random[k].first != c) continue;
+      double v = 0.0, d = 0.0;
+      if (k < tables.size()) {
+        tables[k].Evaluate(s, &v, &d);
+      } else {
+        v = random[k].second->Evaluate(s, 0);
+        d = random[k].second->Evaluate(s, 1);
+      }
+      *value += v;
+      *slope += d;
     }
   }
 };
@@ -521,6 +535,13 @@ TimesimRun RunTimesim(const VehicleInputs& in, const TimesimOptions& o,
   // Inputs per wheelset.
   double x_lead = -INFINITY;
   for (const GeneralWheelsetInputs& w : gv.track_inputs) x_lead = std::max(x_lead, w.x_m);
+  if (!track->random.empty()) {
+    double x_min = x_lead, lambda = INFINITY;
+    for (const GeneralWheelsetInputs& w : gv.track_inputs) x_min = std::min(x_min, w.x_m);
+    for (const model::Body& b : v.bodies()) x_min = std::min(x_min, b.position_m.x());
+    for (const auto& [c, r] : track->random) lambda = std::min(lambda, r->realised_min_wavelength_m());
+    track->Tabulate(-(x_lead - x_min) - 1.0, track->Path(run.duration_s) + 1.0, lambda);
+  }
   const std::vector<GeneralWheelsetInputs> wheelsets = gv.track_inputs;
   timesim::TrackInputs inputs = [track, wheelsets, x_lead](double t, Eigen::VectorXd* u, Eigen::VectorXd* ud) {
     const double s = track->Path(t), speed = track->Speed(t);
