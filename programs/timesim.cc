@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   std::optional<double> ramp_rate, ramp_hold;
   app.add_option("deck", deck, "general vehicle deck (README: the general vehicle deck)")->required();
   app.add_option("--speed", speed, "constant speed: 55 (m/s), 198km/h, 125mph");
-  app.add_option("--speed-ramp", ramp, "linear speed ramp V0:V1 over the duration");
+  app.add_option("--speed-ramp", ramp, "linear speed ramp V0:V1 over the duration, or V0:V1:T over T s (sets the duration unless --duration)");
   app.add_option("--duration", duration, "simulated time (s)")->check(CLI::PositiveNumber);
   app.add_option("--track", track, "random track spectrum spec (as railfreq-psd), realised with SEED");
   app.add_option("--initial", initial, "initial displacement NAME=VALUE (m or rad), repeatable");
@@ -87,8 +87,10 @@ int main(int argc, char** argv) {
   return rp::RunReportingErrors("timesim", [&]() -> int {
     rp::TimesimOptions o;
     if (!speed.empty()) o.speed_mps = rp::ParseSpeedWithUnit(speed, "--speed");
-    if (!ramp.empty()) o.speed_ramp = rp::ParseSpeedRamp(ramp);
     o.duration_s = duration;
+    std::optional<double> ramp_time;
+    if (!ramp.empty()) o.speed_ramp = rp::ParseSpeedRamp(ramp, &ramp_time);
+    if (ramp_time && !o.duration_s) o.duration_s = ramp_time;
     if (!track.empty()) o.track_spec = track;
     for (const std::string& i : initial) o.initial.insert(rp::ParseInitial(i));
     o.relative_tolerance = tolerance;

@@ -105,13 +105,28 @@ int FindDof(const model::Vehicle& v, const std::string& name) {
 
 }  // namespace
 
-std::pair<double, double> ParseSpeedRamp(const std::string& text) {
+std::pair<double, double> ParseSpeedRamp(const std::string& text, std::optional<double>* duration_s) {
   const size_t c = text.find(':');
   if (c == std::string::npos) {
-    throw std::invalid_argument(fmt::format("--speed-ramp: expected V0:V1, got '{}'", text));
+    throw std::invalid_argument(fmt::format("--speed-ramp: expected V0:V1[:T], got '{}'", text));
   }
-  return {ParseSpeedWithUnit(text.substr(0, c), "--speed-ramp V0"),
-          ParseSpeedWithUnit(text.substr(c + 1), "--speed-ramp V1")};
+  const size_t c2 = text.find(':', c + 1);
+  const std::string v1 = c2 == std::string::npos ? text.substr(c + 1) : text.substr(c + 1, c2 - c - 1);
+  if (c2 != std::string::npos) {
+    const std::string t = text.substr(c2 + 1);
+    size_t pos = 0;
+    double d = 0.0;
+    try {
+      d = std::stod(t, &pos);
+    } catch (const std::exception&) {
+      pos = 0;
+    }
+    if (pos == 0 || pos != t.size() || !(d > 0.0) || !std::isfinite(d)) {
+      throw std::invalid_argument(fmt::format("--speed-ramp: T must be a duration > 0 (s), got '{}'", t));
+    }
+    if (duration_s) *duration_s = d;
+  }
+  return {ParseSpeedWithUnit(text.substr(0, c), "--speed-ramp V0"), ParseSpeedWithUnit(v1, "--speed-ramp V1")};
 }
 
 void ParseRampSpeeds(const std::string& text, CriticalRampOptions* ramp) {

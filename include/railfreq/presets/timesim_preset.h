@@ -131,8 +131,9 @@ struct TimesimRun {
   std::vector<std::string> warnings;
 };
 
-/// "V0:V1" → (V0, V1) in m/s (units as ParseSpeedWithUnit). @throws std::invalid_argument.
-std::pair<double, double> ParseSpeedRamp(const std::string& text);
+/// "V0:V1" or "V0:V1:T" → (V0, V1) in m/s (units as ParseSpeedWithUnit); T (s, > 0), the
+/// ramp's duration, into *duration_s when given. @throws std::invalid_argument.
+std::pair<double, double> ParseSpeedRamp(const std::string& text, std::optional<double>* duration_s = nullptr);
 /// "VMIN:VUP:VMAX" → the ramp speeds (units as ParseSpeedWithUnit). @throws std::invalid_argument.
 void ParseRampSpeeds(const std::string& text, CriticalRampOptions* ramp);
 /// "NAME=VALUE" → (NAME upper-cased up to the axis, VALUE). @throws std::invalid_argument.
