@@ -491,6 +491,7 @@ TimesimRun RunTimesim(const VehicleInputs& in, const TimesimOptions& o,
       run.stats.jacobian_evaluations += r->stats.jacobian_evaluations;
       run.stats.error_test_failures += r->stats.error_test_failures;
       run.wall_time_s += r->wall_time_s;
+      if (!r->times_s.empty()) run.duration_s += r->times_s.back();   // simulated time of both ramps
     }
     run.speed_start_mps = run.critical_ramp->v_max_mps;
     run.speed_end_mps = run.critical_ramp->v_min_mps;
