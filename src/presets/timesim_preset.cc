@@ -888,7 +888,7 @@ void AddTimeHistoryFiles(const TimesimRun& run, std::vector<report::OutputFile>*
   yq.y_label = "Y/Q (-)";
   yq.log_x = yq.log_y = false;
   yq.id = "railfreq-y-over-q";
-  yq.notes = {"Y: force of the wheel on the rail in the track frame, + left; a wheel without load (Q = 0) is drawn at 0"};
+  yq.notes = {"Y: force of the wheel on the rail in the track frame, + left", "a wheel without load (Q = 0) is drawn at 0"};
   for (size_t i = 0; i < run.wheel_names.size(); ++i) {
     report::PlotCurve c;
     c.label = run.wheel_names[i];
@@ -912,10 +912,13 @@ void AddCriticalRampFiles(const CriticalRampComparison& c, std::vector<report::O
   plot.log_x = false;
   plot.log_y = true;
   plot.id = "railfreq-critical-ramp";
-  plot.notes = {fmt::format("linear critical speed {} m/s; ramp-up envelope minimum {} m/s; ramp-down "
-                            "loss of the limit cycle {} m/s; rate {:.3g} m/s per s",
-                            Speed(c.linear_critical_mps), Speed(c.hopf_mps), Speed(c.nonlinear_critical_mps),
-                            c.rate_mps2)};
+  plot.notes = {fmt::format("linear critical speed {} m/s", Speed(c.linear_critical_mps)),
+                fmt::format("ramp-up envelope minimum {} m/s", Speed(c.hopf_mps)),
+                fmt::format("ramp down: limit cycle lost at {} m/s", Speed(c.nonlinear_critical_mps)),
+                fmt::format("rate {:.3g} m/s per s", c.rate_mps2)};
+  if (c.deck_linear_critical_mps) {
+    plot.notes.push_back(fmt::format("deck's linear analysis {} m/s", Speed(c.deck_linear_critical_mps)));
+  }
   for (const auto& [name, rec] : {std::pair<const char*, const std::optional<RampRecord>*>{"down", &c.down},
                                   {"up", &c.up}}) {
     if (!*rec) continue;
