@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   bool compare_decay = false, linear_contact = false, compare_psd = false;
   double mu = 0.4;
   bool critical_ramp = false;
-  std::string ramp_speeds, ramp_signal, ramp_only, critical_range;
+  std::string ramp_speeds, ramp_signal, ramp_only, critical_range, method = "bdf";
   std::optional<double> ramp_rate, ramp_hold;
   app.add_option("deck", deck, "general vehicle deck (README: the general vehicle deck)")->required();
   app.add_option("--speed", speed, "constant speed: 55 (m/s), 198km/h, 125mph");
@@ -48,6 +48,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-12, 0.1));
   app.add_option("--atol", atol, "CVODE absolute tolerance of positions, m or rad (default 1e-7; rates: atol/0.01 s)")
       ->check(CLI::Range(1e-15, 1e-2));
+  app.add_option("--method", method, "bdf (default; stiff contact) or adams (non-stiff models)")
+      ->check(CLI::IsMember({"bdf", "adams"}));
   app.add_flag("--compare-decay", compare_decay,
                "free decay of the least-damped mode: frequency and damping against the eigenvalue");
   app.add_option("--decay-amplitude", decay_amplitude,
@@ -96,6 +98,7 @@ int main(int argc, char** argv) {
     o.relative_tolerance = tolerance;
     o.absolute_tolerance_m = atol;
     o.compare_decay = compare_decay;
+    o.method = method == "adams" ? railfreq::timesim::Method::kAdams : railfreq::timesim::Method::kBdf;
     o.linear_contact = linear_contact;
     o.decay_mode_filter = mode;
     o.decay_amplitude = decay_amplitude;

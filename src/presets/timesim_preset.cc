@@ -404,6 +404,7 @@ TimesimRun RunTimesim(const VehicleInputs& in, const TimesimOptions& o,
   }
   run.output_step_s = in.timesim.output_step_s > 0.0 ? in.timesim.output_step_s : kDefaultOutputStep;
   if (o.relative_tolerance) run.integrator.relative_tolerance = *o.relative_tolerance;
+  run.integrator.method = o.method;
   // 1e-7 m (0.1 µm) suits mm-scale motions; a free decay is measured down to ~1e-3 of its
   // initial amplitude, so --compare-decay tightens it to 1e-6 of that amplitude.
   run.integrator.absolute_tolerance_m = o.absolute_tolerance_m.value_or(

@@ -43,6 +43,7 @@ struct TimesimOptions {
   std::map<std::string, double> initial;               ///< --initial NAME=VALUE (SI)
   std::optional<double> relative_tolerance;            ///< --tolerance
   std::optional<double> absolute_tolerance_m;          ///< --atol (positions, m or rad; default 1e-7)
+  timesim::Method method = timesim::Method::kBdf;      ///< --method bdf|adams (Adams: non-stiff models)
   bool compare_decay = false;                          ///< --compare-decay
   /// --linear-contact: keep the quasi-linear contact of the linear analyses; default: the
   /// nonlinear profile contact (GeneralVehicleOptions::nonlinear_profile_contact) for
