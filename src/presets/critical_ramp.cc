@@ -157,11 +157,12 @@ CriticalRampComparison RunCriticalRamp(const VehicleInputs& in, const GeneralVeh
   if (lin.status == analysis::CriticalSpeedStatus::kNumericalFailure) {
     throw analysis::NumericalError(analysis::SolveStatus::kNoConvergence, lin.message);
   }
+  analysis::LinearSystem critical_sys;   // at V_c: the critical mode's DOFs and mass matrix
   if (lin.found()) {
     c.linear_critical_mps = lin.critical_speed_mps;
     c.linear_frequency_hz = lin.critical_mode.damped_frequency_hz;
-    const analysis::LinearSystem sys = StabilitySystem(gv, lin.critical_speed_mps, {});
-    c.linear_mode = analysis::LabelMode(lin.critical_mode, sys.M, LabelingFor(gv, sys));
+    critical_sys = StabilitySystem(gv, lin.critical_speed_mps, {});
+    c.linear_mode = analysis::LabelMode(lin.critical_mode, critical_sys.M, LabelingFor(gv, critical_sys));
   } else {
     c.warnings.push_back(fmt::format("no linear critical speed in {:.4g}-{:.4g} m/s ({})", co.v_min_mps,
                                      co.v_max_mps, analysis::ToString(lin.status)));
@@ -273,7 +274,7 @@ CriticalRampComparison RunCriticalRamp(const VehicleInputs& in, const GeneralVeh
     // envelope minimum is the critical mode's. Without a linear critical speed: the signal DOF.
     std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>> initial;
     if (lin.found()) {
-      const analysis::LinearSystem sys = StabilitySystem(gv, lin.critical_speed_mps, {});
+      const analysis::LinearSystem& sys = critical_sys;
       const analysis::Mode& m = lin.critical_mode;
       const double scale = c.up_amplitude_m / m.shape.cwiseAbs().maxCoeff();
       Eigen::VectorXd q = Eigen::VectorXd::Zero(gv.vehicle.num_dofs()), qd = q;
