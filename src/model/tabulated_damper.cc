@@ -45,10 +45,14 @@ int TabulatedDamper::Segment(double v) const {
   return std::clamp(i, 0, static_cast<int>(v_.size()) - 2);
 }
 
-double TabulatedDamper::Force(double v) const {
-  const int i = Segment(v);
-  return f_[i] + (v - v_[i]) * (f_[i + 1] - f_[i]) / (v_[i + 1] - v_[i]);
+double InterpolateForceTable(const std::vector<double>& vt, const std::vector<double>& ft, double v) {
+  // Largest i with v_i ≤ v, clamped to [0, n − 2].
+  const auto it = std::upper_bound(vt.begin(), vt.end(), v);
+  const int i = std::clamp(static_cast<int>(it - vt.begin()) - 1, 0, static_cast<int>(vt.size()) - 2);
+  return ft[i] + (v - vt[i]) * (ft[i + 1] - ft[i]) / (vt[i + 1] - vt[i]);
 }
+
+double TabulatedDamper::Force(double v) const { return InterpolateForceTable(v_, f_, v); }
 
 double TabulatedDamper::TangentDamping(double v) const {
   const int i = Segment(v);

@@ -1,7 +1,6 @@
 #include "railfreq/presets/critical_ramp.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -21,17 +20,11 @@ namespace {
 // The limit cycle is lost below 10 % of its amplitude at VMAX (hunting_envelope.h).
 constexpr double kLossFraction = 0.1;
 
-std::string Upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
 int SignalDof(const GeneralVehicle& gv, const std::string& name) {
   const model::Vehicle& v = gv.vehicle;
   if (!name.empty()) {
-    for (int i = 0; i < v.num_dofs(); ++i) {
-      if (Upper(v.dofs()[i].name) == Upper(name)) return i;
-    }
+    const int d = FindDofIgnoringCase(v, name);
+    if (d >= 0) return d;
     throw std::invalid_argument(fmt::format("critical ramp: no DOF named '{}' (names as BODY.axis)", name));
   }
   // The leading wheelset's y.

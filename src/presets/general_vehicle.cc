@@ -1,6 +1,7 @@
 #include "railfreq/presets/general_vehicle.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -341,6 +342,18 @@ analysis::ModeLabeling LabelingFor(const GeneralVehicle& gv, const analysis::Lin
     l.dofs.push_back(gv.labeling.dofs.at(gv.vehicle.DofIndex(name)));
   }
   return l;
+}
+
+int FindDofIgnoringCase(const model::Vehicle& v, const std::string& name) {
+  auto upper = [](std::string t) {
+    for (char& c : t) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return t;
+  };
+  const std::string u = upper(name);
+  for (int i = 0; i < v.num_dofs(); ++i) {
+    if (upper(v.dofs()[i].name) == u) return i;
+  }
+  return -1;
 }
 
 }  // namespace railfreq::presets

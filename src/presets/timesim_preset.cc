@@ -94,14 +94,6 @@ std::string Upper(std::string s) {
   return s;
 }
 
-// DOF names are stored as "BODY.axis" (axis lower-case); accept any case.
-int FindDof(const model::Vehicle& v, const std::string& name) {
-  const std::string u = Upper(name);
-  for (int i = 0; i < v.num_dofs(); ++i) {
-    if (Upper(v.dofs()[i].name) == u) return i;
-  }
-  return -1;
-}
 
 }  // namespace
 
@@ -413,7 +405,7 @@ TimesimRun RunTimesim(const VehicleInputs& in, const TimesimOptions& o,
   // Initial state.
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(v.num_dofs()), qd0 = q0;
   for (const auto& init : in.timesim.initial) {
-    const int d = FindDof(v, init.dof);
+    const int d = FindDofIgnoringCase(v, init.dof);
     if (d < 0) {
       throw deck::DeckError(init.where, "INITIAL", "value 1",
                             fmt::format("no DOF named '{}' (names as BODY.axis, e.g. BOGIE1.WS1.y)", init.dof));
@@ -421,7 +413,7 @@ TimesimRun RunTimesim(const VehicleInputs& in, const TimesimOptions& o,
     q0[d] = init.value;
   }
   for (const auto& [name, value] : o.initial) {
-    const int d = FindDof(v, name);
+    const int d = FindDofIgnoringCase(v, name);
     if (d < 0) throw std::invalid_argument(fmt::format("--initial: no DOF named '{}'", name));
     q0[d] = value;
   }

@@ -13,6 +13,7 @@
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/deck/field_value.h"
 #include "railfreq/deck/reader.h"
+#include "railfreq/model/tabulated_damper.h"
 #include "railfreq/units/units.h"
 
 namespace railfreq::presets {
@@ -1064,13 +1065,6 @@ class VehicleDeckParser {
     e->direction = (e->point_b_m - e->point_m).normalized();
   }
 
-  // F(v) of a DAMPER table at v, linear between the points and beyond the ends.
-  static double TableForce(const std::vector<double>& v, const std::vector<double>& f, double x) {
-    size_t i = 0;
-    while (i + 2 < v.size() && v[i + 1] <= x) ++i;
-    return f[i] + (x - v[i]) * (f[i + 1] - f[i]) / (v[i + 1] - v[i]);
-  }
-
   void ParseDamper(const Card& c, const Scope& s) {
     KeyedCard k = Keyed(c, {"A", "B", "X", "Y", "Z", "XB", "YB", "ZB", "AXIS", "MIRROR"});
     VehicleElementInput e;
@@ -1113,7 +1107,7 @@ class VehicleDeckParser {
     }
     double scale = 0.0;
     for (double f : e.table_force_n) scale = std::max(scale, std::abs(f));
-    const double f0 = TableForce(e.table_velocity_mps, e.table_force_n, 0.0);
+    const double f0 = model::InterpolateForceTable(e.table_velocity_mps, e.table_force_n, 0.0);
     if (!(std::abs(f0) <= 1e-9 * scale)) {
       throw k.CardError(fmt::format(
           "the table must pass through F(0) = 0 (a point 0 0, or a segment through 0); it gives "

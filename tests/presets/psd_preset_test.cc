@@ -97,7 +97,9 @@ TEST(PsdPresetTest, VerticalResponseEqualsTheHandAssembledTwoAxleChain) {
   EXPECT_EQ(run.points[0].name, "front");
   const double track_rms = run.components[0].track_rms;
   for (const PsdDofRms& d : run.dof_rms) {
-    if (d.dof == "W1.z") EXPECT_TRUE(CompareRelative(d.rms, track_rms, 1e-3)) << d.rms;
+    if (d.dof == "W1.z") {
+      EXPECT_TRUE(CompareRelative(d.rms, track_rms, 1e-3)) << d.rms;
+    }
   }
 }
 

@@ -167,25 +167,27 @@ TEST(IntegratorTest, StateJacobianMatchesCentralDifferencesOfTheRightHandSide) {
   EXPECT_LT((analytic - fd).cwiseAbs().maxCoeff(), 1e-6 * scale);
   Eigen::VectorXd x0 = Eigen::VectorXd::Zero(ode.size());
   x0[0] = 1e-3;
-  IntegratorOptions with, without;
+  // Runs at rtol 1e-8 with the analytic Jacobian and with CVODE's difference quotients (the
+  // same local error control): both within 1e-4 of the largest state of an rtol 1e-11
+  // reference (the bound the two runs were held to against each other before the contact
+  // damping made the system stiffer; a Jacobian wrong enough to mislead Newton shows as
+  // failed or wandering steps).
+  IntegratorOptions with, without, tight;
+  with.relative_tolerance = without.relative_tolerance = 1e-8;
+  with.absolute_tolerance_m = without.absolute_tolerance_m = 1e-11;
   without.analytic_jacobian = false;
-  IntegratorOptions tight;
-  tight.relative_tolerance = 1e-10;
+  tight.relative_tolerance = 1e-11;
   tight.absolute_tolerance_m = 1e-14;
   const TimeHistory a = Integrate(ode, x0, Grid(0.5, 50), with), b = Integrate(ode, x0, Grid(0.5, 50), without),
                     ref = Integrate(ode, x0, Grid(0.5, 50), tight);
   ASSERT_TRUE(a.ok() && b.ok() && ref.ok()) << a.message << b.message << ref.message;
-  // Two runs at rtol 1e-6 with different Jacobians (same local error control) against a
-  // tight-tolerance reference: each within its global integration error, here held to 1e-3
-  // of the largest state, i.e. 1000 rtol for this stiff 100-state system (measured 2.3e-4
-  // with the analytic Jacobian, 5.9e-4 with difference quotients; a Jacobian that were wrong
-  // enough to mislead Newton shows as failed steps, not as this error).
   const double largest = ref.states.cwiseAbs().maxCoeff();
   std::cout << "global error: analytic " << (a.states - ref.states).cwiseAbs().maxCoeff() / largest
             << ", difference quotients " << (b.states - ref.states).cwiseAbs().maxCoeff() / largest
             << " of the largest state\n";
-  EXPECT_LT((a.states - ref.states).cwiseAbs().maxCoeff(), 1e-3 * largest);
-  EXPECT_LT((b.states - ref.states).cwiseAbs().maxCoeff(), 1e-3 * largest);
+  EXPECT_LT((a.states - ref.states).cwiseAbs().maxCoeff(), 1e-4 * largest);
+  EXPECT_LT((b.states - ref.states).cwiseAbs().maxCoeff(), 1e-4 * largest);
+  EXPECT_LT((a.states - b.states).cwiseAbs().maxCoeff(), 1e-4 * largest);
 }
 
 TEST(IntegratorTest, ReducedNewtonSolveGivesTheDenseSolversResult) {

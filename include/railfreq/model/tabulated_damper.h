@@ -24,6 +24,12 @@
 
 namespace railfreq::model {
 
+/// F(v) of a force–velocity table (v strictly increasing, ≥ 2 points): linear between the
+/// points, the end segments extended beyond them; at a node, the segment above it. Used by
+/// TabulatedDamper and by the deck reader's F(0) check.
+double InterpolateForceTable(const std::vector<double>& velocity_mps, const std::vector<double>& force_n,
+                             double v);
+
 class TabulatedDamper final : public ForceElement {
  public:
   /// @param direction  n (any length, normalised here); the sign fixes which relative

@@ -94,6 +94,10 @@ GeneralVehicle BuildGeneralVehicle(const VehicleInputs& inputs,
                                    const GeneralVehicleOptions& options = {});
 
 /// The labeling of a system whose DOFs are a subset of the vehicle's (matched by name).
+/// The index of the DOF named `name` ("BODY.axis", any case: decks write BOGIE1.WS1.Y or
+/// bogie1.ws1.y), or −1.
+int FindDofIgnoringCase(const model::Vehicle& vehicle, const std::string& name);
+
 analysis::ModeLabeling LabelingFor(const GeneralVehicle& vehicle,
                                    const analysis::LinearSystem& system);
 
