@@ -30,7 +30,7 @@ set(RAILFREQ_WARNINGS -Wall -Wextra)
 
 # --- Library -------------------------------------------------------------------
 file(GLOB_RECURSE RAILFREQ_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cc)
-# The embedded default deck of railfreq-stability (presets/stability_default_deck.h).
+# The embedded default deck of railfreq-stability (app/stability_default_deck.h).
 set(RAILFREQ_EMBED_FILES ${PROJECT_SOURCE_DIR}/inputs/stability/manchester_vehicle1.deck
     ${PROJECT_SOURCE_DIR}/inputs/stability/manchester_vehicle1.inc
     ${PROJECT_SOURCE_DIR}/inputs/lateral/profiles/MBench_S1002_v3.prw
@@ -40,7 +40,7 @@ file(READ ${PROJECT_SOURCE_DIR}/inputs/stability/manchester_vehicle1.deck RAILFR
 file(READ ${PROJECT_SOURCE_DIR}/inputs/stability/manchester_vehicle1.inc RAILFREQ_EMBED_VEHICLE)
 file(READ ${PROJECT_SOURCE_DIR}/inputs/lateral/profiles/MBench_S1002_v3.prw RAILFREQ_EMBED_WHEEL)
 file(READ ${PROJECT_SOURCE_DIR}/inputs/lateral/profiles/MBench_UIC60_v3.prr RAILFREQ_EMBED_RAIL)
-configure_file(${PROJECT_SOURCE_DIR}/src/presets/stability_default_deck_data.cc.in
+configure_file(${PROJECT_SOURCE_DIR}/src/app/stability_default_deck_data.cc.in
                ${PROJECT_BINARY_DIR}/generated/stability_default_deck_data.cc @ONLY)
 add_library(railfreq ${RAILFREQ_SOURCES}
             ${PROJECT_BINARY_DIR}/generated/stability_default_deck_data.cc)

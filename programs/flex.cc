@@ -1,11 +1,12 @@
 // railfreq-flex: program FLEX (TSC report §5). Thin front-end: the physics is in
-// railfreq::presets::RunFlex, the contract in railfreq::presets::ProgramMain.
-#include "railfreq/presets/flex_deck.h"
-#include "railfreq/presets/flex_preset.h"
-#include "railfreq/presets/program_main.h"
+// railfreq::tsc::RunFlex, the contract in railfreq::app::ProgramMain.
+#include "railfreq/tsc/flex/flex_deck.h"
+#include "railfreq/tsc/flex/flex_program.h"
+#include "railfreq/app/program_main.h"
 
 int main(int argc, char** argv) {
-  using namespace railfreq::presets;
+  using namespace railfreq::app;
+  using namespace railfreq::tsc;
   ProgramSpec spec;
   spec.name = "flex";
   spec.description =

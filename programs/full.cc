@@ -1,12 +1,13 @@
 // railfreq-full: program FULL (TSC report §4). Thin front-end: the physics is in
-// railfreq::presets::RunFull, the contract in railfreq::presets::ProgramMain.
-#include "railfreq/presets/default_decks.h"
-#include "railfreq/presets/full_deck.h"
-#include "railfreq/presets/full_preset.h"
-#include "railfreq/presets/program_main.h"
+// railfreq::tsc::RunFull, the contract in railfreq::app::ProgramMain.
+#include "railfreq/app/default_decks.h"
+#include "railfreq/tsc/full/full_deck.h"
+#include "railfreq/tsc/full/full_program.h"
+#include "railfreq/app/program_main.h"
 
 int main(int argc, char** argv) {
-  using namespace railfreq::presets;
+  using namespace railfreq::app;
+  using namespace railfreq::tsc;
   ProgramSpec spec;
   spec.name = "full";
   spec.description =

@@ -1,11 +1,12 @@
 // railfreq-half: program HALF (TSC report §7). Thin front-end: the physics is in
-// railfreq::presets::RunHalf, the contract in railfreq::presets::ProgramMain.
-#include "railfreq/presets/half_deck.h"
-#include "railfreq/presets/half_preset.h"
-#include "railfreq/presets/program_main.h"
+// railfreq::tsc::RunHalf, the contract in railfreq::app::ProgramMain.
+#include "railfreq/tsc/half/half_deck.h"
+#include "railfreq/tsc/half/half_program.h"
+#include "railfreq/app/program_main.h"
 
 int main(int argc, char** argv) {
-  using namespace railfreq::presets;
+  using namespace railfreq::app;
+  using namespace railfreq::tsc;
   ProgramSpec spec;
   spec.name = "half";
   spec.description =

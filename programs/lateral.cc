@@ -1,11 +1,12 @@
 // railfreq-lateral: program LATERAL (TSC report §6). Thin front-end: the physics is in
-// railfreq::presets::RunLateral, the contract in railfreq::presets::ProgramMain.
-#include "railfreq/presets/lateral_deck.h"
-#include "railfreq/presets/lateral_preset.h"
-#include "railfreq/presets/program_main.h"
+// railfreq::tsc::RunLateral, the contract in railfreq::app::ProgramMain.
+#include "railfreq/tsc/lateral/lateral_deck.h"
+#include "railfreq/tsc/lateral/lateral_program.h"
+#include "railfreq/app/program_main.h"
 
 int main(int argc, char** argv) {
-  using namespace railfreq::presets;
+  using namespace railfreq::app;
+  using namespace railfreq::tsc;
   ProgramSpec spec;
   spec.name = "lateral";
   spec.description =

@@ -8,12 +8,13 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "railfreq/presets/program_main.h"
-#include "railfreq/presets/psd_preset.h"
-#include "railfreq/presets/vehicle_deck.h"
+#include "railfreq/app/program_main.h"
+#include "railfreq/studies/psd_study.h"
+#include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/report/results.h"
 
-namespace rp = railfreq::presets;
+namespace general_vehicle = railfreq::general_vehicle;
+namespace studies = railfreq::studies;
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -35,14 +36,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  return rp::RunReportingErrors("psd", [&]() -> int {
-    rp::PsdOptions options;
+  return railfreq::app::RunReportingErrors("psd", [&]() -> int {
+    studies::PsdOptions options;
     if (!track.empty()) options.track_spec = track;
-    if (!speed.empty()) options.speed_mps = rp::ParseSpeedWithUnit(speed, "--speed");
-    const rp::VehicleInputs inputs = rp::ReadVehicleDeck(deck);
-    const rp::PsdRun run = rp::RunPsd(inputs, options);
-    const railfreq::report::Results results = rp::PsdResults(run);
-    rp::PrintPsdReport(std::cout, run);
+    if (!speed.empty()) options.speed_mps = studies::ParseSpeedWithUnit(speed, "--speed");
+    const general_vehicle::VehicleInputs inputs = general_vehicle::ReadVehicleDeck(deck);
+    const studies::PsdRun run = studies::RunPsd(inputs, options);
+    const railfreq::report::Results results = studies::PsdResults(run);
+    studies::PrintPsdReport(std::cout, run);
     for (const std::string& w : run.warnings) fmt::print(std::cerr, "railfreq-psd: warning: {}\n", w);
     const std::filesystem::path dir =
         out_dir.empty() ? std::filesystem::path(std::filesystem::path(deck).stem().string() + ".out")

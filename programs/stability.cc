@@ -7,15 +7,16 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "railfreq/presets/program_main.h"
-#include "railfreq/presets/stability_default_deck.h"
-#include "railfreq/presets/stability_preset.h"
-#include "railfreq/presets/stability_report_builder.h"
-#include "railfreq/presets/vehicle_deck.h"
+#include "railfreq/app/program_main.h"
+#include "railfreq/app/stability_default_deck.h"
+#include "railfreq/studies/stability_study.h"
+#include "railfreq/studies/stability_report_builder.h"
+#include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/report/output_files.h"
 #include "railfreq/report/stability_report.h"
 
-namespace rp = railfreq::presets;
+namespace general_vehicle = railfreq::general_vehicle;
+namespace studies = railfreq::studies;
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -46,39 +47,39 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  return rp::RunReportingErrors("stability", [&]() -> int {
-    rp::StabilityOptions options;
+  return railfreq::app::RunReportingErrors("stability", [&]() -> int {
+    studies::StabilityOptions options;
     options.speed_mps = speed;
     options.threshold = threshold;
     options.undamped = undamped;
     options.block_wheelsets = block;
-    if (!speeds.empty()) options.sweep = rp::ParseSpeedRange(speeds, true, "--speeds");
-    if (!critical.empty()) options.critical = rp::ParseSpeedRange(critical, false, "--critical");
+    if (!speeds.empty()) options.sweep = studies::ParseSpeedRange(speeds, true, "--speeds");
+    if (!critical.empty()) options.critical = studies::ParseSpeedRange(critical, false, "--critical");
     const bool embedded = deck.empty();
-    const std::string stem = embedded ? std::string(rp::kStabilityDefaultDeckName)
+    const std::string stem = embedded ? std::string(railfreq::app::kStabilityDefaultDeckName)
                                       : std::filesystem::path(deck).stem().string();
-    const rp::VehicleInputs inputs =
-        embedded ? rp::ReadStabilityDefaultDeck() : rp::ReadVehicleDeck(deck);
+    const general_vehicle::VehicleInputs inputs =
+        embedded ? railfreq::app::ReadStabilityDefaultDeck() : general_vehicle::ReadVehicleDeck(deck);
     if (options.critical && !critical.empty() &&
         std::count(critical.begin(), critical.end(), ':') == 1) {
       options.critical->step_mps = inputs.has_critical_range ? inputs.critical_step_mps : 1.0;
     }
-    const rp::StabilityRun run = rp::RunStability(inputs, options);
-    rp::PrintStabilityReport(std::cout, run);
+    const studies::StabilityRun run = studies::RunStability(inputs, options);
+    studies::PrintStabilityReport(std::cout, run);
     for (const std::string& w : run.warnings) {
       fmt::print(std::cerr, "railfreq-stability: warning: {}\n", w);
     }
     const std::filesystem::path dir = out_dir.empty() ? std::filesystem::path(stem + ".out")
                                                       : std::filesystem::path(out_dir);
-    railfreq::report::StabilityReport html = rp::MakeStabilityReport(run);
+    railfreq::report::StabilityReport html = studies::MakeStabilityReport(run);
     if (!time_domain.empty()) {
-      rp::AddTimeDomainCriticalSpeed(time_domain, run, &html);
+      studies::AddTimeDomainCriticalSpeed(time_domain, run, &html);
       fmt::print(std::cout, "\nNONLINEAR CRITICAL SPEED (time domain, {}):\n", time_domain);
       for (const auto& row : html.nonlinear_comparison.rows) {
         fmt::print(std::cout, "  {:<92} {:>8} {:>12} {:>10}\n", row[0], row[1], row[2], row[3]);
       }
     }
-    std::vector<railfreq::report::OutputFile> files = rp::StabilityOutputFiles(run);
+    std::vector<railfreq::report::OutputFile> files = studies::StabilityOutputFiles(run);
     std::string report_path = report;
     if (report_path.empty() && (embedded || !time_domain.empty())) report_path = (dir / "stability_report.html").string();
     railfreq::report::WriteOutputFiles(files, dir);

@@ -3,7 +3,7 @@
 //                  [--threads N] [--shard i/N] [--boundary VALUE] [--out DIR]
 //   railfreq-sweep --merge DIR1 DIR2 … --out DIR [--boundary VALUE]
 // Thin front-end: ranges, plan, runner and outputs are railfreq::sweep; the quantity is
-// presets::EvaluateStabilityQuantity. Exit codes: 0 ok; 1 usage or I/O error (also
+// studies::EvaluateStabilityQuantity. Exit codes: 0 ok; 1 usage or I/O error (also
 // inconsistent or incomplete shards in --merge); 2 deck error (the first point's deck does
 // not read); 3 every point failed (the outputs are still written, with the messages).
 #include <filesystem>
@@ -18,8 +18,8 @@
 #include <fmt/ostream.h>
 
 #include "railfreq/deck/deck_error.h"
-#include "railfreq/presets/stability_quantity.h"
-#include "railfreq/presets/vehicle_deck.h"
+#include "railfreq/studies/stability_quantity.h"
+#include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/sweep/parameter_range.h"
 #include "railfreq/sweep/sweep_output.h"
 #include "railfreq/sweep/sweep_plan.h"
@@ -29,7 +29,8 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace sweep = railfreq::sweep;
-namespace presets = railfreq::presets;
+namespace general_vehicle = railfreq::general_vehicle;
+namespace studies = railfreq::studies;
 
 const char* const kFooter = R"(
 RANGE: a:b:n (n equally spaced values, a and b included), a:b:n:log (geometric, a, b > 0)
@@ -134,12 +135,12 @@ int main(int argc, char** argv) {
     if (deck.empty()) return Fail(1, "a DECK is required (or --merge DIR …); see --help");
     if (params.empty()) return Fail(1, "at least one --param NAME=RANGE is required; see --help");
     std::vector<sweep::ParameterRange> ranges;
-    presets::StabilityQuantity quantity;
+    studies::StabilityQuantity quantity;
     sweep::Shard shard;
     std::optional<sweep::SweepPlan> plan_or;
     try {
       for (const std::string& p : params) ranges.push_back(sweep::ParseParameter(p));
-      quantity = presets::StabilityQuantity::Parse(quantity_text);
+      quantity = studies::StabilityQuantity::Parse(quantity_text);
       shard = sweep::Shard::Parse(shard_text);
       plan_or.emplace(ranges, shard);
     } catch (const std::invalid_argument& e) {
@@ -154,8 +155,8 @@ int main(int argc, char** argv) {
     const fs::path dir = out_dir.empty() ? fs::path(deck_path.stem().string() + ".sweep")
                                          : fs::path(out_dir);
     const sweep::Evaluator evaluate = [&](const std::map<std::string, std::string>& overrides) {
-      const presets::StabilityQuantityValue v =
-          presets::EvaluateStabilityQuantity(deck_path, overrides, quantity);
+      const studies::StabilityQuantityValue v =
+          studies::EvaluateStabilityQuantity(deck_path, overrides, quantity);
       return sweep::Evaluation{v.value, v.status, v.mode_label, v.frequency_hz, v.message};
     };
     fmt::print(std::cout, "railfreq-sweep: {}, {} over {} points", deck, quantity.Name(),
@@ -183,9 +184,9 @@ int main(int argc, char** argv) {
     results.unit = quantity.Unit();
     std::optional<double> boundary =
         given_boundary ? given_boundary : sweep::DefaultBoundary(results.quantity);
-    if (!boundary && quantity.kind == presets::StabilityQuantity::Kind::kCriticalSpeed) {
+    if (!boundary && quantity.kind == studies::StabilityQuantity::Kind::kCriticalSpeed) {
       // The stability boundary of a critical-speed map: V_crit = the deck's design speed.
-      const double v = presets::ReadVehicleDeck(deck_path).design_speed_mps;
+      const double v = general_vehicle::ReadVehicleDeck(deck_path).design_speed_mps;
       if (v > 0.0) boundary = v;
     }
     return Finish(results, dir, boundary);

@@ -12,14 +12,15 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "railfreq/presets/program_main.h"
-#include "railfreq/presets/psd_preset.h"
-#include "railfreq/presets/stability_preset.h"
-#include "railfreq/presets/timesim_preset.h"
-#include "railfreq/presets/vehicle_deck.h"
+#include "railfreq/app/program_main.h"
+#include "railfreq/studies/psd_study.h"
+#include "railfreq/studies/stability_study.h"
+#include "railfreq/studies/timesim_study.h"
+#include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/report/output_files.h"
 
-namespace rp = railfreq::presets;
+namespace general_vehicle = railfreq::general_vehicle;
+namespace studies = railfreq::studies;
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -86,15 +87,15 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  return rp::RunReportingErrors("timesim", [&]() -> int {
-    rp::TimesimOptions o;
-    if (!speed.empty()) o.speed_mps = rp::ParseSpeedWithUnit(speed, "--speed");
+  return railfreq::app::RunReportingErrors("timesim", [&]() -> int {
+    studies::TimesimOptions o;
+    if (!speed.empty()) o.speed_mps = studies::ParseSpeedWithUnit(speed, "--speed");
     o.duration_s = duration;
     std::optional<double> ramp_time;
-    if (!ramp.empty()) o.speed_ramp = rp::ParseSpeedRamp(ramp, &ramp_time);
+    if (!ramp.empty()) o.speed_ramp = studies::ParseSpeedRamp(ramp, &ramp_time);
     if (ramp_time && !o.duration_s) o.duration_s = ramp_time;
     if (!track.empty()) o.track_spec = track;
-    for (const std::string& i : initial) o.initial.insert(rp::ParseInitial(i));
+    for (const std::string& i : initial) o.initial.insert(studies::ParseInitial(i));
     o.relative_tolerance = tolerance;
     o.absolute_tolerance_m = atol;
     o.compare_decay = compare_decay;
@@ -109,10 +110,10 @@ int main(int argc, char** argv) {
     o.friction_coefficient = mu;
     o.critical_ramp = critical_ramp;
     if (!ramp_speeds.empty()) {
-      rp::ParseRampSpeeds(ramp_speeds, &o.ramp);
+      studies::ParseRampSpeeds(ramp_speeds, &o.ramp);
     }
     if (!critical_range.empty()) {
-      const rp::SpeedRange r = rp::ParseSpeedRange(critical_range, false, "--critical");
+      const studies::SpeedRange r = studies::ParseSpeedRange(critical_range, false, "--critical");
       o.ramp.linear_min_mps = r.min_mps;
       o.ramp.linear_max_mps = r.max_mps;
       o.ramp.linear_step_mps = r.step_mps;
@@ -122,11 +123,11 @@ int main(int argc, char** argv) {
     o.ramp.signal = ramp_signal;
     o.ramp.run_down = ramp_only != "up";
     o.ramp.run_up = ramp_only != "down";
-    const rp::VehicleInputs inputs = rp::ReadVehicleDeck(deck);
+    const general_vehicle::VehicleInputs inputs = general_vehicle::ReadVehicleDeck(deck);
     // Progress bar on stderr when it is a terminal.
     const bool tty = isatty(fileno(stderr)) != 0;
     int last_percent = -1;
-    const rp::TimesimRun run = rp::RunTimesim(inputs, o, [&](int, double t, const Eigen::VectorXd&) {
+    const studies::TimesimRun run = studies::RunTimesim(inputs, o, [&](int, double t, const Eigen::VectorXd&) {
       const double total = o.duration_s.value_or(inputs.timesim.duration_s);
       if (!tty || !(total > 0.0)) return true;
       const int percent = static_cast<int>(100.0 * t / total);
@@ -138,11 +139,11 @@ int main(int argc, char** argv) {
       }
       return true;
     });
-    rp::PrintTimesimReport(std::cout, run);
+    studies::PrintTimesimReport(std::cout, run);
     const std::filesystem::path dir =
         out_dir.empty() ? std::filesystem::path(std::filesystem::path(deck).stem().string() + ".out")
                         : std::filesystem::path(out_dir);
-    railfreq::report::WriteOutputFiles(rp::TimesimOutputFiles(run), dir);
+    railfreq::report::WriteOutputFiles(studies::TimesimOutputFiles(run), dir);
     if (run.critical_ramp) {
       fmt::print(std::cout, "\nSUMMARY: critical ramp, {} steps, wall time {:.1f} s; outputs in {}/\n",
                  run.stats.steps, run.wall_time_s, dir.string());

@@ -18,10 +18,10 @@
 #include "railfreq/analysis/complex_modes.h"
 #include "railfreq/analysis/frequency_response.h"
 #include "railfreq/analysis/random_response.h"
-#include "railfreq/presets/full_deck.h"
-#include "railfreq/presets/full_preset.h"
-#include "railfreq/presets/lateral_deck.h"
-#include "railfreq/presets/lateral_preset.h"
+#include "railfreq/tsc/full/full_deck.h"
+#include "railfreq/tsc/full/full_program.h"
+#include "railfreq/tsc/lateral/lateral_deck.h"
+#include "railfreq/tsc/lateral/lateral_program.h"
 #include "railfreq/psd/spectral_integrals.h"
 #include "railfreq/psd/track_realisation.h"
 #include "railfreq/psd/track_spectrum.h"
@@ -469,12 +469,12 @@ void ReportAndCheck(const std::string& what, const RealisationCheck& c) {
 }
 
 TEST(TimeResponseTest, FullOnErriHighRealisationMatchesTheRandomResponse) {
-  const presets::FullInputs in = presets::ReadFullDeck(
+  const tsc::FullInputs in = tsc::ReadFullDeck(
       std::string(RAILFREQ_SOURCE_DIR) + "/inputs/full/intercity_1970s_random_erri.deck");
   ASSERT_EQ(in.psd_spec, "ERRI:high");
-  const presets::FullRun run = presets::RunFull(in);
-  const presets::FullCase& fc = run.cases.at(0);   // β = 0.05, the lightest damping
-  const presets::FullModel fm = presets::BuildFullModel(in, fc.beta);
+  const tsc::FullRun run = tsc::RunFull(in);
+  const tsc::FullCase& fc = run.cases.at(0);   // β = 0.05, the lightest damping
+  const tsc::FullModel fm = tsc::BuildFullModel(in, fc.beta);
   RandomOutput centre = Dof(fc.system.num_dofs(), fm.car_z, 2, "car body centre acceleration");
   psd::TrackRealisationOptions band;   // 1–100 m: 0.36–36 Hz at 80 mph
   band.min_wavelength_m = 1.0;
@@ -491,11 +491,11 @@ TEST(TimeResponseTest, FullOnErriHighRealisationMatchesTheRandomResponse) {
 }
 
 TEST(TimeResponseTest, LateralOnErriHighAlignmentRealisationMatchesTheRandomResponse) {
-  const presets::LateralInputs in = presets::ReadLateralDeck(
+  const tsc::LateralInputs in = tsc::ReadLateralDeck(
       std::string(RAILFREQ_SOURCE_DIR) + "/inputs/lateral/tsc_sample_iopt1.deck");
   ASSERT_EQ(in.iopt, 1);
-  const presets::LateralRun run = presets::RunLateral(in);
-  const presets::LateralModel& lm = run.model;
+  const tsc::LateralRun run = tsc::RunLateral(in);
+  const tsc::LateralModel& lm = run.model;
   Eigen::VectorXd gains = Eigen::VectorXd::Zero(run.system.num_inputs());
   for (int j : lm.wheelset_input) gains[j] = 1.0;   // alignment met by the four wheelsets
   RandomOutput body = Dof(run.system.num_dofs(), lm.dof[6], 2, "car body lateral acceleration");

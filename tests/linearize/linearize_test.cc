@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "railfreq/presets/flex_preset.h"
-#include "railfreq/presets/full_preset.h"
+#include "railfreq/tsc/flex/flex_program.h"
+#include "railfreq/tsc/full/full_program.h"
 #include "support/compare_matrices.h"
 
 namespace railfreq::linearize {
@@ -12,8 +12,8 @@ namespace {
 using testing::CompareMatrices;
 using testing::kFiniteDifferenceTol;
 
-presets::FlexInputs FlexCase() {
-  presets::FlexInputs in;
+tsc::FlexInputs FlexCase() {
+  tsc::FlexInputs in;
   in.body_length_m = 25.9;
   in.body_cg_position_m = 12.0;
   in.truck_inset_m = 3.35;
@@ -39,7 +39,7 @@ presets::FlexInputs FlexCase() {
 // The whole-vehicle linearisation through analytic element Jacobians equals the
 // one through central differences of the element forces (FULL and FLEX models).
 TEST(LinearizeTest, AnalyticAndFiniteDifferenceRoutesAgree) {
-  presets::FullInputs full;
+  tsc::FullInputs full;
   full.speed_mps = 30.0;
   full.truck_wheelbase_m = 2.59;
   full.vehicle_wheelbase_m = 18.1;
@@ -48,8 +48,8 @@ TEST(LinearizeTest, AnalyticAndFiniteDifferenceRoutesAgree) {
   full.primary_stiffness_n_per_m = 6.3e6;
   full.secondary_stiffness_n_per_m = 7.4e5;
   full.body_radius_of_gyration_m = 7.5;
-  const model::Vehicle vehicles[2] = {presets::BuildFullModel(full, 0.2).vehicle,
-                                      presets::BuildFlexModel(FlexCase()).vehicle};
+  const model::Vehicle vehicles[2] = {tsc::BuildFullModel(full, 0.2).vehicle,
+                                      tsc::BuildFlexModel(FlexCase()).vehicle};
   for (const model::Vehicle& v : vehicles) {
     LinearizeOptions analytic;
     LinearizeOptions fd;

@@ -1,7 +1,7 @@
 // Runs the program executables on every deck in inputs/ (the end-to-end contract)
 // and compares with the committed reference outputs in outputs/<program>/<case>/.
 // This is a regression guard in addition to the independent oracles of
-// tests/presets/*; it says nothing about correctness by itself.
+// tests/tsc/, tests/studies/, tests/general_vehicle/, tests/app/; it says nothing about correctness by itself.
 #include <sys/wait.h>
 #include <unistd.h>
 

@@ -1,7 +1,7 @@
 // Runs railfreq-sweep: usage errors and bad ranges (exit 1, nothing written), an unreadable
 // deck (exit 2), --merge of hand-written shard outputs (exit codes, missing points, mixed
 // sweeps), and a sharded sweep of the Manchester deck merged back into the whole sweep.
-// The tests that need the real quantity (presets::EvaluateStabilityQuantity) skip
+// The tests that need the real quantity (studies::EvaluateStabilityQuantity) skip
 // themselves while it still throws "not implemented yet".
 #include <filesystem>
 #include <fstream>
@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "railfreq/presets/stability_quantity.h"
+#include "railfreq/studies/stability_quantity.h"
 #include "support/program_run.h"
 
 namespace railfreq {
@@ -51,8 +51,8 @@ std::vector<std::string> Written(const fs::path& dir) {
 /// The reason to skip a test that needs the real evaluator, or "" when it is available.
 std::string EvaluatorMissing() {
   try {
-    presets::EvaluateStabilityQuantity(kManchester, {},
-                                       presets::StabilityQuantity::Parse("min_damping@50"));
+    studies::EvaluateStabilityQuantity(kManchester, {},
+                                       studies::StabilityQuantity::Parse("min_damping@50"));
   } catch (const std::logic_error& e) {
     if (std::string(e.what()).find("not implemented yet") != std::string::npos) return e.what();
   } catch (...) {

@@ -1,6 +1,6 @@
 #pragma once
 /// Sums of the mean-square column of an octave CSV written by the random-track
-/// post-processing (presets/internal/random_track.h: "fraction,band_index,f_lower_Hz,
+/// post-processing (tsc/internal/random_track.h: "fraction,band_index,f_lower_Hz,
 /// f_centre_Hz,f_upper_Hz,mean_square_…,rms_…"), per fraction label.
 #include <map>
 #include <sstream>

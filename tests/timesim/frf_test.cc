@@ -8,8 +8,8 @@
 
 #include "railfreq/analysis/frequency_response.h"
 #include "railfreq/linearize/linearize.h"
-#include "railfreq/presets/full_deck.h"
-#include "railfreq/presets/full_preset.h"
+#include "railfreq/tsc/full/full_deck.h"
+#include "railfreq/tsc/full/full_program.h"
 #include "railfreq/timesim/harmonic_fit.h"
 #include "railfreq/timesim/integrator.h"
 
@@ -30,9 +30,9 @@ TEST(FrfTest, HarmonicFitRecoversAKnownSinusoid) {
 }
 
 TEST(FrfTest, FullSteadyStateEqualsTheTransferFunction) {
-  const presets::FullInputs in =
-      presets::ReadFullDeck(std::string(RAILFREQ_SOURCE_DIR) + "/inputs/full/intercity_1970s.deck");
-  const presets::FullModel fm = presets::BuildFullModel(in, in.damping_ratios.front());
+  const tsc::FullInputs in =
+      tsc::ReadFullDeck(std::string(RAILFREQ_SOURCE_DIR) + "/inputs/full/intercity_1970s.deck");
+  const tsc::FullModel fm = tsc::BuildFullModel(in, in.damping_ratios.front());
   const analysis::LinearSystem sys =
       linearize::Linearize(fm.vehicle, linearize::LinearizeOptions::AtSpeed(in.speed_mps));
   const double v0 = 1e-3, speed = in.speed_mps;

@@ -1,7 +1,7 @@
 #pragma once
 /// Evaluation of a sweep's points on a pool of std::threads.
 ///
-/// The quantity is a callback (programs/sweep.cc binds presets::EvaluateStabilityQuantity),
+/// The quantity is a callback (programs/sweep.cc binds studies::EvaluateStabilityQuantity),
 /// called once per point with that point's PARAM overrides; calls for different points run
 /// concurrently, so it must be thread-safe. Results are stored by point, so the outcome does
 /// not depend on the number of threads or the order in which points finish.
@@ -34,7 +34,7 @@ namespace railfreq::sweep {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// What the callback returns for one point (mirrors presets::StabilityQuantityValue).
+/// What the callback returns for one point (mirrors studies::StabilityQuantityValue).
 struct Evaluation {
   double value = kNaN;          ///< in the quantity's unit; NaN unless status == "ok"
   std::string status;           ///< "ok", "not_found", "unstable_at_minimum", "numerical_failure", "error"
@@ -54,7 +54,7 @@ struct PointResult {
 /// A sweep's (or one shard's) results, points in ascending p.
 struct SweepResults {
   std::string deck;             ///< deck path as given on the command line
-  std::string quantity;         ///< presets::StabilityQuantity::Name(), e.g. "critical_speed"
+  std::string quantity;         ///< studies::StabilityQuantity::Name(), e.g. "critical_speed"
   std::string unit;             ///< "m/s", "1"
   std::vector<ParameterRange> parameters;
   Shard shard;

@@ -1,0 +1,104 @@
+#pragma once
+/// The general 3-D vehicle (general_vehicle/vehicle_deck.h) built as a model::Vehicle:
+///   BODY, WHEELSET   rigid bodies with the active axes (reference point = CoM), the full
+///                    inertia tensor on the active rotations;
+///   track inputs     per wheelset "<ws>.vertical" (m, half-sum of the rail heights),
+///                    "<ws>.alignment" (m, half-sum of the rails' lateral positions) and
+///                    "<ws>.cross_level" (rad, track roll) at the wheelset's x, in the
+///                    WheelsetContact (the vertical one through the contact springs only);
+///   CONTACT          per wheelset a WheelsetContact (creep, conicity, k_g, k_a, spin,
+///                    normal contact stiffness): conical as given (creep coefficients not
+///                    given: Kalker's for the Hertz ellipse of a cone on a crowned rail at
+///                    the wheel load), or from profiles by linearize::QuasiLineariseContact;
+///                    creep coefficients × CREEP;
+///   SPRING           model::Bushing at the point; ANTIROLL RotationalSpringDamper (roll);
+///   SERIES           AddSeriesSpringDamper (a massless node, a first-order state);
+///   ROD              model::AxialSpringDamper along the line of its two points;
+///   BUMPSTOP         model::Bumpstop (tangent zero inside the clearance);
+///   DAMPER           model::TabulatedDamper (force–velocity table, tangent c at v = 0 from
+///                    above: a note when the slope changes at 0);
+///   FRICTION         model::DryFriction (F0 tanh(v/v0) + k s; linearised as the viscous
+///                    c = F0/v0: a note per element);
+///   BLOCK            the DOFs listed in blocked_dofs (eliminated by the analyses).
+/// Static preload is not modelled: the reference configuration is taken as the static
+/// equilibrium, and the geometric (gravity) stiffness of preloaded elements is neglected.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "railfreq/analysis/linear_system.h"
+#include "railfreq/analysis/mode_labels.h"
+#include "railfreq/contact/contact_table.h"
+#include "railfreq/linearize/quasi_linear_contact.h"
+#include "railfreq/model/vehicle.h"
+#include "railfreq/model/wheelset_contact.h"
+#include "railfreq/general_vehicle/vehicle_inputs.h"
+
+namespace railfreq::general_vehicle {
+
+/// A contact specification as used.
+struct GeneralContact {
+  std::string name;
+  model::WheelsetContactParameters parameters;   ///< creep scaled; spin inertia per wheelset is set on each element
+  std::string description;        ///< how λ and the creep coefficients were obtained
+  double wheel_load_n = 0.0;      ///< Q per wheel
+  bool load_from_masses = true;   ///< Q = g·M/(2 n_wheelsets) (else LOAD given)
+  std::optional<linearize::QuasiLinearContact> quasi_linear;   ///< profile contacts
+  std::shared_ptr<const contact::ContactLookupTable> table;    ///< nonlinear profile contacts
+  std::vector<std::string> wheelsets;
+};
+
+/// The track inputs of one wheelset (indices into the vehicle's inputs).
+struct GeneralWheelsetInputs {
+  std::string wheelset;
+  double x_m = 0.0;
+  int vertical = -1, alignment = -1, cross_level = -1;
+  /// The vertical profile reaches the vehicle only through the contact springs: KN > 0 and
+  /// a z or roll DOF on the wheelset.
+  bool vertical_acts = false;
+};
+
+struct GeneralVehicle {
+  model::Vehicle vehicle;
+  std::vector<int> body_index;          ///< vehicle body of each VehicleInputs::bodies entry
+  analysis::ModeLabeling labeling;      ///< over the vehicle's DOFs
+  std::vector<int> blocked_dofs;        ///< BLOCK cards
+  std::vector<int> wheelset_dofs;       ///< every DOF of every wheelset (--block-wheelsets)
+  std::vector<GeneralContact> contacts;
+  std::vector<GeneralWheelsetInputs> track_inputs;   ///< one per wheelset, deck order
+  double total_mass_kg = 0.0;
+  /// What the linear analyses see of the nonlinear elements (FRICTION: c = F0/v0; DAMPER:
+  /// a slope change at v = 0): the linear programs print these as warnings.
+  std::vector<std::string> linearisation_notes;
+};
+
+/// How the wheel–rail contact is modelled.
+struct GeneralVehicleOptions {
+  /// false: every contact is the (quasi-)linear WheelsetContact of the linear analyses.
+  /// true: TYPE=PROFILE contacts become model::ProfileWheelsetContact (tabulated profile
+  /// geometry, normal forces along the contact normals, Shen–Hedrick–Elkins saturation):
+  /// the nonlinear model of railfreq-timesim; conical contacts stay linear.
+  bool nonlinear_profile_contact = false;
+  double friction_coefficient = 0.4;   ///< μ of the saturation
+  /// The contact-angle spin −s sin δ/r0 of the nonlinear element. Off by default: the linear
+  /// WheelsetContact has no such term, and like-for-like comparisons need the same physics
+  /// (with it on, the centred S1002/UIC60 wheelset's lateral stiffness falls ~80 %).
+  bool contact_angle_spin = false;
+};
+
+/// @throws deck::DeckError for inconsistencies found only when building (a BLOCK of an
+///         inactive axis, an element that the model rejects) at the card;
+///         analysis::NumericalError if a profile contact cannot be linearised.
+GeneralVehicle BuildGeneralVehicle(const VehicleInputs& inputs,
+                                   const GeneralVehicleOptions& options = {});
+
+/// The labeling of a system whose DOFs are a subset of the vehicle's (matched by name).
+/// The index of the DOF named `name` ("BODY.axis", any case: decks write BOGIE1.WS1.Y or
+/// bogie1.ws1.y), or −1.
+int FindDofIgnoringCase(const model::Vehicle& vehicle, const std::string& name);
+
+analysis::ModeLabeling LabelingFor(const GeneralVehicle& vehicle,
+                                   const analysis::LinearSystem& system);
+
+}  // namespace railfreq::general_vehicle

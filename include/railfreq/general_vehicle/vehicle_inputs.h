@@ -1,0 +1,166 @@
+#pragma once
+/// The general 3-D vehicle of a stability deck (general_vehicle/vehicle_deck.h), in SI, with
+/// every sub-assembly already placed: names are full ("bogie1.frame"), positions are in
+/// the vehicle frame (x forward, y left, z up from the rail top, m).
+/// Filled by ReadVehicleDeck; consumed by BuildGeneralVehicle (general_vehicle/general_vehicle.h).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "railfreq/deck/source_location.h"
+#include "railfreq/model/dof.h"
+#include "railfreq/tsc/lateral/lateral_inputs.h"
+#include "railfreq/units/quantity.h"
+
+namespace railfreq::general_vehicle {
+
+/// What a body is, for mode labels and the report (BODY ROLE=, WHEELSET).
+enum class VehicleBodyRole { kCarBody, kBogie, kWheelset, kOther };
+
+/// A rigid body (BODY card) or a wheelset (WHEELSET card).
+struct VehicleBodyInput {
+  std::string name;
+  deck::SourceLocation where;
+  VehicleBodyRole role = VehicleBodyRole::kOther;
+  double mass_kg = 0.0;
+  Eigen::Vector3d inertia_kg_m2 = Eigen::Vector3d::Zero();     ///< Ixx, Iyy, Izz about the CoM
+  Eigen::Vector3d products_kg_m2 = Eigen::Vector3d::Zero();    ///< tensor entries Ixy, Ixz, Iyz
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();        ///< centre of mass
+  std::vector<model::Axis> dofs;                               ///< active axes
+  double length_m = 0.0, width_m = 0.0;                        ///< plan-view outline (report)
+  std::string instance;          ///< the PLACE instance holding it ("" at top level)
+  // Wheelsets only.
+  std::string contact;           ///< CONTACT name
+  deck::SourceLocation contact_where;
+  double spin_inertia_kg_m2 = -1.0;   ///< < 0: the wheelset's Iyy
+};
+
+/// A wheel–rail contact specification (CONTACT card), shared by wheelsets.
+struct VehicleContactInput {
+  enum class Type { kConical, kProfile };
+  std::string name;
+  deck::SourceLocation where;
+  Type type = Type::kConical;
+  // kConical
+  double conicity = 0.0;                  ///< λ
+  double rolling_radius_m = 0.0;          ///< r0
+  double contact_half_distance_m = 0.0;   ///< ℓ
+  std::optional<double> f11_n, f22_n, f23_nm, f33_nm2;   ///< given creep coefficients
+  std::optional<double> gravitational_stiffness_n_per_m; ///< k_g given
+  // kProfile: profiles, gauge, cant, back-to-back, radius, method, ŷ (kalker_factor unused)
+  std::optional<tsc::LateralProfileContact> profile;
+  // Both
+  double creep_factor = 1.0;                          ///< CREEP: scales f11…f33
+  double gravitational_yaw_stiffness_nm_per_rad = 0.0;   ///< KA
+  std::optional<double> normal_stiffness_n_per_m;     ///< KN per wheel; absent: Hertz, 1.5 N/δ
+  double normal_damping_n_s_per_m = 0.0;              ///< CDAMP per wheel, with KN (default 0)
+  std::optional<double> wheel_load_n;                 ///< LOAD per wheel; absent: from the masses
+  double rail_head_radius_m = 0.3;                    ///< RRAIL, conical Hertz/Kalker only
+};
+
+/// A suspension element, after placement and mirroring.
+struct VehicleElementInput {
+  enum class Kind {
+    kSpring,      ///< SPRING: 6×6 linear spring–damper at one point (bushing)
+    kAntiRoll,    ///< ANTIROLL: relative roll stiffness/damping
+    kSeries,      ///< SERIES: damper in series with a stiffness, one axis
+    kRod,         ///< ROD: axial spring–damper between two points (traction rod)
+    kBumpstop,    ///< BUMPSTOP: force table with clearance, one axis
+    kDamper,      ///< DAMPER: force–velocity table along an axis or a line
+    kFriction,    ///< FRICTION: regularised dry friction (+ parallel spring), axis or line
+  };
+  Kind kind = Kind::kSpring;
+  std::string card;               ///< card name as written
+  std::string name;
+  deck::SourceLocation where;
+  std::string body_a, body_b;     ///< full body names, "GROUND" for the ground
+  deck::SourceLocation body_a_where, body_b_where;
+  Eigen::Vector3d point_m = Eigen::Vector3d::Zero();     ///< element point (A end for ROD)
+  Eigen::Vector3d point_b_m = Eigen::Vector3d::Zero();   ///< ROD, DAMPER, FRICTION: B end
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  ///< DAMPER, FRICTION: n (unit)
+  Eigen::Matrix<double, 6, 6> stiffness = Eigen::Matrix<double, 6, 6>::Zero();  ///< SPRING, ANTIROLL (roll entry)
+  Eigen::Matrix<double, 6, 6> damping = Eigen::Matrix<double, 6, 6>::Zero();
+  model::Axis axis = model::Axis::kZ;   ///< SERIES, BUMPSTOP
+  double k = 0.0, c = 0.0;              ///< SERIES (series stiffness, damping), ROD; FRICTION k
+  std::vector<double> table_deflection_m, table_force_n;   ///< BUMPSTOP; DAMPER forces
+  std::vector<double> table_velocity_mps;                  ///< DAMPER
+  double friction_force_n = 0.0;             ///< FRICTION F0
+  double regularisation_velocity_mps = 0.0;  ///< FRICTION v0
+};
+
+/// DOFs removed by elimination (BLOCK card): the body is held at its reference position
+/// along those axes, exactly as an infinitely stiff spring to the ground would hold it.
+struct VehicleBlockInput {
+  std::string body;
+  std::vector<model::Axis> axes;
+  deck::SourceLocation where;
+};
+
+/// A car-body point of the random response (RIDEPOINT card), vehicle frame (m).
+struct VehicleRidePointInput {
+  std::string name;
+  std::string body;               ///< full body name; "" = the first ROLE=CARBODY body
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
+  deck::SourceLocation where;
+};
+
+/// The random-response cards of railfreq-psd (ignored by the other programs).
+struct VehiclePsdInput {
+  std::string spec;               ///< PSD: track spec text (psd/track_spectrum_spec.h); "" = none
+  deck::SourceLocation spec_where;
+  double min_frequency_hz = 0.1, max_frequency_hz = 100.0;   ///< PSDFREQ f1 f2 [n]
+  int num_frequencies = 1000;     ///< log-spaced
+  double octave_b = 3.0;          ///< OCTAVE 1/b (1, 3/4, 2/3, 1/2, 1/3, 1/4)
+  double band_lo_hz = 0.4, band_hi_hz = 10.0;   ///< PSDBAND: the chosen band of the band rms
+  std::vector<VehicleRidePointInput> ride_points;
+};
+
+/// The time-domain cards of railfreq-timesim (ignored by the other programs).
+struct VehicleTimesimInput {
+  double duration_s = 0.0;              ///< DURATION (0: not given)
+  double output_step_s = 0.0;           ///< OUTPUTSTEP (0: default 0.002 s)
+  struct Initial {
+    std::string dof;                    ///< full DOF name, e.g. BOGIE1.WS1.y
+    double value = 0.0;                 ///< m or rad (SI)
+    deck::SourceLocation where;
+  };
+  std::vector<Initial> initial;         ///< INITIAL name value … (repeatable)
+  /// SHIFT AMPLITUDE= START= LENGTH=: a lateral track shift (alignment) of AMPLITUDE (m)
+  /// from track position START to START + LENGTH (m, of the leading wheelset's path).
+  bool has_shift = false;
+  double shift_amplitude_m = 0.0, shift_start_m = 0.0, shift_length_m = 0.0;
+  deck::SourceLocation shift_where;
+  long seed = 1;                        ///< SEED of a random realisation (PSD card)
+  /// RAMP [VMAX=] [VMIN=] [VUP=] [RATE=] [HOLD=] [DOWN=] [UP=] [SIGNAL=]: run the critical-speed
+  /// ramps (studies/critical_ramp.h; unset fields take its defaults). SI.
+  struct Ramp {
+    bool given = false;
+    std::optional<double> v_max_mps, v_min_mps, v_up_start_mps, rate_mps2, hold_s,
+        down_amplitude_m, up_amplitude_m;
+    std::string signal;
+    deck::SourceLocation where;
+  } ramp;
+};
+
+struct VehicleInputs {
+  std::string title;
+  std::string deck_file;
+  units::UnitSystem units = units::UnitSystem::kSi;
+  double gravity_mps2 = 9.81;                 ///< GRAVITY
+  double design_speed_mps = 0.0;              ///< SPEED (0: not given)
+  double critical_min_mps = 1.0, critical_max_mps = 100.0, critical_step_mps = 1.0;  ///< CRITICAL
+  bool has_critical_range = false;
+  double damping_threshold = 0.0;             ///< THRESHOLD ζ*
+  double tolerance_mps = 0.01;                ///< TOLERANCE of the critical speed
+  double max_mode_frequency_hz = 30.0;        ///< FMAX: modes tracked for the critical speed
+  std::vector<VehicleBodyInput> bodies;       ///< deck order (placement order)
+  std::vector<VehicleContactInput> contacts;
+  std::vector<VehicleElementInput> elements;
+  std::vector<VehicleBlockInput> blocks;
+  VehiclePsdInput psd;                        ///< PSD, PSDFREQ, OCTAVE, RIDEPOINT
+  VehicleTimesimInput timesim;                ///< DURATION, OUTPUTSTEP, INITIAL, SHIFT, SEED
+};
+
+}  // namespace railfreq::general_vehicle

@@ -1,0 +1,116 @@
+#pragma once
+/// Linear stability analysis of a general vehicle (railfreq-stability): eigenvalues at a
+/// design speed, speed sweeps with MAC mode tracking, and the linear critical speed.
+///
+/// The system at speed V is linearize::Linearize(vehicle, V) with, in this order,
+///  - the BLOCK DOFs and, with block_wheelsets, every wheelset DOF eliminated
+///    (analysis::RemoveDofs: held at rest, the limit of infinitely stiff springs);
+///  - with undamped, every damping term removed and the massless nodes condensed
+///    (analysis::WithoutDamping).
+/// Eigenvalues: analysis::ComputeModes (kReduced: the massless series-damper nodes are
+/// first-order states); each mode gets λ, the damped frequency |Im λ|/2π, the undamped
+/// |λ|/2π, ζ = −Re λ/|λ| and a label (analysis::LabelMode). Real roots (Im λ = 0: the
+/// first-order states of series dampers, overdamped creep modes, rigid drift) are listed
+/// apart, with the zero roots (|λ| < 1e-8·max|λ|: free rigid drift and wheelset rotation,
+/// split by round-off) reported as exactly 0. The critical speed is analysis::FindCriticalSpeed over the range (scan, MAC
+/// tracking, bisection to the tolerance): the lowest speed at which a tracked mode's ζ
+/// falls to the threshold, with every crossing in the range.
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "railfreq/analysis/complex_modes.h"
+#include "railfreq/analysis/critical_speed.h"
+#include "railfreq/analysis/linear_system.h"
+#include "railfreq/general_vehicle/general_vehicle.h"
+#include "railfreq/general_vehicle/vehicle_inputs.h"
+#include "railfreq/report/output_files.h"
+#include "railfreq/report/svg_plot.h"
+
+namespace railfreq::studies {
+
+struct SpeedRange {
+  double min_mps = 0.0, max_mps = 0.0, step_mps = 1.0;
+};
+
+/// Parses "V1:V2:dV" or, when !require_step, also "V1:V2" (step left at 1 m/s) in m/s:
+/// 0 < V1 < V2, dV > 0. @throws std::invalid_argument "<what>: …" naming the text.
+SpeedRange ParseSpeedRange(const std::string& text, bool require_step, const std::string& what);
+
+struct StabilityOptions {
+  std::optional<double> speed_mps;                 ///< --speed (else the deck's SPEED)
+  std::optional<SpeedRange> sweep;                 ///< --speeds V1:V2:dV
+  std::optional<SpeedRange> critical;              ///< --critical V1:V2 (step: the deck's or 1 m/s)
+  std::optional<double> threshold;                 ///< --threshold (else the deck's THRESHOLD)
+  bool undamped = false;                           ///< --undamped
+  bool block_wheelsets = false;                    ///< --block-wheelsets
+};
+
+struct LabelledMode {
+  analysis::Mode mode;
+  std::string label;
+  int track_id = -1;                               ///< sweep track, −1 if none
+};
+
+struct SpeedModes {
+  double speed_mps = 0.0;
+  std::vector<LabelledMode> modes;                 ///< oscillatory (Im λ > 0), by frequency
+  std::vector<LabelledMode> real_roots;            ///< Im λ = 0
+};
+
+/// One tracked mode through the sweep (MAC identity).
+struct ModeTrack {
+  int id = -1;
+  std::string label;                               ///< at its first speed
+  std::vector<double> speed_mps, eigenvalue_re, eigenvalue_im, frequency_hz,
+      undamped_frequency_hz, damping_ratio;
+};
+
+struct StabilityRun {
+  general_vehicle::VehicleInputs inputs;
+  general_vehicle::GeneralVehicle model;
+  StabilityOptions options;
+  double design_speed_mps = 0.0;
+  double threshold = 0.0;
+  analysis::LinearSystem system;                   ///< at the design speed (reduced as above)
+  SpeedModes design;
+  std::vector<SpeedModes> sweep;                   ///< empty: no sweep
+  std::vector<ModeTrack> tracks;
+  std::optional<SpeedRange> sweep_range;
+  std::optional<SpeedRange> critical_range;
+  std::optional<analysis::CriticalSpeedResult> critical;
+  std::string critical_label;
+  std::vector<std::string> notes;                  ///< what was done and why (printed, reported)
+  std::vector<std::string> warnings;
+};
+
+/// The reduced linear system at speed V (see the file comment).
+analysis::LinearSystem StabilitySystem(const general_vehicle::GeneralVehicle& model, double speed_mps,
+                                       const StabilityOptions& options);
+
+/// @throws deck::DeckError when no speed is given anywhere or a range is invalid (at the
+///         deck end); analysis::NumericalError when the eigenvalues cannot be computed.
+StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const StabilityOptions& options);
+
+/// Text report: model summary, eigenvalue table at the design speed, real roots, the
+/// critical speed and its crossings.
+void PrintStabilityReport(std::ostream& out, const StabilityRun& run);
+
+/// results.json, modes.csv, sweep.csv and the SVG plots (root_locus, damping_vs_speed,
+/// frequency_vs_speed, onset_shape), for report::WriteOutputFiles.
+/// results.json: {program:"STABILITY", title, deck, design_speed_mps, threshold, options,
+///  modes:[{label, eigenvalue_re, eigenvalue_im, frequency_hz, undamped_frequency_hz,
+///  damping_ratio}] (design speed), real_roots:[…], speeds_mps:[…], modes_by_speed:[[…]…],
+///  tracks:[{id, label, from_speed_mps, to_speed_mps, min_damping_ratio}] (the tracked
+///  values are in sweep.csv), each modes_by_speed entry carrying its "track",
+///  critical_speed_mps (null if none), critical_mode, hunting_frequency_hz, crossings:[…],
+///  contacts:[…], notes, warnings}.
+std::vector<report::OutputFile> StabilityOutputFiles(const StabilityRun& run);
+
+/// The sweep plots (root locus, damping ratio vs speed, damped frequency vs speed), ids
+/// "railfreq-root_locus", …; the tracks below 20 Hz somewhere in the sweep, least damped
+/// first, at most 24. Empty without a sweep.
+std::vector<report::PlotSpec> StabilityPlots(const StabilityRun& run);
+
+}  // namespace railfreq::studies

@@ -1,0 +1,359 @@
+#include "railfreq/general_vehicle/general_vehicle.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "railfreq/contact/contact_geometry.h"
+#include "railfreq/contact/creep_coefficients.h"
+#include "railfreq/contact/hertz.h"
+#include "railfreq/deck/deck_error.h"
+#include "railfreq/model/axial_spring_damper.h"
+#include "railfreq/model/bumpstop.h"
+#include "railfreq/model/bushing.h"
+#include "railfreq/model/dry_friction.h"
+#include "railfreq/model/profile_wheelset_contact.h"
+#include "railfreq/model/rotational_spring_damper.h"
+#include "railfreq/model/series_spring_damper.h"
+#include "railfreq/model/tabulated_damper.h"
+
+namespace railfreq::general_vehicle {
+namespace {
+
+using model::Attachment;
+using model::Axis;
+
+constexpr const char* kGround = "GROUND";
+
+analysis::BodyRole Role(VehicleBodyRole r) {
+  switch (r) {
+    case VehicleBodyRole::kCarBody: return analysis::BodyRole::kCarBody;
+    case VehicleBodyRole::kBogie: return analysis::BodyRole::kBogie;
+    case VehicleBodyRole::kWheelset: return analysis::BodyRole::kWheelset;
+    case VehicleBodyRole::kOther: return analysis::BodyRole::kOther;
+  }
+  return analysis::BodyRole::kOther;
+}
+
+// The contact parameters of one specification at wheel load q.
+GeneralContact ResolveContact(const VehicleContactInput& ci, double q, bool from_masses) {
+  GeneralContact gc;
+  gc.name = ci.name;
+  gc.wheel_load_n = q;
+  gc.load_from_masses = from_masses;
+  model::WheelsetContactParameters& p = gc.parameters;
+  double approach_m = 0.0;
+  if (ci.type == VehicleContactInput::Type::kConical) {
+    p.rolling_radius_m = ci.rolling_radius_m;
+    p.conicity = ci.conicity;
+    p.contact_half_distance_m = ci.contact_half_distance_m;
+    contact::ContactRadii radii;
+    radii.wheel_rolling_radius_m = ci.rolling_radius_m;
+    radii.rail_profile_radius_m = ci.rail_head_radius_m;
+    const contact::HertzContact hz =
+        contact::SolveHertz(contact::RelativeCurvaturesFromRadii(radii), q);
+    approach_m = hz.approach_m;
+    if (ci.f11_n) {
+      p.f11_n = *ci.f11_n;
+      p.f22_n = *ci.f22_n;
+      p.f23_nm = ci.f23_nm.value_or(0.0);
+      p.f33_nm2 = ci.f33_nm2.value_or(0.0);
+      gc.description = fmt::format("conical wheels, λ = {:.4g} given; creep coefficients given",
+                                   ci.conicity);
+    } else {
+      const contact::CreepCoefficients f = contact::KalkerCreepCoefficients(hz);
+      p.f11_n = f.f11_n;
+      p.f22_n = f.f22_n;
+      p.f23_nm = f.f23_nm;
+      p.f33_nm2 = f.f33_nm2;
+      gc.description = fmt::format(
+          "conical wheels, λ = {:.4g} given; Kalker's creep coefficients for the Hertz ellipse "
+          "a = {:.2f} mm, b = {:.2f} mm (wheel radius {:.3g} m on a rail crown of {:.3g} m, "
+          "Q = {:.1f} kN)",
+          ci.conicity, hz.a_m * 1e3, hz.b_m * 1e3, ci.rolling_radius_m, ci.rail_head_radius_m,
+          q * 1e-3);
+    }
+    p.gravitational_stiffness_n_per_m = ci.gravitational_stiffness_n_per_m.value_or(0.0);
+  } else {
+    const tsc::LateralProfileContact& pc = *ci.profile;
+    linearize::QuasiLinearContactOptions o;
+    o.method = pc.method;
+    o.amplitude_m = pc.amplitude_m;
+    o.vertical_wheel_load_n = q;
+    gc.quasi_linear = linearize::QuasiLineariseContact(contact::ContactGeometry(pc.setup), o);
+    p = gc.quasi_linear->parameters;
+    approach_m = 0.5 * (gc.quasi_linear->patch[0].approach_m + gc.quasi_linear->patch[1].approach_m);
+    gc.description = gc.quasi_linear->description;
+  }
+  p.f11_n *= ci.creep_factor;
+  p.f22_n *= ci.creep_factor;
+  p.f23_nm *= ci.creep_factor;
+  p.f33_nm2 *= ci.creep_factor;
+  if (ci.creep_factor != 1.0) {
+    gc.description += fmt::format("; creep coefficients × {:.4g}", ci.creep_factor);
+  }
+  p.gravitational_yaw_stiffness_nm_per_rad = ci.gravitational_yaw_stiffness_nm_per_rad;
+  // Hertz: δ ∝ N^(2/3), so dN/dδ = 1.5 N/δ.
+  p.normal_contact_stiffness_n_per_m =
+      ci.normal_stiffness_n_per_m.value_or(approach_m > 0.0 ? 1.5 * q / approach_m : 0.0);
+  p.normal_contact_damping_n_s_per_m = ci.normal_damping_n_s_per_m;
+  return gc;
+}
+
+class Builder {
+ public:
+  Builder(const VehicleInputs& in, const GeneralVehicleOptions& options) : in_(in), options_(options) {}
+
+  GeneralVehicle Build() {
+    int num_wheelsets = 0;
+    for (const VehicleBodyInput& b : in_.bodies) {
+      out_.total_mass_kg += b.mass_kg;
+      if (b.role == VehicleBodyRole::kWheelset) ++num_wheelsets;
+    }
+    const double q_masses =
+        num_wheelsets > 0 ? in_.gravity_mps2 * out_.total_mass_kg / (2.0 * num_wheelsets) : 0.0;
+    std::map<std::string, int> contact_index;
+    for (const VehicleContactInput& ci : in_.contacts) {
+      contact_index[ci.name] = static_cast<int>(out_.contacts.size());
+      out_.contacts.push_back(
+          ResolveContact(ci, ci.wheel_load_n.value_or(q_masses), !ci.wheel_load_n.has_value()));
+    }
+    model::Vehicle& v = out_.vehicle;
+    for (const VehicleBodyInput& b : in_.bodies) {
+      Eigen::Vector3d pos = b.position_m;
+      GeneralContact* gc = nullptr;
+      if (b.role == VehicleBodyRole::kWheelset) {
+        gc = &out_.contacts.at(contact_index.at(b.contact));
+        if (std::isnan(pos.z())) pos.z() = gc->parameters.rolling_radius_m;
+      }
+      int index = 0;
+      try {
+        index = v.AddRigidBody(b.name, b.mass_kg, b.inertia_kg_m2, pos, b.dofs);
+        if (!b.products_kg_m2.isZero(0.0)) v.SetInertiaProducts(index, b.products_kg_m2);
+      } catch (const std::invalid_argument& e) {
+        throw deck::DeckError(b.where, b.role == VehicleBodyRole::kWheelset ? "WHEELSET" : "BODY",
+                              "", e.what());
+      }
+      body_[b.name] = index;
+      out_.body_index.push_back(index);
+      if (gc) {
+        gc->wheelsets.push_back(b.name);
+        model::WheelsetContactParameters p = gc->parameters;
+        p.spin_inertia_kg_m2 = b.spin_inertia_kg_m2 >= 0.0 ? b.spin_inertia_kg_m2 : b.inertia_kg_m2.y();
+        const bool has_lateral = v.BodyDof(index, Axis::kY) >= 0 && v.BodyDof(index, Axis::kYaw) >= 0;
+        if (!has_lateral) {
+          throw deck::DeckError(b.where, "WHEELSET", "DOF",
+                                "a wheelset needs its lateral (y) and yaw DOFs for the contact");
+        }
+        try {
+          GeneralWheelsetInputs ti;
+          ti.wheelset = b.name;
+          ti.x_m = pos.x();
+          ti.vertical = v.AddTrackInput(b.name + ".vertical", pos.x(), Axis::kZ);
+          ti.alignment = v.AddTrackInput(b.name + ".alignment", pos.x(), Axis::kY);
+          ti.cross_level = v.AddTrackInput(b.name + ".cross_level", pos.x(), Axis::kRoll);
+          ti.vertical_acts = p.normal_contact_stiffness_n_per_m > 0.0 &&
+                             (v.BodyDof(index, Axis::kZ) >= 0 || v.BodyDof(index, Axis::kRoll) >= 0);
+          out_.track_inputs.push_back(ti);
+          const VehicleContactInput& ci = in_.contacts.at(contact_index.at(b.contact));
+          if (options_.nonlinear_profile_contact && ci.type == VehicleContactInput::Type::kProfile) {
+            if (!gc->table) {
+              gc->table = std::make_shared<const contact::ContactLookupTable>(
+                  contact::ContactLookupTable::Compute(contact::ContactGeometry(ci.profile->setup)));
+            }
+            model::ProfileWheelsetContactParameters np;
+            np.wheel_load_n = gc->wheel_load_n;
+            np.friction_coefficient = options_.friction_coefficient;
+            np.creep_factor = ci.creep_factor;
+            np.contact_angle_spin = options_.contact_angle_spin;
+            np.spin_inertia_kg_m2 = p.spin_inertia_kg_m2;
+            np.normal_contact_stiffness_n_per_m = p.normal_contact_stiffness_n_per_m;
+            np.normal_contact_damping_n_s_per_m = p.normal_contact_damping_n_s_per_m;
+            auto contact = std::make_shared<model::ProfileWheelsetContact>(
+                b.name + ".contact", index, ti.alignment, ti.cross_level, gc->table, np);
+            contact->SetVerticalProfileInput(ti.vertical);
+            v.AddElement(contact);
+          } else {
+            auto contact = std::make_shared<model::WheelsetContact>(
+                b.name + ".contact", index, ti.alignment, ti.cross_level, p);
+            contact->SetVerticalProfileInput(ti.vertical);
+            v.AddElement(contact);
+          }
+        } catch (const std::invalid_argument& e) {
+          throw deck::DeckError(b.contact_where, "WHEELSET", "CONTACT", e.what());
+        }
+        for (int a = 0; a < 6; ++a) {
+          const int d = v.BodyDof(index, static_cast<Axis>(a));
+          if (d >= 0) out_.wheelset_dofs.push_back(d);
+        }
+      }
+    }
+    for (const VehicleElementInput& e : in_.elements) AddElement(e);
+    for (const VehicleBlockInput& b : in_.blocks) {
+      const int body = body_.at(b.body);
+      for (Axis a : b.axes) {
+        const int d = v.BodyDof(body, a);
+        if (d < 0) {
+          throw deck::DeckError(b.where, "BLOCK", "",
+                                fmt::format("body '{}' has no active {} DOF to block", b.body,
+                                            model::AxisName(a)));
+        }
+        out_.blocked_dofs.push_back(d);
+      }
+    }
+    BuildLabeling();
+    return std::move(out_);
+  }
+
+ private:
+  Attachment Point(const std::string& body, const Eigen::Vector3d& p) const {
+    if (body == kGround) return Attachment::Ground();
+    const int i = body_.at(body);
+    return Attachment::BodyPoint(i, p - out_.vehicle.bodies()[i].position_m);
+  }
+  int BodyOrGround(const std::string& body) const {
+    return body == kGround ? -1 : body_.at(body);
+  }
+
+  void AddElement(const VehicleElementInput& e) {
+    model::Vehicle& v = out_.vehicle;
+    using Kind = VehicleElementInput::Kind;
+    try {
+      switch (e.kind) {
+        case Kind::kSpring:
+          v.AddElement(std::make_shared<model::Bushing>(e.name, Point(e.body_a, e.point_m),
+                                                        Point(e.body_b, e.point_m), e.stiffness,
+                                                        e.damping));
+          break;
+        case Kind::kAntiRoll:
+          v.AddElement(std::make_shared<model::RotationalSpringDamper>(
+              e.name, BodyOrGround(e.body_a), BodyOrGround(e.body_b),
+              Eigen::Vector3d(e.stiffness(3, 3), 0, 0), Eigen::Vector3d(e.damping(3, 3), 0, 0)));
+          break;
+        case Kind::kSeries:
+          model::AddSeriesSpringDamper(&v, e.name, Point(e.body_a, e.point_m),
+                                       Point(e.body_b, e.point_m), e.axis, e.k, e.c);
+          break;
+        case Kind::kRod:
+          v.AddElement(std::make_shared<model::AxialSpringDamper>(
+              e.name, Point(e.body_a, e.point_m), Point(e.body_b, e.point_b_m),
+              e.point_b_m - e.point_m, e.k, e.c));
+          break;
+        case Kind::kBumpstop:
+          v.AddElement(std::make_shared<model::Bumpstop>(e.name, Point(e.body_a, e.point_m),
+                                                         Point(e.body_b, e.point_m), e.axis,
+                                                         e.table_deflection_m, e.table_force_n));
+          break;
+        case Kind::kDamper: {
+          const auto damper = std::make_shared<model::TabulatedDamper>(
+              e.name, Point(e.body_a, e.point_m), Point(e.body_b, e.point_b_m), e.direction,
+              e.table_velocity_mps, e.table_force_n);
+          v.AddElement(damper);
+          const double below = damper->TangentDamping(-1e-12), at = damper->TangentDamping(0.0);
+          if (below != at) {
+            out_.linearisation_notes.push_back(fmt::format(
+                "DAMPER {}: the table's slope changes at v = 0 ({:.6g} N s/m below, {:.6g} N s/m "
+                "above); the linear analyses use the slope above (extension)",
+                e.name, below, at));
+          }
+          break;
+        }
+        case Kind::kFriction:
+          v.AddElement(std::make_shared<model::DryFriction>(
+              e.name, Point(e.body_a, e.point_m), Point(e.body_b, e.point_b_m), e.direction,
+              e.friction_force_n, e.regularisation_velocity_mps, e.k));
+          out_.linearisation_notes.push_back(fmt::format(
+              "FRICTION {}: the linear analyses see the regularised friction F0 tanh(v/v0) as a "
+              "viscous damper c = F0/v0 = {:.6g} N s/m (F0 = {:.6g} N, v0 = {:.6g} m/s), a stuck "
+              "(near-rigid) element, not a slipping one; railfreq-timesim integrates the "
+              "friction itself",
+              e.name, e.friction_force_n / e.regularisation_velocity_mps, e.friction_force_n,
+              e.regularisation_velocity_mps));
+          break;
+      }
+    } catch (const std::invalid_argument& ex) {
+      throw deck::DeckError(e.where, e.card, "", ex.what());
+    }
+  }
+
+  void BuildLabeling() {
+    const model::Vehicle& v = out_.vehicle;
+    analysis::ModeLabeling& l = out_.labeling;
+    std::map<analysis::BodyRole, std::vector<int>> by_role;
+    for (size_t i = 0; i < in_.bodies.size(); ++i) {
+      const VehicleBodyInput& b = in_.bodies[i];
+      analysis::LabelBody lb;
+      lb.name = b.name;
+      lb.role = Role(b.role);
+      const Eigen::Vector3d& p = v.bodies()[out_.body_index[i]].position_m;
+      lb.x_m = p.x();
+      lb.z_m = p.z();
+      l.bodies.push_back(lb);
+      by_role[lb.role].push_back(static_cast<int>(i));
+    }
+    for (auto& [role, list] : by_role) {
+      std::stable_sort(list.begin(), list.end(),
+                       [&](int a, int b) { return l.bodies[a].x_m > l.bodies[b].x_m; });
+      for (size_t k = 0; k < list.size(); ++k) l.bodies[list[k]].ordinal = static_cast<int>(k) + 1;
+    }
+    // A wheelset belongs to the bogie placed in the same instance, else to none.
+    for (size_t i = 0; i < in_.bodies.size(); ++i) {
+      if (in_.bodies[i].role != VehicleBodyRole::kWheelset || in_.bodies[i].instance.empty()) continue;
+      for (size_t j = 0; j < in_.bodies.size(); ++j) {
+        if (in_.bodies[j].role == VehicleBodyRole::kBogie &&
+            in_.bodies[j].instance == in_.bodies[i].instance) {
+          l.bodies[i].bogie = l.bodies[j].ordinal;
+        }
+      }
+    }
+    std::map<int, int> input_of_body;
+    for (size_t i = 0; i < out_.body_index.size(); ++i) input_of_body[out_.body_index[i]] = static_cast<int>(i);
+    for (const model::Dof& d : v.dofs()) {
+      analysis::LabelDof ld;
+      ld.name = d.name;
+      ld.axis = d.axis;
+      ld.rigid = d.kind == model::DofKind::kRigid;
+      ld.body = d.body >= 0 ? input_of_body.at(d.body) : -1;
+      l.dofs.push_back(ld);
+    }
+  }
+
+  const VehicleInputs& in_;
+  const GeneralVehicleOptions& options_;
+  GeneralVehicle out_;
+  std::map<std::string, int> body_;
+};
+
+}  // namespace
+
+GeneralVehicle BuildGeneralVehicle(const VehicleInputs& inputs, const GeneralVehicleOptions& options) {
+  return Builder(inputs, options).Build();
+}
+
+analysis::ModeLabeling LabelingFor(const GeneralVehicle& gv, const analysis::LinearSystem& system) {
+  analysis::ModeLabeling l;
+  l.bodies = gv.labeling.bodies;
+  for (const std::string& name : system.dof_names) {
+    l.dofs.push_back(gv.labeling.dofs.at(gv.vehicle.DofIndex(name)));
+  }
+  return l;
+}
+
+int FindDofIgnoringCase(const model::Vehicle& v, const std::string& name) {
+  auto upper = [](std::string t) {
+    for (char& c : t) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return t;
+  };
+  const std::string u = upper(name);
+  for (int i = 0; i < v.num_dofs(); ++i) {
+    if (upper(v.dofs()[i].name) == u) return i;
+  }
+  return -1;
+}
+
+}  // namespace railfreq::general_vehicle

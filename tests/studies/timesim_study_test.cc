@@ -1,0 +1,187 @@
+// railfreq-timesim's preset: decay measurement, the linear-contact decay against the
+// eigenvalue, and a wheelset set following a lateral track shift.
+#include "railfreq/studies/timesim_study.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "railfreq/general_vehicle/vehicle_deck.h"
+#include "support/compare_matrices.h"
+#include "support/deck_error.h"
+#include "support/suspended_wheelset.h"
+
+namespace railfreq::studies {
+namespace {
+
+using testing::CompareRelative;
+
+std::string Input(const std::string& rel) { return std::string(RAILFREQ_SOURCE_DIR) + "/inputs/" + rel; }
+
+TEST(TimesimPresetTest, MeasureDecayRecoversFrequencyAndDampingOfASampledDecay) {
+  // y = e^{−ζωt} cos(ω_d t), sampled 40 times a period: the parabolic maxima give f and ζ.
+  const double f = 2.5, zeta = 0.04, w = 2 * M_PI * f / std::sqrt(1 - zeta * zeta);
+  std::vector<double> t, y;
+  for (int k = 0; k <= 400; ++k) {
+    t.push_back(k / (40.0 * f));
+    y.push_back(std::exp(-zeta * w * t.back()) * std::cos(2 * M_PI * f * t.back()));
+  }
+  double fm = 0, zm = 0;
+  int n = 0;
+  ASSERT_TRUE(MeasureDecay(t, y, &fm, &zm, &n));
+  EXPECT_EQ(n, 9);   // interior maxima at 1…9 periods (the record's end points are not maxima)
+  EXPECT_TRUE(CompareRelative(fm, f, 1e-4)) << fm;
+  EXPECT_TRUE(CompareRelative(zm, zeta, 1e-3)) << zm;
+  EXPECT_FALSE(MeasureDecay({0, 1, 2}, {0, 1, 0}, &fm, &zm, &n));
+}
+
+TEST(TimesimPresetTest, LinearContactDecayMatchesTheEigenvalue) {
+  // The suspended wheelset on linear creep at 50 m/s (its Routh–Hurwitz critical speed is
+  // 64.84 m/s): the free decay of its least-damped mode in the time domain has the
+  // eigenvalue's frequency and damping (linear model: only integration and sampling error).
+  TimesimOptions o;
+  o.compare_decay = true;
+  const TimesimRun run = RunTimesim(general_vehicle::ReadVehicleDeck(Input("stability/suspended_wheelset.deck")), o);
+  ASSERT_TRUE(run.decay.has_value());
+  const DecayComparison& d = *run.decay;
+  EXPECT_GE(d.cycles, 6);
+  EXPECT_TRUE(CompareRelative(d.measured_frequency_hz, d.linear_frequency_hz, 1e-3))
+      << d.measured_frequency_hz << " vs " << d.linear_frequency_hz;
+  EXPECT_TRUE(CompareRelative(d.measured_damping_ratio, d.linear_damping_ratio, 1e-2))
+      << d.measured_damping_ratio << " vs " << d.linear_damping_ratio;
+}
+
+TEST(TimesimPresetTest, VehicleFollowsALateralTrackShift) {
+  // The LATERAL sample vehicle (general deck, wheelsets on creep, no ground springs) after a
+  // 5 mm alignment shift: every body ends on the shifted centre line (y − δ → 0).
+  std::ifstream file(Input("stability/lateral_15dof.deck"));
+  std::stringstream text;
+  text << file.rdbuf()
+       << "\nDURATION 15\nOUTPUTSTEP 0.01\n"
+          "SHIFT AMPLITUDE=0.19685 START=1000 LENGTH=3.937\n";   // US units, inches: 5 mm, 25.4 m, 0.1 m
+  const TimesimRun run = RunTimesim(general_vehicle::ParseVehicleDeck(text.str(), "shift.deck", Input("stability")));
+  ASSERT_GT(run.lateral_names.size(), 3u);
+  for (Eigen::Index b = 0; b < run.lateral_relative.rows(); ++b) {
+    const Eigen::RowVectorXd r = run.lateral_relative.row(b);
+    EXPECT_GT(r.cwiseAbs().maxCoeff(), 1e-3) << run.lateral_names[b];   // it moved
+    EXPECT_LT(std::abs(r[r.size() - 1]), 2e-4) << run.lateral_names[b];  // and settled
+  }
+}
+
+TEST(TimesimPresetTest, LinearContactFrfMatchesTheTransferFunction) {
+  // The LATERAL sample vehicle (conical contact, linear creep: a linear model) under a 1 mm
+  // alignment sinusoid from rest: the fitted steady state of the car body's lateral motion
+  // equals the transfer function; what remains is the decayed transient (1e-4 of it left by
+  // the spin-up rule) and the integration error.
+  std::ifstream file(Input("stability/lateral_15dof.deck"));
+  std::stringstream text;
+  text << file.rdbuf();
+  TimesimOptions o;
+  o.compare_frf_hz = {0.5, 1.0, 2.0, 4.0};
+  const TimesimRun run = RunTimesim(general_vehicle::ParseVehicleDeck(text.str(), "frf.deck", Input("stability")), o);
+  ASSERT_EQ(run.frf.size(), 4u);
+  for (const FrfComparison& c : run.frf) {
+    EXPECT_LT(std::abs(c.time_domain - c.linear), 1e-3 * std::abs(c.linear)) << c.frequency_hz << " Hz";
+  }
+  EXPECT_NE(run.frf_output.find("CAR.y per unit alignment"), std::string::npos) << run.frf_output;
+  o.frf_component = "gauge";
+  EXPECT_THROW(RunTimesim(general_vehicle::ParseVehicleDeck(text.str(), "frf.deck", Input("stability")), o),
+               std::invalid_argument);
+}
+
+TEST(TimesimPresetTest, RandomTrackRmsMatchesTheFrequencyDomainWithinItsStatisticalError) {
+  // The LATERAL sample vehicle (linear) on a realisation of ERRI high alignment, 2–100 m,
+  // 100 s at 50 mph: the car body's lateral rms against the frequency-domain rms of the same
+  // linearised model over the realised band, within 3 standard errors of a Gaussian record
+  // of the same length (the random-phase record is closer than that; the bound is the
+  // conservative one), and the Welch PSD near the peak within the window-smoothing bias.
+  std::ifstream file(Input("stability/lateral_15dof.deck"));
+  std::stringstream text;
+  text << file.rdbuf() << "\nDURATION 100\nOUTPUTSTEP 0.01\nPSD ERRI:high:alignment,lambda=2:100\nSEED 7\n";
+  TimesimOptions o;
+  o.compare_psd = true;
+  const TimesimRun run = RunTimesim(general_vehicle::ParseVehicleDeck(text.str(), "rnd.deck", Input("stability")), o);
+  ASSERT_EQ(run.psd.size(), 1u);   // the car body has y (no z DOF)
+  const PsdComparison& c = run.psd[0];
+  EXPECT_EQ(c.output, "CAR.y");
+  EXPECT_LT(std::abs(c.rms_time / c.rms_linear - 1.0), 3 * c.gaussian_rms_se)
+      << c.rms_time << " vs " << c.rms_linear << ", SE " << c.gaussian_rms_se;
+  EXPECT_GT(c.welch_bins, 3);
+  EXPECT_NEAR(c.welch_mean_ratio, 1.0, 0.3);
+}
+
+TEST(TimesimPresetTest, BadOptionsAreClearErrors) {
+  const general_vehicle::VehicleInputs in = general_vehicle::ReadVehicleDeck(Input("stability/suspended_wheelset.deck"));
+  TimesimOptions o;
+  o.duration_s = 0.1;
+  o.initial["NOSUCH.y"] = 0.001;
+  EXPECT_THROW(RunTimesim(in, o), std::invalid_argument);
+  EXPECT_THROW(ParseInitial("WS.y"), std::invalid_argument);
+  EXPECT_THROW(ParseInitial("WS.y=abc"), std::invalid_argument);
+  EXPECT_EQ(ParseInitial("WS.y=0.002").second, 0.002);
+  EXPECT_THROW(ParseSpeedRamp("40"), std::invalid_argument);
+  EXPECT_EQ(ParseSpeedRamp("36km/h:20").first, 10.0);
+  std::optional<double> t;
+  EXPECT_EQ(ParseSpeedRamp("30:60:15", &t).second, 60.0);
+  ASSERT_TRUE(t.has_value());
+  EXPECT_EQ(*t, 15.0);
+  EXPECT_THROW(ParseSpeedRamp("30:60:-1", &t), std::invalid_argument);
+  EXPECT_THROW(ParseSpeedRamp("30:60:x", &t), std::invalid_argument);
+  TimesimOptions none;
+  EXPECT_THROW(RunTimesim(in, none), std::invalid_argument);   // no duration
+  const std::string bad = "UNITS SI\nSPEED 10\nDURATION 1\nINITIAL WS.q 0.01\n"
+                          "CONTACT cone TYPE=CONICAL LAMBDA=0.2 R0=0.46 L=0.75 F11=7e6 F22=6e6\n"
+                          "WHEELSET ws MASS=1813 IXX=800 IYY=100 IZZ=1120 CONTACT=cone DOF=y+yaw\n"
+                          "SPRING ky A=GROUND B=ws KY=2e6 KYAW=4e6\n";
+  EXPECT_NE(testing::DeckErrorOf([&] { RunTimesim(general_vehicle::ParseVehicleDeck(bad, "bad.deck")); })
+                .find("bad.deck:4:9: error: INITIAL value 1: no DOF named 'WS.q'"),
+            std::string::npos)
+      << testing::DeckErrorOf([&] { RunTimesim(general_vehicle::ParseVehicleDeck(bad, "bad.deck")); });
+}
+
+}  // namespace
+}  // namespace railfreq::studies
+
+namespace railfreq::studies {
+namespace {
+
+TEST(TimesimPresetTest, WheelRailForcesAtRestAndAfterTheShift) {
+  // Track case 2 with the nonlinear profile contact. At t = 0 (centred, at rest) every wheel
+  // carries its static load Q0 and the normal force's lateral component, Y = ±Q0 tan δ0 (the
+  // left wheel pushes its rail to the left, the right one to the right), so ΣY = 0. At the
+  // end the vehicle runs on the shifted centre line: ΣY per axle back near 0 and
+  // Q_L + Q_R = 2 Q0 (vertical equilibrium of the wheelset under its static load).
+  TimesimRun run = RunTimesim(general_vehicle::ReadVehicleDeck(Input("timesim/manchester_track_case2.deck")));
+  ASSERT_EQ(run.wheel_names.size(), 8u);
+  ASSERT_EQ(run.axle_names.size(), 4u);
+  const double q0 = (32000.0 + 2 * 2615.0 + 4 * 1813.0) * 9.81 / 8.0;   // N, the deck's masses
+  const Eigen::Index last = run.wheel_q.cols() - 1;
+  for (Eigen::Index w = 0; w < 8; w += 2) {
+    EXPECT_NEAR(run.wheel_q(w, 0), q0, 1e-6 * q0);
+    EXPECT_NEAR(run.wheel_q(w + 1, 0), q0, 1e-6 * q0);
+    EXPECT_GT(run.wheel_y(w, 0), 0.01 * q0);                 // tan δ0 ≈ 0.02
+    EXPECT_LT(run.wheel_y(w, 0), 0.03 * q0);
+    EXPECT_NEAR(run.wheel_y(w + 1, 0), -run.wheel_y(w, 0), 1e-9 * q0);
+    EXPECT_NEAR(run.wheel_q(w, last) + run.wheel_q(w + 1, last), 2 * q0, 0.01 * q0) << run.wheel_names[w];
+  }
+  for (Eigen::Index a = 0; a < 4; ++a) {
+    EXPECT_LT(std::abs(run.axle_sum_y(a, last)), 0.02 * q0) << run.axle_names[a];
+    EXPECT_GT(run.axle_sum_y.row(a).cwiseAbs().maxCoeff(), 0.1 * q0) << run.axle_names[a];   // the shift loads it
+    EXPECT_NEAR(run.prudhomme_limit_n[a], 1e4 + 2 * q0 / 3, 1e-6);
+  }
+  bool csv = false;
+  for (const report::OutputFile& f : TimesimOutputFiles(run)) {
+    if (f.name == "wheel_rail.csv") {
+      csv = true;
+      EXPECT_NE(f.content.find("BOGIE1.WS1.left.Y/Q [-]"), std::string::npos);
+      EXPECT_NE(f.content.find("BOGIE2.WS2.sumY [N]"), std::string::npos);
+    }
+  }
+  EXPECT_TRUE(csv);
+}
+
+}  // namespace
+}  // namespace railfreq::studies
