@@ -7,8 +7,8 @@
 
 namespace {
 
-railfreq::analysis::LinearSystem Chain(int n) {
-  railfreq::analysis::LinearSystem s;
+railfreq::linearize::LinearSystem Chain(int n) {
+  railfreq::linearize::LinearSystem s;
   s.M = Eigen::MatrixXd::Zero(n, n);
   s.K = Eigen::MatrixXd::Zero(n, n);
   s.C = Eigen::MatrixXd::Zero(n, n);

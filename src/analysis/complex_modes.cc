@@ -12,7 +12,7 @@ namespace {
 
 using Complex = std::complex<double>;
 
-Mode MakeMode(Complex lambda, Eigen::VectorXcd shape, const LinearSystem& s) {
+Mode MakeMode(Complex lambda, Eigen::VectorXcd shape, const linearize::LinearSystem& s) {
   Mode mode;
   mode.eigenvalue = lambda;
   const double mag = std::abs(lambda);
@@ -54,7 +54,7 @@ void KeepUpperHalf(std::vector<Mode>* modes) {
   *modes = std::move(kept);
 }
 
-ModesResult Reduced(const LinearSystem& s) {
+ModesResult Reduced(const linearize::LinearSystem& s) {
   ModesResult result;
   const int n = s.num_dofs();
   std::vector<int> massive, massless;
@@ -72,7 +72,7 @@ ModesResult Reduced(const LinearSystem& s) {
   const Eigen::MatrixXd m11 = block(s.M, massive, massive);
   Eigen::FullPivLU<Eigen::MatrixXd> m_lu(m11);
   if (n1 > 0 && !m_lu.isInvertible()) {
-    result.status = SolveStatus::kSingular;
+    result.status = core::SolveStatus::kSingular;
     result.message = "mass matrix of the DOFs with mass is singular";
     return result;
   }
@@ -87,7 +87,7 @@ ModesResult Reduced(const LinearSystem& s) {
   if (n0 > 0) {
     Eigen::FullPivLU<Eigen::MatrixXd> c_lu(c00);
     if (!c_lu.isInvertible()) {
-      result.status = SolveStatus::kSingular;
+      result.status = core::SolveStatus::kSingular;
       result.message = "a massless DOF has no damping coupling (C00 singular): it is not a "
                        "first-order state";
       return result;
@@ -113,7 +113,7 @@ ModesResult Reduced(const LinearSystem& s) {
   }
   Eigen::EigenSolver<Eigen::MatrixXd> es(S, true);
   if (es.info() != Eigen::Success) {
-    result.status = SolveStatus::kNoConvergence;
+    result.status = core::SolveStatus::kNoConvergence;
     result.message = "eigenvalue iteration (real Schur) did not converge";
     return result;
   }
@@ -128,13 +128,13 @@ ModesResult Reduced(const LinearSystem& s) {
   return result;
 }
 
-ModesResult Generalized(const LinearSystem& s) {
+ModesResult Generalized(const linearize::LinearSystem& s) {
   ModesResult result;
   const int n = s.num_dofs();
-  const FirstOrderSystem f = FirstOrderForm(s);
+  const linearize::FirstOrderSystem f = linearize::FirstOrderForm(s);
   Eigen::GeneralizedEigenSolver<Eigen::MatrixXd> ges(f.A, f.E, true);
   if (ges.info() != Eigen::Success) {
-    result.status = SolveStatus::kNoConvergence;
+    result.status = core::SolveStatus::kNoConvergence;
     result.message = "QZ iteration did not converge";
     return result;
   }
@@ -152,9 +152,9 @@ ModesResult Generalized(const LinearSystem& s) {
 
 }  // namespace
 
-ModesResult ComputeModes(const LinearSystem& system, EigenMethod method) {
+ModesResult ComputeModes(const linearize::LinearSystem& system, EigenMethod method) {
   if (!system.M.allFinite() || !system.C.allFinite() || !system.K.allFinite()) {
-    return {SolveStatus::kInvalidInput, "non-finite matrix coefficient", {}};
+    return {core::SolveStatus::kInvalidInput, "non-finite matrix coefficient", {}};
   }
   return method == EigenMethod::kReduced ? Reduced(system) : Generalized(system);
 }

@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "railfreq/analysis/mode_tracking.h"
-#include "railfreq/analysis/solve_status.h"
+#include "railfreq/core/solve_status.h"
 
 namespace railfreq::analysis {
 namespace {

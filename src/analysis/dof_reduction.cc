@@ -6,7 +6,7 @@
 #include <Eigen/LU>
 #include <fmt/format.h>
 
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 
 namespace railfreq::analysis {
 namespace {
@@ -27,8 +27,8 @@ std::vector<int> AllColumns(const Eigen::MatrixXd& a) {
 }
 
 // The system restricted to DOFs `keep`, matrices given.
-LinearSystem Restrict(const LinearSystem& s, const std::vector<int>& keep) {
-  LinearSystem r;
+linearize::LinearSystem Restrict(const linearize::LinearSystem& s, const std::vector<int>& keep) {
+  linearize::LinearSystem r;
   r.M = Select(s.M, keep, keep);
   r.C = Select(s.C, keep, keep);
   r.K = Select(s.K, keep, keep);
@@ -43,7 +43,7 @@ LinearSystem Restrict(const LinearSystem& s, const std::vector<int>& keep) {
 
 }  // namespace
 
-LinearSystem RemoveDofs(const LinearSystem& system, const std::vector<int>& dofs) {
+linearize::LinearSystem RemoveDofs(const linearize::LinearSystem& system, const std::vector<int>& dofs) {
   const int n = system.num_dofs();
   std::vector<bool> removed(n, false);
   for (int d : dofs) {
@@ -59,7 +59,7 @@ LinearSystem RemoveDofs(const LinearSystem& system, const std::vector<int>& dofs
   return Restrict(system, keep);
 }
 
-std::vector<int> MasslessDofs(const LinearSystem& s) {
+std::vector<int> MasslessDofs(const linearize::LinearSystem& s) {
   std::vector<int> out;
   for (int i = 0; i < s.num_dofs(); ++i) {
     if (s.M.row(i).isZero(0.0) && s.M.col(i).isZero(0.0)) out.push_back(i);
@@ -67,7 +67,7 @@ std::vector<int> MasslessDofs(const LinearSystem& s) {
   return out;
 }
 
-LinearSystem WithoutDamping(const LinearSystem& system) {
+linearize::LinearSystem WithoutDamping(const linearize::LinearSystem& system) {
   const std::vector<int> q0 = MasslessDofs(system);
   std::vector<int> q1;
   for (int i = 0, j = 0; i < system.num_dofs(); ++i) {
@@ -77,14 +77,14 @@ LinearSystem WithoutDamping(const LinearSystem& system) {
       q1.push_back(i);
     }
   }
-  LinearSystem r = Restrict(system, q1);
+  linearize::LinearSystem r = Restrict(system, q1);
   r.C.setZero();
   r.Cu.setZero();
   if (q0.empty()) return r;
   const Eigen::MatrixXd k00 = Select(system.K, q0, q0);
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(k00);
   if (!lu.isInvertible()) {
-    throw NumericalError(SolveStatus::kSingular,
+    throw core::NumericalError(core::SolveStatus::kSingular,
                          fmt::format("without damping, the {} massless DOFs (e.g. '{}') are held "
                                      "by no stiffness: K00 is singular",
                                      q0.size(), system.dof_names.at(q0[0])));

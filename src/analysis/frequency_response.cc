@@ -10,16 +10,6 @@
 
 namespace railfreq::analysis {
 
-const char* ToString(SolveStatus status) {
-  switch (status) {
-    case SolveStatus::kSuccess: return "success";
-    case SolveStatus::kSingular: return "singular matrix";
-    case SolveStatus::kNoConvergence: return "no convergence";
-    case SolveStatus::kInvalidInput: return "invalid input";
-  }
-  return "?";
-}
-
 bool FrequencyResponseOptions::IsValid(std::string* why) const {
   if (!(min_rcond >= 0.0 && min_rcond < 1.0)) {
     if (why) *why = "min_rcond must be in [0, 1)";
@@ -28,13 +18,13 @@ bool FrequencyResponseOptions::IsValid(std::string* why) const {
   return true;
 }
 
-Eigen::VectorXcd FrequencyResponse::Output(const OutputMap& output) const {
+Eigen::VectorXcd FrequencyResponse::Output(const linearize::OutputMap& output) const {
   Eigen::VectorXcd y = (output.Cq.cast<std::complex<double>>() * q).transpose();
   if (output.Du.size() > 0) y += (output.Du.cast<std::complex<double>>() * u).transpose();
   return y;
 }
 
-Eigen::VectorXcd TrackInputPhasors(const LinearSystem& system, double frequency_hz,
+Eigen::VectorXcd TrackInputPhasors(const linearize::LinearSystem& system, double frequency_hz,
                                    double speed_mps) {
   if (!(speed_mps > 0.0)) throw std::invalid_argument("TrackInputPhasors: speed must be > 0");
   const int m = system.num_inputs();
@@ -57,7 +47,7 @@ bool AllFinite(const Eigen::MatrixXcd& x) {
   return x.real().allFinite() && x.imag().allFinite();
 }
 
-FrequencyResponse Fail(FrequencyResponse r, SolveStatus status, std::string message) {
+FrequencyResponse Fail(FrequencyResponse r, core::SolveStatus status, std::string message) {
   r.status = status;
   r.message = std::move(message);
   return r;
@@ -65,7 +55,7 @@ FrequencyResponse Fail(FrequencyResponse r, SolveStatus status, std::string mess
 
 }  // namespace
 
-std::vector<FrequencyResponse> SolveFrequencyResponses(const LinearSystem& s,
+std::vector<FrequencyResponse> SolveFrequencyResponses(const linearize::LinearSystem& s,
                                                       const std::vector<double>& frequencies_hz,
                                                       const std::vector<InputAmplitudes>& inputs,
                                                       const FrequencyResponseOptions& options) {
@@ -79,19 +69,19 @@ std::vector<FrequencyResponse> SolveFrequencyResponses(const LinearSystem& s,
     x.q.resize(n, nf);
     x.u.resize(m, nf);
   }
-  auto fail = [&](SolveStatus status, const std::string& message) {
+  auto fail = [&](core::SolveStatus status, const std::string& message) {
     for (FrequencyResponse& x : r) x = Fail(std::move(x), status, message);
     return r;
   };
   std::string why;
-  if (!options.IsValid(&why)) return fail(SolveStatus::kInvalidInput, why);
+  if (!options.IsValid(&why)) return fail(core::SolveStatus::kInvalidInput, why);
   if (s.K.rows() != n || s.C.rows() != n || s.K.cols() != n || s.C.cols() != n ||
       s.Ku.rows() != n || s.Cu.rows() != n || s.Cu.cols() != m) {
-    return fail(SolveStatus::kInvalidInput, "inconsistent matrix sizes");
+    return fail(core::SolveStatus::kInvalidInput, "inconsistent matrix sizes");
   }
   if (!s.M.allFinite() || !s.C.allFinite() || !s.K.allFinite() || !s.Ku.allFinite() ||
       !s.Cu.allFinite()) {
-    return fail(SolveStatus::kInvalidInput, "non-finite matrix coefficient");
+    return fail(core::SolveStatus::kInvalidInput, "non-finite matrix coefficient");
   }
 
   // Sparse pattern: union of the nonzeros of M, C, K, kept identical at every
@@ -118,7 +108,7 @@ std::vector<FrequencyResponse> SolveFrequencyResponses(const LinearSystem& s,
     for (int c = 0; c < cases; ++c) {
       const Eigen::VectorXcd uk = inputs[c](f);
       if (uk.size() != m) {
-        return fail(SolveStatus::kInvalidInput,
+        return fail(core::SolveStatus::kInvalidInput,
                     fmt::format("input amplitudes have size {}, system has {} inputs", uk.size(), m));
       }
       r[c].u.col(k) = uk;
@@ -131,7 +121,7 @@ std::vector<FrequencyResponse> SolveFrequencyResponses(const LinearSystem& s,
       Eigen::PartialPivLU<Eigen::MatrixXcd> lu(a);
       const double rcond = n > 0 ? lu.rcond() : 1.0;
       if (!(rcond >= options.min_rcond)) {
-        return fail(SolveStatus::kSingular,
+        return fail(core::SolveStatus::kSingular,
                     fmt::format("dynamic stiffness K − ω²M + iωC is singular at f = {:.6g} Hz "
                                 "(reciprocal condition {:.3g})",
                                 f, rcond));
@@ -148,7 +138,7 @@ std::vector<FrequencyResponse> SolveFrequencyResponses(const LinearSystem& s,
       if (k == 0) umfpack.analyzePattern(a_sparse);
       umfpack.factorize(a_sparse);
       if (umfpack.info() != Eigen::Success) {
-        return fail(SolveStatus::kSingular,
+        return fail(core::SolveStatus::kSingular,
                     fmt::format("UMFPACK: dynamic stiffness K − ω²M + iωC is singular at "
                                 "f = {:.6g} Hz (status {})",
                                 f, umfpack.umfpackFactorizeReturncode()));
@@ -156,14 +146,14 @@ std::vector<FrequencyResponse> SolveFrequencyResponses(const LinearSystem& s,
       qk = umfpack.solve(rhs);
     }
     if (!AllFinite(qk)) {
-      return fail(SolveStatus::kSingular, fmt::format("non-finite solution at f = {:.6g} Hz", f));
+      return fail(core::SolveStatus::kSingular, fmt::format("non-finite solution at f = {:.6g} Hz", f));
     }
     for (int c = 0; c < cases; ++c) r[c].q.col(k) = qk.col(c);
   }
   return r;
 }
 
-FrequencyResponse SolveFrequencyResponse(const LinearSystem& s,
+FrequencyResponse SolveFrequencyResponse(const linearize::LinearSystem& s,
                                          const std::vector<double>& frequencies_hz,
                                          const InputAmplitudes& inputs,
                                          const FrequencyResponseOptions& options) {

@@ -12,32 +12,32 @@ using Complex = std::complex<double>;
 
 }  // namespace
 
-RandomResponse SolveRandomResponse(const LinearSystem& s, const std::vector<RandomOutput>& outputs,
+RandomResponse SolveRandomResponse(const linearize::LinearSystem& s, const std::vector<RandomOutput>& outputs,
                                    const std::vector<double>& f,
                                    const std::vector<RandomComponent>& components,
                                    double speed_mps, const FrequencyResponseOptions& options) {
   RandomResponse r;
   r.frequencies_hz = f;
   r.psd = Eigen::MatrixXd::Zero(static_cast<int>(outputs.size()), static_cast<int>(f.size()));
-  auto fail = [&](SolveStatus st, const std::string& m) {
+  auto fail = [&](core::SolveStatus st, const std::string& m) {
     r.status = st;
     r.message = m;
     return r;
   };
   if (!(speed_mps > 0.0) || !std::isfinite(speed_mps)) {
-    return fail(SolveStatus::kInvalidInput, fmt::format("speed must be > 0, got {}", speed_mps));
+    return fail(core::SolveStatus::kInvalidInput, fmt::format("speed must be > 0, got {}", speed_mps));
   }
   const int m = s.num_inputs();
   for (const RandomComponent& c : components) {
     if (c.gains.size() != m || !c.temporal_psd) {
-      return fail(SolveStatus::kInvalidInput,
+      return fail(core::SolveStatus::kInvalidInput,
                   fmt::format("component '{}': needs {} gains and a PSD", c.name, m));
     }
   }
   for (const RandomOutput& o : outputs) {
     if (o.map.Cq.size() != s.num_dofs() || (o.map.Du.size() != 0 && o.map.Du.size() != m) ||
         o.derivative < 0) {
-      return fail(SolveStatus::kInvalidInput, "output '" + o.map.name + "': inconsistent sizes");
+      return fail(core::SolveStatus::kInvalidInput, "output '" + o.map.name + "': inconsistent sizes");
     }
   }
   double x_lead = -INFINITY;
@@ -64,7 +64,7 @@ RandomResponse SolveRandomResponse(const LinearSystem& s, const std::vector<Rand
         const double gain = std::pow(w, 2 * outputs[o].derivative);   // |iω|^(2r)
         const double sc = components[c].temporal_psd(f[k]);
         if (!(sc >= 0.0) || !std::isfinite(sc)) {
-          return fail(SolveStatus::kInvalidInput,
+          return fail(core::SolveStatus::kInvalidInput,
                       fmt::format("component '{}': PSD at {} Hz is {}", components[c].name, f[k], sc));
         }
         r.psd(static_cast<int>(o), static_cast<int>(k)) += std::norm(y[k]) * gain * sc;

@@ -31,7 +31,7 @@ struct StateForm {
   Eigen::MatrixXd A, B, B1;
 };
 
-SolveStatus BuildStateForm(const LinearSystem& s, StateForm* f, std::string* why) {
+core::SolveStatus BuildStateForm(const linearize::LinearSystem& s, StateForm* f, std::string* why) {
   const int n = s.num_dofs(), m = s.num_inputs();
   for (int i = 0; i < n; ++i) {
     (s.M.row(i).cwiseAbs().maxCoeff() > 0.0 ? f->massive : f->massless).push_back(i);
@@ -43,7 +43,7 @@ SolveStatus BuildStateForm(const LinearSystem& s, StateForm* f, std::string* why
   Eigen::FullPivLU<Eigen::MatrixXd> m_lu(Block(s.M, p1, p1));
   if (n1 > 0 && !m_lu.isInvertible()) {
     *why = "mass matrix of the DOFs with mass is singular";
-    return SolveStatus::kSingular;
+    return core::SolveStatus::kSingular;
   }
   const Eigen::MatrixXd c11 = Block(s.C, p1, p1), c10 = Block(s.C, p1, p0),
                         c01 = Block(s.C, p0, p1), c00 = Block(s.C, p0, p0);
@@ -60,7 +60,7 @@ SolveStatus BuildStateForm(const LinearSystem& s, StateForm* f, std::string* why
     if (!c_lu.isInvertible()) {
       *why = "a massless DOF has no damping coupling (C00 singular): it is not a first-order "
              "state";
-      return SolveStatus::kSingular;
+      return core::SolveStatus::kSingular;
     }
     pq1 = -c_lu.solve(k01);
     pv1 = -c_lu.solve(c01);
@@ -88,14 +88,14 @@ SolveStatus BuildStateForm(const LinearSystem& s, StateForm* f, std::string* why
     f->B.block(2 * n1, 0, n0, m) = r;
     f->B1.block(2 * n1, 0, n0, m) = r1;
   }
-  return SolveStatus::kSuccess;
+  return core::SolveStatus::kSuccess;
 }
 
 bool Finite(const Eigen::MatrixXd& x) { return x.allFinite(); }
 
 }  // namespace
 
-SampledInputs SampleTrackInputs(const LinearSystem& s, const std::vector<TrackProfile>& profiles,
+SampledInputs SampleTrackInputs(const linearize::LinearSystem& s, const std::vector<TrackProfile>& profiles,
                                 double speed_mps, double start_time_s, double time_step_s,
                                 int num_samples, int max_derivative) {
   if (!(speed_mps > 0.0) || !std::isfinite(speed_mps) || !(time_step_s > 0.0) ||
@@ -142,10 +142,10 @@ SampledInputs SampleTrackInputs(const LinearSystem& s, const std::vector<TrackPr
   return in;
 }
 
-TimeResponse SolveTimeResponse(const LinearSystem& s, const std::vector<RandomOutput>& outputs,
+TimeResponse SolveTimeResponse(const linearize::LinearSystem& s, const std::vector<RandomOutput>& outputs,
                                const SampledInputs& in) {
   TimeResponse r;
-  auto fail = [&](SolveStatus st, const std::string& msg) {
+  auto fail = [&](core::SolveStatus st, const std::string& msg) {
     r.status = st;
     r.message = msg;
     r.times_s.clear();
@@ -156,46 +156,46 @@ TimeResponse SolveTimeResponse(const LinearSystem& s, const std::vector<RandomOu
   if (s.M.cols() != n || s.C.rows() != n || s.C.cols() != n || s.K.rows() != n ||
       s.K.cols() != n || s.Ku.rows() != n ||
       (s.Cu.size() != 0 && (s.Cu.rows() != n || s.Cu.cols() != m))) {
-    return fail(SolveStatus::kInvalidInput, "system matrices have inconsistent sizes");
+    return fail(core::SolveStatus::kInvalidInput, "system matrices have inconsistent sizes");
   }
   if (!Finite(s.M) || !Finite(s.C) || !Finite(s.K) || !Finite(s.Ku) || !Finite(s.Cu)) {
-    return fail(SolveStatus::kInvalidInput, "system matrices hold non-finite coefficients");
+    return fail(core::SolveStatus::kInvalidInput, "system matrices hold non-finite coefficients");
   }
   if (!(in.time_step_s > 0.0) || !std::isfinite(in.time_step_s) ||
       !std::isfinite(in.start_time_s)) {
-    return fail(SolveStatus::kInvalidInput,
+    return fail(core::SolveStatus::kInvalidInput,
                 fmt::format("time step must be > 0 and finite, got {} s", in.time_step_s));
   }
   const int ns_samples = in.num_samples();
-  if (ns_samples < 1) return fail(SolveStatus::kInvalidInput, "no input samples");
+  if (ns_samples < 1) return fail(core::SolveStatus::kInvalidInput, "no input samples");
   int max_r = 0;
   for (const RandomOutput& o : outputs) {
     if (o.map.Cq.size() != n || (o.map.Du.size() != 0 && o.map.Du.size() != m) ||
         o.derivative < 0) {
-      return fail(SolveStatus::kInvalidInput, "output '" + o.map.name + "': inconsistent sizes");
+      return fail(core::SolveStatus::kInvalidInput, "output '" + o.map.name + "': inconsistent sizes");
     }
     max_r = std::max(max_r, o.derivative);
   }
   if (static_cast<int>(in.derivatives.size()) < max_r + 1) {
-    return fail(SolveStatus::kInvalidInput,
+    return fail(core::SolveStatus::kInvalidInput,
                 fmt::format("outputs need input derivatives up to order {}, {} given", max_r,
                             static_cast<int>(in.derivatives.size()) - 1));
   }
   for (size_t d = 0; d < in.derivatives.size(); ++d) {
     if (in.derivatives[d].rows() != m || in.derivatives[d].cols() != ns_samples) {
-      return fail(SolveStatus::kInvalidInput,
+      return fail(core::SolveStatus::kInvalidInput,
                   fmt::format("input derivative {} is {}x{}, expected {}x{}", d,
                               in.derivatives[d].rows(), in.derivatives[d].cols(), m, ns_samples));
     }
     if (!Finite(in.derivatives[d])) {
-      return fail(SolveStatus::kInvalidInput,
+      return fail(core::SolveStatus::kInvalidInput,
                   fmt::format("input derivative {} holds non-finite samples", d));
     }
   }
   StateForm f;
   std::string why;
-  const SolveStatus st = BuildStateForm(s, &f, &why);
-  if (st != SolveStatus::kSuccess) return fail(st, why);
+  const core::SolveStatus st = BuildStateForm(s, &f, &why);
+  if (st != core::SolveStatus::kSuccess) return fail(st, why);
   const int ns = static_cast<int>(f.A.rows());
   const int n1 = static_cast<int>(f.massive.size());
   const double h = in.time_step_s;
@@ -207,7 +207,7 @@ TimeResponse SolveTimeResponse(const LinearSystem& s, const std::vector<RandomOu
   big.block(ns, ns + m, m, m).setIdentity();
   const Eigen::MatrixXd e = big.exp();
   if (!Finite(e)) {
-    return fail(SolveStatus::kNoConvergence,
+    return fail(core::SolveStatus::kNoConvergence,
                 fmt::format("the matrix exponential of the {}-state system over h = {} s is not "
                             "finite",
                             ns, h));
@@ -220,7 +220,7 @@ TimeResponse SolveTimeResponse(const LinearSystem& s, const std::vector<RandomOu
   Eigen::MatrixXd ox(no, ns);
   std::vector<std::vector<Eigen::RowVectorXd>> od(no);
   for (int o = 0; o < no; ++o) {
-    const OutputMap& map = outputs[o].map;
+    const linearize::OutputMap& map = outputs[o].map;
     const int rr = outputs[o].derivative;
     Eigen::RowVectorXd cx = Eigen::RowVectorXd::Zero(ns);
     for (int i = 0; i < n1; ++i) cx[i] = map.Cq[f.massive[i]];
@@ -257,7 +257,7 @@ TimeResponse SolveTimeResponse(const LinearSystem& s, const std::vector<RandomOu
     }
   }
   if (!Finite(r.outputs)) {
-    return fail(SolveStatus::kNoConvergence,
+    return fail(core::SolveStatus::kNoConvergence,
                 "the response is not finite (an unstable system grew beyond the range of "
                 "double)");
   }

@@ -18,7 +18,7 @@ bool AllFinite(const Eigen::MatrixXcd& x) { return x.real().allFinite() && x.ima
 
 }  // namespace
 
-CoupledFrequencyResponse SolveCoupledFrequencyResponse(const LinearSystem& s,
+CoupledFrequencyResponse SolveCoupledFrequencyResponse(const linearize::LinearSystem& s,
                                                        const TrackCoupling& coupling,
                                                        const std::vector<double>& frequencies_hz,
                                                        const IrregularityAmplitudes& irregularity,
@@ -34,30 +34,30 @@ CoupledFrequencyResponse SolveCoupledFrequencyResponse(const LinearSystem& s,
   r.force.resize(nc, nf);
   r.deflection.resize(nc, nf);
   r.irregularity.resize(nc, nf);
-  auto fail = [&](SolveStatus status, const std::string& message) {
+  auto fail = [&](core::SolveStatus status, const std::string& message) {
     r.vehicle.status = status;
     r.vehicle.message = message;
     return r;
   };
   std::string why;
-  if (!options.IsValid(&why)) return fail(SolveStatus::kInvalidInput, why);
+  if (!options.IsValid(&why)) return fail(core::SolveStatus::kInvalidInput, why);
   if (coupling.wheel_displacement.cols() != n || !coupling.compliance || !irregularity) {
-    return fail(SolveStatus::kInvalidInput,
+    return fail(core::SolveStatus::kInvalidInput,
                 "track coupling: W must have num_dofs columns and G(ω) and v̂ must be given");
   }
-  if (m > 0 && !inputs) return fail(SolveStatus::kInvalidInput, "the system has inputs: give û");
+  if (m > 0 && !inputs) return fail(core::SolveStatus::kInvalidInput, "the system has inputs: give û");
   const int nt = n + nc;
   Eigen::UmfPackLU<Eigen::SparseMatrix<Complex>> umfpack;
   for (int k = 0; k < nf; ++k) {
     const double f = frequencies_hz[k], w = 2.0 * M_PI * f;
     const Eigen::MatrixXcd g = coupling.compliance(w);
     if (g.rows() != nc || g.cols() != nc || !AllFinite(g)) {
-      return fail(SolveStatus::kInvalidInput,
+      return fail(core::SolveStatus::kInvalidInput,
                   fmt::format("track compliance G at f = {:.6g} Hz is not a finite {}×{} matrix",
                               f, nc, nc));
     }
     const Eigen::VectorXcd v = irregularity(f);
-    if (v.size() != nc) return fail(SolveStatus::kInvalidInput, "irregularity size != contacts");
+    if (v.size() != nc) return fail(core::SolveStatus::kInvalidInput, "irregularity size != contacts");
     // Balanced form: F = σ F', the contact rows multiplied by σ, with σ the scale of D,
     // so that D, σW and σ²G are all of the order of a stiffness (N/m) and the condition
     // estimate measures the problem, not its units.
@@ -73,7 +73,7 @@ CoupledFrequencyResponse SolveCoupledFrequencyResponse(const LinearSystem& s,
     Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(nt);
     if (m > 0) {
       const Eigen::VectorXcd u = inputs(f);
-      if (u.size() != m) return fail(SolveStatus::kInvalidInput, "input amplitudes size != inputs");
+      if (u.size() != m) return fail(core::SolveStatus::kInvalidInput, "input amplitudes size != inputs");
       r.vehicle.u.col(k) = u;
       rhs.head(n) = (s.Ku.cast<Complex>() + Complex(0.0, w) * s.Cu.cast<Complex>()) * u;
     }
@@ -83,7 +83,7 @@ CoupledFrequencyResponse SolveCoupledFrequencyResponse(const LinearSystem& s,
       Eigen::PartialPivLU<Eigen::MatrixXcd> lu(a);
       const double rcond = lu.rcond();
       if (!(rcond >= options.min_rcond)) {
-        return fail(SolveStatus::kSingular,
+        return fail(core::SolveStatus::kSingular,
                     fmt::format("vehicle–track system singular at f = {:.6g} Hz (reciprocal "
                                 "condition {:.3g})",
                                 f, rcond));
@@ -93,13 +93,13 @@ CoupledFrequencyResponse SolveCoupledFrequencyResponse(const LinearSystem& s,
       Eigen::SparseMatrix<Complex> sp = a.sparseView();
       umfpack.compute(sp);   // the pattern of G may change with ω: analyse every time
       if (umfpack.info() != Eigen::Success) {
-        return fail(SolveStatus::kSingular,
+        return fail(core::SolveStatus::kSingular,
                     fmt::format("UMFPACK: vehicle–track system singular at f = {:.6g} Hz", f));
       }
       x = umfpack.solve(rhs);
     }
     if (!AllFinite(x)) {
-      return fail(SolveStatus::kSingular, fmt::format("non-finite solution at f = {:.6g} Hz", f));
+      return fail(core::SolveStatus::kSingular, fmt::format("non-finite solution at f = {:.6g} Hz", f));
     }
     r.vehicle.q.col(k) = x.head(n);
     r.force.col(k) = sigma * x.tail(nc);

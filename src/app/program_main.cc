@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/deck/deck_error.h"
 
 namespace railfreq::app {
@@ -56,7 +56,7 @@ int ProgramMain(int argc, char** argv, const ProgramSpec& spec) {
   } catch (const deck::DeckError& e) {
     fmt::print(std::cerr, "{}\n", e.what());
     return 2;
-  } catch (const analysis::NumericalError& e) {
+  } catch (const core::NumericalError& e) {
     fmt::print(std::cerr, "railfreq-{}: numerical error: {}\n", spec.name, e.what());
     return 3;
   } catch (const std::exception& e) {
@@ -71,7 +71,7 @@ int RunReportingErrors(const std::string& name, const std::function<int()>& body
   } catch (const deck::DeckError& e) {
     fmt::print(std::cerr, "{}\n", e.what());
     return 2;
-  } catch (const analysis::NumericalError& e) {
+  } catch (const core::NumericalError& e) {
     fmt::print(std::cerr, "railfreq-{}: numerical error: {}\n", name, e.what());
     return 3;
   } catch (const std::invalid_argument& e) {

@@ -308,7 +308,7 @@ ContactState ContactGeometry::Solve(double y_m, const ContactSearchOptions& opti
   if (!std::isfinite(y_m)) throw std::invalid_argument("contact search: y is not finite");
   ContactState state;
   state.y_m = y_m;
-  auto fail = [&](analysis::SolveStatus status, std::string message) {
+  auto fail = [&](core::SolveStatus status, std::string message) {
     state.status = status;
     state.message = fmt::format("y = {} mm: {}", y_m * 1e3, message);
     return state;
@@ -333,7 +333,7 @@ ContactState ContactGeometry::Solve(double y_m, const ContactSearchOptions& opti
     };
     double h0 = h(0.0);
     if (!std::isfinite(h0)) {
-      return fail(analysis::SolveStatus::kNoConvergence,
+      return fail(core::SolveStatus::kNoConvergence,
                   fmt::format("the {} wheel does not lie over its rail profile",
                               std::isfinite(left.m) ? "right" : "left"));
     }
@@ -352,13 +352,13 @@ ContactState ContactGeometry::Solve(double y_m, const ContactSearchOptions& opti
         if (std::abs(a) >= kMaxRoll) break;
       }
       if (!std::isfinite(fb) || fa * fb > 0.0) {
-        return fail(analysis::SolveStatus::kNoConvergence,
+        return fail(core::SolveStatus::kNoConvergence,
                     fmt::format("no roll angle within ±{} rad lets both wheels touch", kMaxRoll));
       }
       const auto root = internal::FindRoot(h, a, fa, b, fb, options.roll_tolerance_m, 1e-15,
                                            options.max_roll_iterations);
       if (!root.converged) {
-        return fail(analysis::SolveStatus::kNoConvergence,
+        return fail(core::SolveStatus::kNoConvergence,
                     fmt::format("roll iteration did not converge in {} steps (|m_L − m_R| = {} m)",
                                 options.max_roll_iterations, std::abs(root.f)));
       }
@@ -387,7 +387,7 @@ ContactState ContactGeometry::Solve(double y_m, const ContactSearchOptions& opti
   left = MinimizeSide(*this, Side::kLeft, y_m, 0.0, step);
   right = MinimizeSide(*this, Side::kRight, y_m, 0.0, step);
   if (!std::isfinite(left.m) || !std::isfinite(right.m)) {
-    return fail(analysis::SolveStatus::kNoConvergence,
+    return fail(core::SolveStatus::kNoConvergence,
                 fmt::format("the {} wheel does not lie over its rail profile",
                             std::isfinite(left.m) ? "right" : "left"));
   }
@@ -472,7 +472,7 @@ ContactTable ComputeContactTable(const ContactGeometry& geometry, const std::vec
   ContactTable table;
   for (double y : y_m) {
     ContactState s = geometry.Solve(y, options);
-    if (s.status != analysis::SolveStatus::kSuccess) {
+    if (s.status != core::SolveStatus::kSuccess) {
       table.status = s.status;
       table.message = s.message;
       return table;

@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/contact/contact_report.h"
 #include "railfreq/contact/delta_r_io.h"
 #include "railfreq/contact/profile_io.h"
@@ -350,7 +350,7 @@ int ContactProgramMain(int argc, char** argv, std::ostream& out, std::ostream& e
   } catch (const ProfileError& e) {
     fmt::print(err, "{}\n", e.what());
     return 2;
-  } catch (const analysis::NumericalError& e) {
+  } catch (const core::NumericalError& e) {
     fmt::print(err, "railfreq-contact: numerical error: {}\n", e.what());
     return 3;
   } catch (const std::invalid_argument& e) {

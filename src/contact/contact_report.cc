@@ -15,7 +15,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/contact/hertz.h"
 #include "railfreq/contact/kalker.h"
 #include "railfreq/report/svg_plot.h"
@@ -202,8 +202,8 @@ ContactRun RunContact(const ContactRunInputs& in) {
     run.geometry.emplace(*in.setup);
     const ContactGeometry& g = *run.geometry;
     run.table = ComputeContactTable(g, in.y_m, in.search);
-    if (run.table.status != analysis::SolveStatus::kSuccess) {
-      throw analysis::NumericalError(run.table.status, "contact search: " + run.table.message);
+    if (run.table.status != core::SolveStatus::kSuccess) {
+      throw core::NumericalError(run.table.status, "contact search: " + run.table.message);
     }
     run.delta_r.emplace(run.table.Y(), run.table.DeltaR());
     run.e0_m = in.e0_m ? *in.e0_m : g.HalfNominalContactDistance();

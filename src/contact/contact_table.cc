@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/contact/hertz.h"
 
 namespace railfreq::contact {
@@ -72,8 +72,8 @@ ContactLookupTable ContactLookupTable::Compute(const ContactGeometry& geometry,
   t.step_ = o.step_m;
   t.y_ = SymmetricGrid(o.half_range_m, o.step_m);
   const ContactTable raw = ComputeContactTable(geometry, t.y_, o.search);
-  if (raw.status != analysis::SolveStatus::kSuccess) {
-    throw analysis::NumericalError(
+  if (raw.status != core::SolveStatus::kSuccess) {
+    throw core::NumericalError(
         raw.status, fmt::format("contact lookup table: contact search failed at y = {:.4g} mm: {}",
                                 1e3 * t.y_[raw.states.size()], raw.message));
   }
@@ -108,8 +108,8 @@ ContactLookupTable ContactLookupTable::Compute(const ContactGeometry& geometry,
       try {
         h = SolveHertz(c, o.reference_normal_load_n, o.kalker.wheel, o.kalker.rail);
       } catch (const std::invalid_argument& e) {
-        throw analysis::NumericalError(
-            analysis::SolveStatus::kInvalidInput,
+        throw core::NumericalError(
+            core::SolveStatus::kInvalidInput,
             fmt::format("contact lookup table: Hertz at y = {:.4g} mm, {} wheel: {}",
                         1e3 * t.y_[i], ToString(static_cast<Side>(side)), e.what()));
       }

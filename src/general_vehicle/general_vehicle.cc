@@ -335,7 +335,7 @@ GeneralVehicle BuildGeneralVehicle(const VehicleInputs& inputs, const GeneralVeh
   return Builder(inputs, options).Build();
 }
 
-analysis::ModeLabeling LabelingFor(const GeneralVehicle& gv, const analysis::LinearSystem& system) {
+analysis::ModeLabeling LabelingFor(const GeneralVehicle& gv, const linearize::LinearSystem& system) {
   analysis::ModeLabeling l;
   l.bodies = gv.labeling.bodies;
   for (const std::string& name : system.dof_names) {

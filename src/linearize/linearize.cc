@@ -50,7 +50,7 @@ ForceJacobians FiniteDifferenceJacobians(const model::Vehicle& vehicle,
   return jac;
 }
 
-analysis::LinearSystem Linearize(const model::Vehicle& vehicle, const LinearizeOptions& options) {
+linearize::LinearSystem Linearize(const model::Vehicle& vehicle, const LinearizeOptions& options) {
   const int n = vehicle.num_dofs();
   const int m = vehicle.num_inputs();
   const Eigen::VectorXd q0 = options.q0.size() == n ? options.q0 : Eigen::VectorXd::Zero(n);
@@ -78,7 +78,7 @@ analysis::LinearSystem Linearize(const model::Vehicle& vehicle, const LinearizeO
     }
   }
 
-  analysis::LinearSystem sys;
+  linearize::LinearSystem sys;
   sys.M = vehicle.MassMatrix();
   sys.K = -jac.dq;
   sys.C = -jac.dqd;

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/contact/delta_r_function.h"
 #include "railfreq/contact/equivalent_conicity.h"
 
@@ -39,8 +39,8 @@ bool QuasiLinearContactOptions::IsValid(std::string* why) const {
 
 namespace {
 
-using analysis::NumericalError;
-using analysis::SolveStatus;
+using core::NumericalError;
+using core::SolveStatus;
 using contact::Side;
 
 double Radius(double curvature, double sign) {
@@ -60,8 +60,8 @@ QuasiLinearContact QuasiLineariseContact(const contact::ContactGeometry& geometr
   const double half_range = std::ceil(wanted / o.table_step_m - 1e-9) * o.table_step_m;
   const std::vector<double> y = contact::SymmetricGrid(half_range, o.table_step_m);
   const contact::ContactTable table = contact::ComputeContactTable(geometry, y, o.search);
-  if (table.status != SolveStatus::kSuccess) {
-    throw NumericalError(table.status, "contact table: " + table.message);
+  if (table.status != core::SolveStatus::kSuccess) {
+    throw core::NumericalError(table.status, "contact table: " + table.message);
   }
   const std::vector<double> dr = table.DeltaR();
   const std::vector<double> dl = table.ContactAngle(Side::kLeft), dright = table.ContactAngle(Side::kRight);
@@ -82,7 +82,7 @@ QuasiLinearContact QuasiLineariseContact(const contact::ContactGeometry& geometr
     const contact::DeltaRFunction dtan_function(y, dtan);
     const auto reg = contact::RegressionEquivalentConicity(dtan_function, {o.amplitude_m});
     if (reg[0].status != contact::ConicityStatus::kOk) {
-      throw NumericalError(SolveStatus::kInvalidInput,
+      throw core::NumericalError(core::SolveStatus::kInvalidInput,
                            fmt::format("contact-angle regression at ŷ = {} mm: {}",
                                        1e3 * o.amplitude_m, contact::ToString(reg[0].status)));
     }
@@ -98,7 +98,7 @@ QuasiLinearContact QuasiLineariseContact(const contact::ContactGeometry& geometr
     }
     if (c[0].status != contact::ConicityStatus::kOk &&
         c[0].status != contact::ConicityStatus::kInfiniteWavelength) {
-      throw NumericalError(SolveStatus::kInvalidInput,
+      throw core::NumericalError(core::SolveStatus::kInvalidInput,
                            fmt::format("equivalent conicity at ŷ = {} mm: {}",
                                        1e3 * o.amplitude_m, contact::ToString(c[0].status)));
     }
@@ -107,7 +107,7 @@ QuasiLinearContact QuasiLineariseContact(const contact::ContactGeometry& geometr
                                 1e3 * o.amplitude_m);
   }
   if (!(lambda >= 0.0)) {
-    throw NumericalError(SolveStatus::kInvalidInput,
+    throw core::NumericalError(core::SolveStatus::kInvalidInput,
                          fmt::format("negative equivalent conicity {:.4g}", lambda));
   }
   const contact::ContactState& centre = table.states[mid];

@@ -10,7 +10,7 @@
 
 #include "railfreq/analysis/critical_speed.h"
 #include "railfreq/analysis/mode_labels.h"
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/studies/stability_study.h"
 #include "railfreq/timesim/vehicle_ode.h"
 
@@ -79,7 +79,7 @@ RampRecord Ramp(const general_vehicle::GeneralVehicle& gv, int signal, double am
     return hi - lo >= 0.02 * std::abs(amplitude);
   };
   const timesim::TimeHistory h = timesim::Integrate(ode, ode.State(q0, qd0), t, io, stop);
-  if (!h.ok()) throw analysis::NumericalError(h.status, h.message);
+  if (!h.ok()) throw core::NumericalError(h.status, h.message);
   RampRecord r;
   r.stats = h.stats;
   r.wall_time_s = h.wall_time_s;
@@ -148,9 +148,9 @@ CriticalRampComparison RunCriticalRamp(const general_vehicle::VehicleInputs& in,
   const analysis::CriticalSpeedResult lin = analysis::FindCriticalSpeed(
       [&](double v) { return StabilitySystem(gv, v, {}); }, co);
   if (lin.status == analysis::CriticalSpeedStatus::kNumericalFailure) {
-    throw analysis::NumericalError(analysis::SolveStatus::kNoConvergence, lin.message);
+    throw core::NumericalError(core::SolveStatus::kNoConvergence, lin.message);
   }
-  analysis::LinearSystem critical_sys;   // at V_c: the critical mode's DOFs and mass matrix
+  linearize::LinearSystem critical_sys;   // at V_c: the critical mode's DOFs and mass matrix
   if (lin.found()) {
     c.linear_critical_mps = lin.critical_speed_mps;
     c.linear_frequency_hz = lin.critical_mode.damped_frequency_hz;
@@ -164,7 +164,7 @@ CriticalRampComparison RunCriticalRamp(const general_vehicle::VehicleInputs& in,
     const analysis::CriticalSpeedResult d = analysis::FindCriticalSpeed(
         [&](double v) { return StabilitySystem(*deck_linear, v, {}); }, co);
     if (d.status == analysis::CriticalSpeedStatus::kNumericalFailure) {
-      throw analysis::NumericalError(analysis::SolveStatus::kNoConvergence, d.message);
+      throw core::NumericalError(core::SolveStatus::kNoConvergence, d.message);
     }
     if (d.found()) {
       c.deck_linear_critical_mps = d.critical_speed_mps;
@@ -267,7 +267,7 @@ CriticalRampComparison RunCriticalRamp(const general_vehicle::VehicleInputs& in,
     // envelope minimum is the critical mode's. Without a linear critical speed: the signal DOF.
     std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>> initial;
     if (lin.found()) {
-      const analysis::LinearSystem& sys = critical_sys;
+      const linearize::LinearSystem& sys = critical_sys;
       const analysis::Mode& m = lin.critical_mode;
       const double scale = c.up_amplitude_m / m.shape.cwiseAbs().maxCoeff();
       Eigen::VectorXd q = Eigen::VectorXd::Zero(gv.vehicle.num_dofs()), qd = q;

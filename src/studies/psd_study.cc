@@ -10,7 +10,7 @@
 #include <fmt/ostream.h>
 
 #include "railfreq/analysis/complex_modes.h"
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/analysis/random_response.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/psd/octave_bands.h"
@@ -101,7 +101,7 @@ std::vector<RidePointSpec> RidePoints(const general_vehicle::VehicleInputs& in, 
 
 // Columns of the full vehicle's DOFs mapped onto the reduced system's.
 Eigen::RowVectorXd Reduce(const Eigen::RowVectorXd& full, const general_vehicle::GeneralVehicle& gv,
-                          const analysis::LinearSystem& sys) {
+                          const linearize::LinearSystem& sys) {
   Eigen::RowVectorXd r = Eigen::RowVectorXd::Zero(sys.num_dofs());
   for (int i = 0; i < sys.num_dofs(); ++i) r[i] = full[gv.vehicle.DofIndex(sys.dof_names[i])];
   return r;
@@ -167,7 +167,7 @@ PsdProblem BuildPsdProblem(const general_vehicle::VehicleInputs& in, const PsdOp
 
   const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(in);
   for (const std::string& note : gv.linearisation_notes) run.warnings.push_back(note);
-  analysis::LinearSystem& sys = problem.system;
+  linearize::LinearSystem& sys = problem.system;
   sys = StabilitySystem(gv, run.speed_mps, {});   // Linearize, BLOCK DOFs removed
   // A random response is a steady state only for a stable system.
   const analysis::ModesResult modes = analysis::ComputeModes(sys);
@@ -302,14 +302,14 @@ PsdProblem BuildPsdProblem(const general_vehicle::VehicleInputs& in, const PsdOp
 PsdRun RunPsd(const general_vehicle::VehicleInputs& in, const PsdOptions& options) {
   PsdProblem problem = BuildPsdProblem(in, options);
   PsdRun& run = problem.run;
-  const analysis::LinearSystem& sys = problem.system;
+  const linearize::LinearSystem& sys = problem.system;
   const std::vector<analysis::RandomOutput>& outputs = problem.outputs;
   const std::vector<double>& f = run.frequencies_hz;
   const size_t num_points = run.points.size();
   auto solve = [&](const std::vector<analysis::RandomComponent>& comps) {
     analysis::RandomResponse rr = analysis::SolveRandomResponse(sys, outputs, f, comps, run.speed_mps);
     if (!rr.ok()) {
-      throw analysis::NumericalError(rr.status, fmt::format("random response at V = {:.4g} m/s: {}",
+      throw core::NumericalError(rr.status, fmt::format("random response at V = {:.4g} m/s: {}",
                                                  run.speed_mps, rr.message));
     }
     return rr.psd;

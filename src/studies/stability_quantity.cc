@@ -8,7 +8,7 @@
 #include "railfreq/analysis/complex_modes.h"
 #include "railfreq/analysis/critical_speed.h"
 #include "railfreq/analysis/mode_labels.h"
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/deck/field_value.h"
 #include "railfreq/general_vehicle/general_vehicle.h"
 #include "railfreq/studies/stability_study.h"
@@ -48,7 +48,7 @@ StabilityQuantityValue EvaluateStabilityQuantity(
     const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(in);
     const StabilityOptions options;
     if (quantity.kind == StabilityQuantity::Kind::kMinDamping) {
-      const analysis::LinearSystem s = StabilitySystem(gv, quantity.speed_mps, options);
+      const linearize::LinearSystem s = StabilitySystem(gv, quantity.speed_mps, options);
       const analysis::ModesResult modes = analysis::ComputeModes(s);
       if (!modes.ok()) {
         out.status = "numerical_failure";
@@ -95,13 +95,13 @@ StabilityQuantityValue EvaluateStabilityQuantity(
     }
     out.message = r.message;
     if (r.found() || r.status == analysis::CriticalSpeedStatus::kBelowThresholdAtMinimum) {
-      const analysis::LinearSystem s = StabilitySystem(gv, r.critical_speed_mps, options);
+      const linearize::LinearSystem s = StabilitySystem(gv, r.critical_speed_mps, options);
       out.mode_label = analysis::LabelMode(r.critical_mode, s.M, general_vehicle::LabelingFor(gv, s));
       out.frequency_hz = r.critical_mode.damped_frequency_hz;
     }
     if (r.found()) out.value = r.critical_speed_mps;
     return out;
-  } catch (const analysis::NumericalError& e) {
+  } catch (const core::NumericalError& e) {
     out.status = "numerical_failure";
     out.message = e.what();
     return out;

@@ -12,7 +12,7 @@
 
 #include "railfreq/analysis/dof_reduction.h"
 #include "railfreq/analysis/mode_labels.h"
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/deck/field_value.h"
 #include "railfreq/linearize/linearize.h"
@@ -97,7 +97,7 @@ json ModeJson(const LabelledMode& m) {
 std::string Number(double v) { return fmt::format("{}", v); }
 
 /// The shape's components above 1e-3 (of the largest, which is 1): DOF, magnitude, phase.
-json ShapeJson(const analysis::Mode& mode, const analysis::LinearSystem& s) {
+json ShapeJson(const analysis::Mode& mode, const linearize::LinearSystem& s) {
   json out = json::array();
   for (Eigen::Index i = 0; i < mode.shape.size(); ++i) {
     const double mag = std::abs(mode.shape[i]);
@@ -168,9 +168,9 @@ SpeedRange ParseSpeedRange(const std::string& text, bool require_step, const std
   return {v[0], v[1], v[2]};
 }
 
-analysis::LinearSystem StabilitySystem(const general_vehicle::GeneralVehicle& model, double speed_mps,
+linearize::LinearSystem StabilitySystem(const general_vehicle::GeneralVehicle& model, double speed_mps,
                                        const StabilityOptions& options) {
-  analysis::LinearSystem s = linearize::Linearize(model.vehicle, linearize::LinearizeOptions::AtSpeed(speed_mps));
+  linearize::LinearSystem s = linearize::Linearize(model.vehicle, linearize::LinearizeOptions::AtSpeed(speed_mps));
   std::vector<int> removed = model.blocked_dofs;
   if (options.block_wheelsets) {
     removed.insert(removed.end(), model.wheelset_dofs.begin(), model.wheelset_dofs.end());
@@ -202,7 +202,7 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
   const analysis::ModeLabeling labeling = general_vehicle::LabelingFor(run.model, run.system);
   const analysis::ModesResult modes = analysis::ComputeModes(run.system);
   if (!modes.ok()) {
-    throw analysis::NumericalError(modes.status,
+    throw core::NumericalError(modes.status,
                                    fmt::format("eigenvalues at V = {} m/s: {}",
                                                run.design_speed_mps, modes.message));
   }
@@ -249,7 +249,7 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
     if (!o.IsValid(&why)) throw deck::DeckError(DeckEnd(inputs), "CRITICAL", "", why);
     analysis::CriticalSpeedResult res = analysis::FindCriticalSpeed(builder, o);
     if (res.status == analysis::CriticalSpeedStatus::kNumericalFailure) {
-      throw analysis::NumericalError(analysis::SolveStatus::kNoConvergence, res.message);
+      throw core::NumericalError(core::SolveStatus::kNoConvergence, res.message);
     }
     if (res.status == analysis::CriticalSpeedStatus::kInvalidOptions) {
       throw deck::DeckError(DeckEnd(inputs), "CRITICAL", "", res.message);

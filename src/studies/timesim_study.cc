@@ -12,7 +12,7 @@
 
 #include "railfreq/analysis/complex_modes.h"
 #include "railfreq/analysis/mode_labels.h"
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/model/profile_wheelset_contact.h"
 #include "railfreq/general_vehicle/general_vehicle.h"
@@ -197,9 +197,9 @@ void RunFrfComparison(const general_vehicle::VehicleInputs& in, const TimesimOpt
   if (out < 0) throw std::invalid_argument("--compare-frf: the car body has no such DOF");
   run->frf_output = fmt::format("{} per unit {} ({})", v.dofs()[out].name, psd::ToString(comp),
                                 comp == psd::Irregularity::kCrossLevel ? "m/rad" : "m/m");
-  const analysis::LinearSystem sys = StabilitySystem(gv, speed, {});
+  const linearize::LinearSystem sys = StabilitySystem(gv, speed, {});
   const analysis::ModesResult modes = analysis::ComputeModes(sys);
-  if (!modes.ok()) throw analysis::NumericalError(modes.status, modes.message);
+  if (!modes.ok()) throw core::NumericalError(modes.status, modes.message);
   double sigma = INFINITY;
   // Drift roots (free longitudinal motion, wheelset rotation: |λ| ≈ 0) are not excited by a
   // track sinusoid and are left out; every other root must decay.
@@ -222,7 +222,7 @@ void RunFrfComparison(const general_vehicle::VehicleInputs& in, const TimesimOpt
     const Eigen::VectorXcd u_hat =
         o.frf_amplitude * gains.cast<std::complex<double>>().cwiseProduct(analysis::TrackInputPhasors(sys, f, speed));
     const analysis::FrequencyResponse fr = analysis::SolveFrequencyResponse(sys, {f}, [&](double) { return u_hat; });
-    if (!fr.ok()) throw analysis::NumericalError(fr.status, fr.message);
+    if (!fr.ok()) throw core::NumericalError(fr.status, fr.message);
     FrfComparison c;
     c.frequency_hz = f;
     c.linear = fr.q(out_row, 0) / o.frf_amplitude;
@@ -240,7 +240,7 @@ void RunFrfComparison(const general_vehicle::VehicleInputs& in, const TimesimOpt
     std::vector<double> t(total + 1);
     for (int k = 0; k <= total; ++k) t[k] = k / (per_period * f);
     const timesim::TimeHistory h = timesim::Integrate(ode, Eigen::VectorXd::Zero(ode.size()), t, io);
-    if (!h.ok()) throw analysis::NumericalError(h.status, h.message);
+    if (!h.ok()) throw core::NumericalError(h.status, h.message);
     std::vector<double> tt, y;
     for (int k = spin * per_period; k <= total; ++k) {
       Eigen::VectorXd q, qd;
@@ -271,7 +271,7 @@ void ComparePsd(const general_vehicle::VehicleInputs& in, const general_vehicle:
     }
   }
   if (car < 0) throw std::invalid_argument("--compare-psd: the deck has no ROLE=CARBODY body");
-  const analysis::LinearSystem sys = StabilitySystem(gv, speed, {});
+  const linearize::LinearSystem sys = StabilitySystem(gv, speed, {});
   // Realised band (all components share the options).
   const psd::TrackRealisation& r0 = *track.random.front().second;
   const double f_lo = speed / r0.realised_max_wavelength_m(), f_hi = speed / r0.realised_min_wavelength_m();
@@ -319,7 +319,7 @@ void ComparePsd(const general_vehicle::VehicleInputs& in, const general_vehicle:
     names.push_back(v.dofs()[d].name);
   }
   const analysis::RandomResponse rr = analysis::SolveRandomResponse(sys, outs, f, comps, speed);
-  if (!rr.ok()) throw analysis::NumericalError(rr.status, rr.message);
+  if (!rr.ok()) throw core::NumericalError(rr.status, rr.message);
   const size_t start = run->times_s.size() / 10;
   const double dt = run->output_step_s;
   for (size_t o = 0; o < outs.size(); ++o) {
@@ -420,14 +420,14 @@ TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOpt
 
   // Decay comparison: the least-damped oscillatory mode below FMAX as the initial state.
   std::optional<analysis::Mode> decay_mode;
-  analysis::LinearSystem decay_sys;   // the linearised model of the decay comparison
+  linearize::LinearSystem decay_sys;   // the linearised model of the decay comparison
   std::string decay_label;
   if (o.compare_decay) {
     if (o.speed_ramp) throw std::invalid_argument("--compare-decay needs a constant speed");
     decay_sys = StabilitySystem(gv, run.speed_start_mps, {});
-    const analysis::LinearSystem& sys = decay_sys;
+    const linearize::LinearSystem& sys = decay_sys;
     const analysis::ModesResult modes = analysis::ComputeModes(sys);
-    if (!modes.ok()) throw analysis::NumericalError(modes.status, modes.message);
+    if (!modes.ok()) throw core::NumericalError(modes.status, modes.message);
     const analysis::ModeLabeling labeling = general_vehicle::LabelingFor(gv, sys);
     const std::string filter = Upper(o.decay_mode_filter);
     for (const analysis::Mode& m : modes.modes) {
@@ -575,7 +575,7 @@ TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOpt
   std::vector<double> times(steps + 1);
   for (int k = 0; k <= steps; ++k) times[k] = std::min(run.duration_s, k * run.output_step_s);
   const timesim::TimeHistory h = timesim::Integrate(ode, ode.State(q0, qd0), times, run.integrator, progress);
-  if (!h.ok()) throw analysis::NumericalError(h.status, h.message);
+  if (!h.ok()) throw core::NumericalError(h.status, h.message);
   run.stats = h.stats;
   run.wall_time_s = h.wall_time_s;
   run.times_s = h.times_s;

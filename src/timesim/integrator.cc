@@ -97,22 +97,22 @@ TimeHistory Integrate(const VehicleOde& ode, const Eigen::VectorXd& x0,
                       const std::vector<double>& times, const IntegratorOptions& o,
                       const OutputCallback& callback) {
   TimeHistory h;
-  auto fail = [&](analysis::SolveStatus s, const std::string& m) {
+  auto fail = [&](core::SolveStatus s, const std::string& m) {
     h.status = s;
     h.message = m;
     return h;
   };
   std::string why;
-  if (!o.IsValid(&why)) return fail(analysis::SolveStatus::kInvalidInput, "integrator options: " + why);
+  if (!o.IsValid(&why)) return fail(core::SolveStatus::kInvalidInput, "integrator options: " + why);
   const int n = ode.size();
   if (x0.size() != n || !x0.allFinite()) {
-    return fail(analysis::SolveStatus::kInvalidInput,
+    return fail(core::SolveStatus::kInvalidInput,
                 fmt::format("initial state: expected {} finite values, got {}", n, x0.size()));
   }
-  if (times.size() < 1) return fail(analysis::SolveStatus::kInvalidInput, "no output times");
+  if (times.size() < 1) return fail(core::SolveStatus::kInvalidInput, "no output times");
   for (size_t k = 1; k < times.size(); ++k) {
     if (!(times[k] > times[k - 1])) {
-      return fail(analysis::SolveStatus::kInvalidInput, "output times must increase strictly");
+      return fail(core::SolveStatus::kInvalidInput, "output times must increase strictly");
     }
   }
   const auto start = std::chrono::steady_clock::now();
@@ -126,7 +126,7 @@ TimeHistory Integrate(const VehicleOde& ode, const Eigen::VectorXd& x0,
   Cvode cv;
   std::string cvode_error;
   UserData data{&ode, {}, {}, {}, {}};
-  if (SUNContext_Create(nullptr, &cv.ctx) != 0) return fail(analysis::SolveStatus::kInvalidInput, "SUNContext_Create failed");
+  if (SUNContext_Create(nullptr, &cv.ctx) != 0) return fail(core::SolveStatus::kInvalidInput, "SUNContext_Create failed");
   cv.y = N_VNew_Serial(n, cv.ctx);
   cv.atol = N_VNew_Serial(n, cv.ctx);
   Eigen::Map<Eigen::VectorXd>(NV_DATA_S(cv.y), n) = x0;
@@ -146,14 +146,14 @@ TimeHistory Integrate(const VehicleOde& ode, const Eigen::VectorXd& x0,
   if (flag == CV_SUCCESS && o.analytic_jacobian) flag = CVodeSetJacFn(cv.mem, JacobianCallback);
   if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(cv.mem, o.max_steps);
   if (flag == CV_SUCCESS && o.max_step_s > 0.0) flag = CVodeSetMaxStep(cv.mem, o.max_step_s);
-  if (flag != CV_SUCCESS) return fail(analysis::SolveStatus::kInvalidInput, "CVODE set-up: " + cvode_error);
+  if (flag != CV_SUCCESS) return fail(core::SolveStatus::kInvalidInput, "CVODE set-up: " + cvode_error);
   for (size_t k = 1; k < times.size(); ++k) {
     sunrealtype t = 0.0;
     flag = CVode(cv.mem, times[k], cv.y, &t, CV_NORMAL);
     if (flag < 0) {
       h.states.conservativeResize(n, static_cast<Eigen::Index>(h.times_s.size()));
       const std::string m = !data.error.empty() ? data.error : cvode_error;
-      return fail(analysis::SolveStatus::kNoConvergence,
+      return fail(core::SolveStatus::kNoConvergence,
                   fmt::format("time integration stopped at t = {:.6g} s (CVODE flag {}): {}", t,
                               flag, m));
     }

@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 #include <umfpack.h>
 
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 
 namespace railfreq::track {
 
@@ -277,8 +277,8 @@ Eigen::MatrixXcd DiscreteRailModel::Receptances(const std::vector<double>& point
   double info[UMFPACK_INFO];
   umfpack_zl_defaults(control);
   auto singular = [&](const std::string& what) {
-    return analysis::NumericalError(
-        analysis::SolveStatus::kSingular,
+    return core::NumericalError(
+        core::SolveStatus::kSingular,
         fmt::format("DiscreteRailModel: UMFPACK: dynamic stiffness K + iωC − ω²M {} at "
                     "ω = {:.6g} rad/s (f = {:.6g} Hz)",
                     what, w, w / (2 * M_PI)));

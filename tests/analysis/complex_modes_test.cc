@@ -10,8 +10,8 @@ namespace {
 using testing::CompareRelative;
 using testing::kTightTol;
 
-LinearSystem Chain(int n) {
-  LinearSystem s;
+linearize::LinearSystem Chain(int n) {
+  linearize::LinearSystem s;
   s.M = Eigen::MatrixXd::Zero(n, n);
   s.K = Eigen::MatrixXd::Zero(n, n);
   s.C = Eigen::MatrixXd::Zero(n, n);
@@ -29,7 +29,7 @@ LinearSystem Chain(int n) {
 
 TEST(ComplexModesTest, DampedOscillatorClosedForm) {
   const double m = 3.0, k = 1.2e4, zeta = 0.15;
-  LinearSystem s = Chain(1);
+  linearize::LinearSystem s = Chain(1);
   s.M(0, 0) = m;
   s.K(0, 0) = k;
   s.C(0, 0) = 2 * zeta * std::sqrt(k * m);
@@ -46,7 +46,7 @@ TEST(ComplexModesTest, DampedOscillatorClosedForm) {
 }
 
 TEST(ComplexModesTest, ReducedAndGeneralizedRoutesAgree) {
-  const LinearSystem s = Chain(8);
+  const linearize::LinearSystem s = Chain(8);
   const auto a = ComputeModes(s, EigenMethod::kReduced);
   const auto b = ComputeModes(s, EigenMethod::kGeneralized);
   ASSERT_TRUE(a.ok() && b.ok());
@@ -67,7 +67,7 @@ TEST(ComplexModesTest, ReducedAndGeneralizedRoutesAgree) {
 
 TEST(ComplexModesTest, UndampedEigenfrequenciesOfTwoMassChainByHand) {
   // m1 = 10, m2 = 11, K = [2e4 −1e4; −1e4 2e4]: det(K − ω²M) = 0.
-  LinearSystem s = Chain(2);
+  linearize::LinearSystem s = Chain(2);
   s.C.setZero();
   const auto r = ComputeModes(s);
   ASSERT_TRUE(r.ok());

@@ -139,7 +139,7 @@ TEST(CriticalSpeedTest, PositiveThresholdGivesLowerSpeedBracketedByQuartic) {
 // 1-DOF oscillator (plus an uncoupled, always-stable second DOF) with c(V) = c0 (V−20)(V−40).
 LinearSystemBuilder DipBuilder(double c0) {
   return [c0](double v) {
-    LinearSystem s;
+    linearize::LinearSystem s;
     s.M = Eigen::Vector2d(2.0, 1.0).asDiagonal();
     s.K = Eigen::Vector2d(2.0 * 100.0, 400.0).asDiagonal();  // ω = 10 and 20 rad/s
     s.C = Eigen::Vector2d(c0 * (v - 20.0) * (v - 40.0), 4.0).asDiagonal();
@@ -194,7 +194,7 @@ TEST(CriticalSpeedTest, UnstableAtMinimumIsReported) {
 TEST(CriticalSpeedTest, NumericalFailureIsAStatusNotAnException) {
   LinearSystemBuilder dip = DipBuilder(0.01);
   LinearSystemBuilder bad = [dip](double v) {
-    LinearSystem s = dip(v);
+    linearize::LinearSystem s = dip(v);
     if (v > 10.0) s.K(0, 0) = std::numeric_limits<double>::quiet_NaN();
     return s;
   };
@@ -206,7 +206,7 @@ TEST(CriticalSpeedTest, NumericalFailureIsAStatusNotAnException) {
 }
 
 TEST(CriticalSpeedTest, BuilderExceptionsPropagate) {
-  const LinearSystemBuilder throws = [](double) -> LinearSystem {
+  const LinearSystemBuilder throws = [](double) -> linearize::LinearSystem {
     throw std::invalid_argument("bad vehicle");
   };
   EXPECT_THROW(FindCriticalSpeed(throws, Scan(1.0, 10.0, 1.0)), std::invalid_argument);

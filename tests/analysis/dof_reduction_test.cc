@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "railfreq/analysis/complex_modes.h"
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/linearize/linearize.h"
 #include "railfreq/model/linear_spring_damper.h"
 #include "railfreq/model/series_spring_damper.h"
@@ -33,8 +33,8 @@ model::Vehicle Chain(double k1, double k2, double ks, double c) {
 }
 
 TEST(DofReductionTest, RemoveDofsDeletesRowsAndColumns) {
-  const LinearSystem s = linearize::Linearize(Chain(100.0, 50.0, 30.0, 4.0), linearize::LinearizeOptions::AtSpeed(1.0));
-  const LinearSystem r = RemoveDofs(s, {0});
+  const linearize::LinearSystem s = linearize::Linearize(Chain(100.0, 50.0, 30.0, 4.0), linearize::LinearizeOptions::AtSpeed(1.0));
+  const linearize::LinearSystem r = RemoveDofs(s, {0});
   ASSERT_EQ(r.num_dofs(), s.num_dofs() - 1);
   EXPECT_EQ(r.dof_names[0], s.dof_names[1]);
   EXPECT_TRUE(testing::CompareMatrices(r.K, s.K.bottomRightCorner(2, 2), testing::kRoundoffTol));
@@ -46,9 +46,9 @@ TEST(DofReductionTest, RemoveDofsDeletesRowsAndColumns) {
 // of the two-mass chain with k1, k2 alone (closed form of the 2×2 problem).
 TEST(DofReductionTest, WithoutDampingEqualsTheChainWithoutTheSeriesElement) {
   const double k1 = 100.0, k2 = 50.0, m1 = 10.0, m2 = 2.0;
-  const LinearSystem s = linearize::Linearize(Chain(k1, k2, 30.0, 4.0), linearize::LinearizeOptions::AtSpeed(1.0));
+  const linearize::LinearSystem s = linearize::Linearize(Chain(k1, k2, 30.0, 4.0), linearize::LinearizeOptions::AtSpeed(1.0));
   ASSERT_EQ(MasslessDofs(s).size(), 1u);
-  const LinearSystem u = WithoutDamping(s);
+  const linearize::LinearSystem u = WithoutDamping(s);
   ASSERT_EQ(u.num_dofs(), 2);
   EXPECT_TRUE(u.C.isZero(0.0));
   Eigen::Matrix2d k;
@@ -75,8 +75,8 @@ TEST(DofReductionTest, WithoutDampingReportsANodeHeldOnlyByDampers) {
       2.0)));
   v.AddElement(std::make_shared<model::LinearSpringDamper>(model::LinearSpringDamper::Vertical(
       "k", Attachment::Ground(), Attachment::BodyPoint(a, {0, 0, 0}), 5.0, 0.0)));
-  const LinearSystem s = linearize::Linearize(v, linearize::LinearizeOptions::AtSpeed(1.0));
-  EXPECT_THROW(WithoutDamping(s), NumericalError);
+  const linearize::LinearSystem s = linearize::Linearize(v, linearize::LinearizeOptions::AtSpeed(1.0));
+  EXPECT_THROW(WithoutDamping(s), core::NumericalError);
 }
 
 }  // namespace

@@ -14,8 +14,8 @@ using testing::CompareRelative;
 using testing::kRoundoffTol;
 using testing::kTightTol;
 
-LinearSystem Sdof(double m, double c, double k) {
-  LinearSystem s;
+linearize::LinearSystem Sdof(double m, double c, double k) {
+  linearize::LinearSystem s;
   s.M = Eigen::MatrixXd::Constant(1, 1, m);
   s.C = Eigen::MatrixXd::Constant(1, 1, c);
   s.K = Eigen::MatrixXd::Constant(1, 1, k);
@@ -28,7 +28,7 @@ LinearSystem Sdof(double m, double c, double k) {
 TEST(FrequencyResponseTest, BaseExcitedOscillatorMatchesClosedForm) {
   const double m = 2.0, k = 800.0, zeta = 0.07;
   const double c = 2 * zeta * std::sqrt(k * m);
-  const LinearSystem s = Sdof(m, c, k);
+  const linearize::LinearSystem s = Sdof(m, c, k);
   const std::vector<double> f{0.01, 1.0, std::sqrt(k / m) / (2 * M_PI), 7.5, 100.0};
   const auto r = SolveFrequencyResponse(s, f, [](double) { return Eigen::VectorXcd::Ones(1); });
   ASSERT_TRUE(r.ok()) << r.message;
@@ -47,7 +47,7 @@ TEST(FrequencyResponseTest, BaseExcitedOscillatorMatchesClosedForm) {
 
 TEST(FrequencyResponseTest, DenseAndSparseBackEndsAgree) {
   const int n = 30, m = 4;
-  LinearSystem s;
+  linearize::LinearSystem s;
   Eigen::MatrixXd a = Eigen::MatrixXd::Random(n, n);
   s.M = (a * a.transpose()) + n * Eigen::MatrixXd::Identity(n, n);
   // Sparse-ish tridiagonal stiffness and damping.
@@ -72,7 +72,7 @@ TEST(FrequencyResponseTest, DenseAndSparseBackEndsAgree) {
 }
 
 TEST(FrequencyResponseTest, SeveralInputCasesShareOneFactorisationAndGiveTheSameNumbers) {
-  LinearSystem s = Sdof(2.0, 3.0, 800.0);
+  linearize::LinearSystem s = Sdof(2.0, 3.0, 800.0);
   s.Ku = Eigen::MatrixXd::Constant(1, 2, 400.0);
   s.Cu = Eigen::MatrixXd::Constant(1, 2, 1.5);
   s.input_x_m = {1.0, -1.0};
@@ -92,24 +92,24 @@ TEST(FrequencyResponseTest, SeveralInputCasesShareOneFactorisationAndGiveTheSame
   // A bad case fails all of them, with the reason.
   const InputAmplitudes bad = [](double) { return Eigen::VectorXcd::Ones(3); };
   const auto failed = SolveFrequencyResponses(s, f, {a, bad});
-  EXPECT_EQ(failed[0].status, SolveStatus::kInvalidInput);
-  EXPECT_EQ(failed[1].status, SolveStatus::kInvalidInput);
+  EXPECT_EQ(failed[0].status, core::SolveStatus::kInvalidInput);
+  EXPECT_EQ(failed[1].status, core::SolveStatus::kInvalidInput);
   EXPECT_NE(failed[0].message.find("size 3"), std::string::npos) << failed[0].message;
 }
 
 TEST(FrequencyResponseTest, SingularSystemIsReportedNotNaN) {
   // A free mass (no spring) at zero frequency: K − 0·M is singular.
-  LinearSystem s = Sdof(1.0, 0.0, 0.0);
+  linearize::LinearSystem s = Sdof(1.0, 0.0, 0.0);
   for (auto backend : {SolverBackend::kDense, SolverBackend::kSparse}) {
     const auto r = SolveFrequencyResponse(s, {0.0}, [](double) { return Eigen::VectorXcd::Ones(1); },
                                           {backend});
-    EXPECT_EQ(r.status, SolveStatus::kSingular);
+    EXPECT_EQ(r.status, core::SolveStatus::kSingular);
     EXPECT_NE(r.message.find("singular"), std::string::npos) << r.message;
   }
 }
 
 TEST(FrequencyResponseTest, TrackPhasorsDelayTrailingWheels) {
-  LinearSystem s = Sdof(1, 1, 1);
+  linearize::LinearSystem s = Sdof(1, 1, 1);
   s.Ku = Eigen::MatrixXd::Zero(1, 3);
   s.Cu = Eigen::MatrixXd::Zero(1, 3);
   s.input_x_m = {10.0, 7.5, -10.0};
@@ -122,9 +122,9 @@ TEST(FrequencyResponseTest, TrackPhasorsDelayTrailingWheels) {
 }
 
 TEST(FrequencyResponseTest, RejectsWrongInputSize) {
-  const LinearSystem s = Sdof(1, 1, 1);
+  const linearize::LinearSystem s = Sdof(1, 1, 1);
   const auto r = SolveFrequencyResponse(s, {1.0}, [](double) { return Eigen::VectorXcd::Ones(2); });
-  EXPECT_EQ(r.status, SolveStatus::kInvalidInput);
+  EXPECT_EQ(r.status, core::SolveStatus::kInvalidInput);
 }
 
 }  // namespace

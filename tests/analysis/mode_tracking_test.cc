@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "railfreq/analysis/complex_modes.h"
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 #include "support/compare_matrices.h"
 
 namespace railfreq::analysis {
@@ -97,10 +97,10 @@ TEST(ModeTrackingTest, UnmatchedPreviousModesGetMinusOne) {
 // 1.225 Hz, coupled by a weak spring kc = 1e-3·k0. The frequency order of the two modes
 // swaps as f1 passes 1 Hz; the grid never lands in the narrow veering zone (width ~ kc), so
 // the physical identity (which DOF moves) is unambiguous at every step: the oracle.
-LinearSystem CoupledPair(double f1_hz) {
+linearize::LinearSystem CoupledPair(double f1_hz) {
   const double k0 = std::pow(2 * M_PI * 1.0, 2), k1 = std::pow(2 * M_PI * f1_hz, 2);
   const double kc = 1e-3 * k0;
-  LinearSystem s;
+  linearize::LinearSystem s;
   s.M = Eigen::MatrixXd::Identity(2, 2);
   s.K.resize(2, 2);
   s.K << k0 + kc, -kc, -kc, k1 + kc;

@@ -21,7 +21,7 @@ constexpr double kMass = 1000.0, kK = 4.0e5, kC = 3.0e3, kWheelbase = 2.5, kSpee
 
 // A mass on a spring–damper over the mean of two wheels (equal springs to two inputs at
 // x = ±L/2), so that H to each input is half the single-input transmissibility.
-LinearSystem TwoWheelMass() {
+linearize::LinearSystem TwoWheelMass() {
   model::Vehicle v;
   const int b = v.AddRigidBody("b", kMass, {1, 1, 1}, {0, 0, 1}, {Axis::kZ});
   for (double x : {0.5 * kWheelbase, -0.5 * kWheelbase}) {
@@ -38,7 +38,7 @@ double WhitePsd(double) { return 2.0e-6; }
 // By hand: S_y/S = |T|² |(1 + e^{−iωτ})/2|² = |T|² cos²(ωτ/2), T = (k + iωc)/(k − mω² + iωc),
 // τ = L/V (wheelbase filtering); the acceleration adds ω⁴.
 TEST(RandomResponseTest, WheelbaseFilterAndTransmissibilityByHand) {
-  const LinearSystem s = TwoWheelMass();
+  const linearize::LinearSystem s = TwoWheelMass();
   RandomOutput disp{{"z", Eigen::RowVectorXd::Ones(1), Eigen::RowVectorXd()}, 0};
   RandomOutput acc = disp;
   acc.derivative = 2;
@@ -61,7 +61,7 @@ TEST(RandomResponseTest, WheelbaseFilterAndTransmissibilityByHand) {
 
 // Uncorrelated components add their spectra: one on the front wheel, one on the rear.
 TEST(RandomResponseTest, UncorrelatedComponentsAdd) {
-  const LinearSystem s = TwoWheelMass();
+  const linearize::LinearSystem s = TwoWheelMass();
   const RandomOutput disp{{"z", Eigen::RowVectorXd::Ones(1), Eigen::RowVectorXd()}, 0};
   const std::vector<double> f = {0.5, 2.0, 8.0};
   const auto front = [](double) { return 1e-6; };
@@ -78,7 +78,7 @@ TEST(RandomResponseTest, UncorrelatedComponentsAdd) {
 }
 
 TEST(RandomResponseTest, BadInputIsAStatus) {
-  const LinearSystem s = TwoWheelMass();
+  const linearize::LinearSystem s = TwoWheelMass();
   const RandomOutput disp{{"z", Eigen::RowVectorXd::Ones(1), Eigen::RowVectorXd()}, 0};
   EXPECT_FALSE(SolveRandomResponse(s, {disp}, {1.0}, {{"v", Eigen::VectorXd::Ones(3), WhitePsd}}, kSpeed).ok());
   EXPECT_FALSE(SolveRandomResponse(s, {disp}, {1.0}, {{"v", Eigen::VectorXd::Ones(2), WhitePsd}}, 0.0).ok());

@@ -64,8 +64,8 @@ double SteadyStateError(const TimeResponse& r, int o, Complex y_hat_per_u, doubl
 }
 
 // m ẍ + c ẋ + k x = k u + c u̇ (base excitation): x̂/û = (k + iωc)/(k − mω² + iωc).
-LinearSystem Oscillator(double m, double c, double k) {
-  LinearSystem s;
+linearize::LinearSystem Oscillator(double m, double c, double k) {
+  linearize::LinearSystem s;
   s.M = Eigen::MatrixXd::Constant(1, 1, m);
   s.C = Eigen::MatrixXd::Constant(1, 1, c);
   s.K = Eigen::MatrixXd::Constant(1, 1, k);
@@ -87,7 +87,7 @@ TEST(TimeResponseTest, SingleDofSteadyStateAmplitudeAndPhaseInClosedForm) {
   const double m = 2.0, k = m * std::pow(kTwoPi * 1.5, 2), c = 2 * 0.1 * std::sqrt(k * m);
   const double w = kTwoPi * 1.0, amplitude = 0.01, h = 2e-4;
   const int n = static_cast<int>(30.0 / h);   // transient e^{−ζω_n t}: 6e-11 after 25 s
-  const LinearSystem s = Oscillator(m, c, k);
+  const linearize::LinearSystem s = Oscillator(m, c, k);
   const TimeResponse r = SolveTimeResponse(
       s, {Dof(1, 0, 0, "x"), Dof(1, 0, 1, "v"), Dof(1, 0, 2, "a")}, Sinusoid(1, amplitude, w, h, n));
   ASSERT_TRUE(r.ok()) << r.message;
@@ -126,9 +126,9 @@ TEST(TimeResponseTest, InputInterpolationErrorIsSecondOrderInTheStep) {
 // Mass m on k1 to the track input, and on k2 in series with a damper c to the input: the
 // node p between k2 and c is massless (series damper, a zero row of M).
 //   m z̈ + (k1 + k2) z − k2 p = k1 u,    c ṗ + k2 p − k2 z = c u̇.
-LinearSystem SeriesDamperMass() {
+linearize::LinearSystem SeriesDamperMass() {
   const double m = 500.0, k1 = 2.0e5, k2 = 5.0e5, c = 4.0e3;
-  LinearSystem s;
+  linearize::LinearSystem s;
   s.M = Eigen::Matrix2d{{m, 0}, {0, 0}};
   s.C = Eigen::Matrix2d{{0, 0}, {0, c}};
   s.K = Eigen::Matrix2d{{k1 + k2, -k2}, {-k2, k2}};
@@ -141,7 +141,7 @@ LinearSystem SeriesDamperMass() {
 }
 
 TEST(TimeResponseTest, MassLessSeriesNodeAgreesWithTheFrequencyResponse) {
-  const LinearSystem s = SeriesDamperMass();
+  const linearize::LinearSystem s = SeriesDamperMass();
   // h = 4e-5: (ωh)²/12 = 2e-8; the accelerations lose a factor ω_n²/ω² ≈ 9 to cancellation.
   const double f = 2.0, w = kTwoPi * f, amplitude = 0.002, h = 4e-5;
   const int n = static_cast<int>(12.0 / h);
@@ -166,7 +166,7 @@ TEST(TimeResponseTest, MassLessSeriesNodeAgreesWithTheFrequencyResponse) {
 
 TEST(TimeResponseTest, TrackInputsCarryTheDelaysOfTheFrequencyDomain) {
   // ξ(x) = cos(Ω x): u_j(t) must equal Re(û_j e^{iωt}) with TrackInputPhasors' û_j, ω = ΩV.
-  LinearSystem s = SeriesDamperMass();
+  linearize::LinearSystem s = SeriesDamperMass();
   s.Ku = Eigen::MatrixXd::Zero(2, 3);
   s.Cu = Eigen::MatrixXd::Zero(2, 3);
   s.input_x_m = {1.2, 7.0, -3.1};
@@ -202,38 +202,38 @@ TEST(TimeResponseTest, TrackInputsCarryTheDelaysOfTheFrequencyDomain) {
 
 TEST(TimeResponseTest, NumericalTroubleIsAStatusNeverNaN) {
   // A massless node tied only by springs (no damper: not a first-order state).
-  LinearSystem s = SeriesDamperMass();
+  linearize::LinearSystem s = SeriesDamperMass();
   s.C.setZero();
   s.Cu.setZero();
   const SampledInputs in = Sinusoid(1, 1.0, 1.0, 1e-3, 100);
   TimeResponse r = SolveTimeResponse(s, {Dof(2, 0, 0, "z")}, in);
-  EXPECT_EQ(r.status, SolveStatus::kSingular);
+  EXPECT_EQ(r.status, core::SolveStatus::kSingular);
   EXPECT_NE(r.message.find("C00 singular"), std::string::npos);
   EXPECT_EQ(r.outputs.size(), 0);
   // Non-finite input, missing input derivatives, inconsistent output.
   SampledInputs bad = in;
   bad.derivatives[0](0, 7) = NAN;
   EXPECT_EQ(SolveTimeResponse(SeriesDamperMass(), {Dof(2, 0, 0, "z")}, bad).status,
-            SolveStatus::kInvalidInput);
+            core::SolveStatus::kInvalidInput);
   SampledInputs short_in = in;
   short_in.derivatives.resize(1);
   r = SolveTimeResponse(SeriesDamperMass(), {Dof(2, 0, 2, "z''")}, short_in);
-  EXPECT_EQ(r.status, SolveStatus::kInvalidInput);
+  EXPECT_EQ(r.status, core::SolveStatus::kInvalidInput);
   EXPECT_NE(r.message.find("derivatives up to order 2"), std::string::npos);
   EXPECT_EQ(SolveTimeResponse(SeriesDamperMass(), {Dof(3, 0, 0, "z")}, in).status,
-            SolveStatus::kInvalidInput);
+            core::SolveStatus::kInvalidInput);
   SampledInputs no_step = in;
   no_step.time_step_s = 0.0;
-  EXPECT_EQ(SolveTimeResponse(SeriesDamperMass(), {}, no_step).status, SolveStatus::kInvalidInput);
+  EXPECT_EQ(SolveTimeResponse(SeriesDamperMass(), {}, no_step).status, core::SolveStatus::kInvalidInput);
   // An unstable system (negative stiffness, e^{1000 t}) overflows: a status, not inf/NaN.
-  LinearSystem unstable = Oscillator(1.0, 0.0, -1e6);
+  linearize::LinearSystem unstable = Oscillator(1.0, 0.0, -1e6);
   r = SolveTimeResponse(unstable, {Dof(1, 0, 0, "x")}, Sinusoid(1, 1.0, 1.0, 1e-2, 200));
-  EXPECT_EQ(r.status, SolveStatus::kNoConvergence);
+  EXPECT_EQ(r.status, core::SolveStatus::kNoConvergence);
   EXPECT_EQ(r.outputs.size(), 0);
   // Singular mass matrix among the DOFs with mass.
-  LinearSystem two = SeriesDamperMass();
+  linearize::LinearSystem two = SeriesDamperMass();
   two.M = Eigen::Matrix2d{{1, 1}, {1, 1}};
-  EXPECT_EQ(SolveTimeResponse(two, {}, in).status, SolveStatus::kSingular);
+  EXPECT_EQ(SolveTimeResponse(two, {}, in).status, core::SolveStatus::kSingular);
 }
 
 // ---- Issue 6 §4: time-domain realisation against the frequency-domain random response ----
@@ -292,7 +292,7 @@ Complex HannTransform(long q, int len, long m) {
          0.25 * Dirichlet(q + r, len, m);
 }
 
-RealisationCheck RunRealisationCheck(const LinearSystem& s, const RandomOutput& out,
+RealisationCheck RunRealisationCheck(const linearize::LinearSystem& s, const RandomOutput& out,
                                      const psd::TrackSpectrum& spectrum,
                                      const Eigen::VectorXd& gains, double v,
                                      const psd::TrackRealisationOptions& band,

@@ -21,7 +21,7 @@ using model::Axis;
 constexpr double kMass = 1500.0, kBody = 8000.0, kSpring = 1.2e6, kDamper = 2.0e4;
 
 // A body on a spring–damper over a wheel mass: the wheel is the contact DOF.
-LinearSystem WheelAndBody() {
+linearize::LinearSystem WheelAndBody() {
   model::Vehicle v;
   const int body = v.AddRigidBody("body", kBody, {1, 1, 1}, {0, 0, 1}, {Axis::kZ});
   const int wheel = v.AddRigidBody("wheel", kMass, {1, 1, 1}, {0, 0, 0}, {Axis::kZ});
@@ -31,7 +31,7 @@ LinearSystem WheelAndBody() {
   return linearize::Linearize(v, linearize::LinearizeOptions::AtSpeed(1.0));
 }
 
-TrackCoupling Coupling(const LinearSystem& s, std::function<Eigen::MatrixXcd(double)> g) {
+TrackCoupling Coupling(const linearize::LinearSystem& s, std::function<Eigen::MatrixXcd(double)> g) {
   TrackCoupling c;
   c.wheel_displacement = Eigen::MatrixXd::Zero(1, s.num_dofs());
   c.wheel_displacement(0, 1) = 1.0;
@@ -46,7 +46,7 @@ const IrregularityAmplitudes kUnit = [](double) { return Eigen::VectorXcd::Ones(
 // force responses (F = (k_t + iωc_t)(v − z)).
 TEST(TrackCoupledResponseTest, ComplianceEqualsAnExplicitTrackSpring) {
   const double kt = 5e7, ct = 3e4;
-  const LinearSystem s = WheelAndBody();
+  const linearize::LinearSystem s = WheelAndBody();
   const std::vector<double> f = {0.5, 3.0, 12.0, 40.0, 90.0, 300.0};
   const CoupledFrequencyResponse r = SolveCoupledFrequencyResponse(
       s, Coupling(s, [&](double w) { return Eigen::MatrixXcd::Constant(1, 1, 1.0 / Complex(kt, w * ct)); }),
@@ -62,7 +62,7 @@ TEST(TrackCoupledResponseTest, ComplianceEqualsAnExplicitTrackSpring) {
       kSpring, kDamper)));
   v.AddElement(std::make_shared<model::LinearSpringDamper>(model::LinearSpringDamper::Vertical(
       "track", Attachment::TrackInput(rail), Attachment::BodyPoint(wheel, {0, 0, 0}), kt, ct)));
-  const LinearSystem e = linearize::Linearize(v, linearize::LinearizeOptions::AtSpeed(1.0));
+  const linearize::LinearSystem e = linearize::Linearize(v, linearize::LinearizeOptions::AtSpeed(1.0));
   const FrequencyResponse x = SolveFrequencyResponse(e, f, [](double) { return Eigen::VectorXcd::Ones(1); });
   ASSERT_TRUE(x.ok());
   EXPECT_TRUE(testing::CompareMatrices(r.vehicle.q, x.q, testing::kTightTol));
@@ -77,7 +77,7 @@ TEST(TrackCoupledResponseTest, ComplianceEqualsAnExplicitTrackSpring) {
 // Rigid track (G = 0): the wheel follows the rail exactly and the contact force is the
 // inertia of the vehicle, F = −ω² (m z + M y) (vertical equilibrium, an independent route).
 TEST(TrackCoupledResponseTest, RigidTrackEnforcesTheContactAndBalancesInertia) {
-  const LinearSystem s = WheelAndBody();
+  const linearize::LinearSystem s = WheelAndBody();
   const std::vector<double> f = {0.7, 2.0, 9.0};
   const CoupledFrequencyResponse r = SolveCoupledFrequencyResponse(
       s, Coupling(s, [](double) { return Eigen::MatrixXcd::Zero(1, 1); }), f, kUnit);
@@ -95,7 +95,7 @@ TEST(TrackCoupledResponseTest, RigidTrackEnforcesTheContactAndBalancesInertia) {
 }
 
 TEST(TrackCoupledResponseTest, DenseAndSparseAgreeAndBadInputIsAStatus) {
-  const LinearSystem s = WheelAndBody();
+  const linearize::LinearSystem s = WheelAndBody();
   const auto g = [](double w) { return Eigen::MatrixXcd::Constant(1, 1, 1.0 / Complex(4e7, 1e3 * w)); };
   const std::vector<double> f = {1.0, 10.0, 100.0};
   FrequencyResponseOptions sparse;
@@ -110,7 +110,7 @@ TEST(TrackCoupledResponseTest, DenseAndSparseAgreeAndBadInputIsAStatus) {
       s, Coupling(s, [](double) { return Eigen::MatrixXcd::Constant(1, 1, Complex(std::nan(""), 0)); }), f,
       kUnit);
   EXPECT_FALSE(bad.ok());
-  EXPECT_EQ(bad.vehicle.status, SolveStatus::kInvalidInput);
+  EXPECT_EQ(bad.vehicle.status, core::SolveStatus::kInvalidInput);
 }
 
 }  // namespace

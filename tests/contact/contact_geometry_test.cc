@@ -71,7 +71,7 @@ TEST(ContactGeometryTest, ConesWithoutRollGiveDeltaRTwoLambdaY) {
   o.roll = RollTreatment::kIgnore;
   for (double y : {-0.009, -0.004, -0.0001, 0.0, 0.0023, 0.008}) {
     const ContactState s = g.Solve(y, o);
-    ASSERT_EQ(s.status, analysis::SolveStatus::kSuccess) << s.message;
+    ASSERT_EQ(s.status, core::SolveStatus::kSuccess) << s.message;
     EXPECT_NEAR(s.DeltaR(), 2.0 * lambda * y, 1e-12) << y;
     EXPECT_NEAR(s.left().primary.wheel_y_m, -y, 1e-10);
     EXPECT_NEAR(s.right().primary.wheel_y_m, y, 1e-10);
@@ -99,7 +99,7 @@ TEST(ContactGeometryTest, ConesWithRollSatisfyTheRollRelation) {
       phi = std::atan(-lambda * (sl - sr) / (2.0 * aw + sl + sr));
     }
     const ContactState s = g.Solve(y);
-    ASSERT_EQ(s.status, analysis::SolveStatus::kSuccess) << s.message;
+    ASSERT_EQ(s.status, core::SolveStatus::kSuccess) << s.message;
     EXPECT_NEAR(s.roll_rad, phi, 1e-12) << y;
     EXPECT_NEAR(s.left().primary.wheel_y_m, sl, 1e-10);
     EXPECT_NEAR(s.right().primary.wheel_y_m, sr, 1e-10);
@@ -153,7 +153,7 @@ TEST(ContactGeometryTest, CircleOnCircleByHand) {
   o.roll = RollTreatment::kIgnore;
   for (double y : {-0.008, -0.003, 0.0, 0.0015, 0.006}) {
     const ContactState st = g.Solve(y, o);
-    ASSERT_EQ(st.status, analysis::SolveStatus::kSuccess) << st.message;
+    ASSERT_EQ(st.status, core::SolveStatus::kSuccess) << st.message;
     double r[2];
     for (int i = 0; i < 2; ++i) {
       const double d = c.cw + (i == 0 ? y : -y);
@@ -184,7 +184,7 @@ TEST(ContactGeometryTest, RollSolvedWheelsetTouchesBothRailsAndIsTangent) {
   const ContactGeometry g = c.Make();
   for (double y : {-0.007, 0.002, 0.0065}) {
     const ContactState st = g.Solve(y);
-    ASSERT_EQ(st.status, analysis::SolveStatus::kSuccess) << st.message;
+    ASSERT_EQ(st.status, core::SolveStatus::kSuccess) << st.message;
     for (Side side : {Side::kLeft, Side::kRight}) {
       const ContactPoint& p = st.wheel[static_cast<int>(side)].primary;
       const auto loc = g.Locate(side, p.wheel_y_m, st.axle_y_m, st.z_m, st.roll_rad);
@@ -337,7 +337,7 @@ TEST(ContactGeometryTest, En15302ReferenceDeltaRFunctions) {
       ContactSearchOptions o;
       o.roll = roll;
       const ContactTable t = ComputeContactTable(g, y, o);
-      ASSERT_EQ(t.status, analysis::SolveStatus::kSuccess) << t.message;
+      ASSERT_EQ(t.status, core::SolveStatus::kSuccess) << t.message;
       double worst = 0.0;
       EXPECT_TRUE(WithinTube(y, t.DeltaR(), ref, &worst))
           << (roll == RollTreatment::kIgnore ? "roll ignored" : "roll solved");
@@ -374,7 +374,7 @@ TEST(ContactGeometryTest, ErrorsAndFailures) {
   s.gauge_measuring_depth_m = 0.014;
   const ContactGeometry g(s);
   const ContactState far = g.Solve(0.2);
-  EXPECT_EQ(far.status, analysis::SolveStatus::kNoConvergence);
+  EXPECT_EQ(far.status, core::SolveStatus::kNoConvergence);
   EXPECT_NE(far.message.find("does not lie over its rail"), std::string::npos) << far.message;
   ContactSearchOptions bad;
   bad.sample_step_m = 0.0;
@@ -382,7 +382,7 @@ TEST(ContactGeometryTest, ErrorsAndFailures) {
   EXPECT_THROW(SymmetricGrid(0.01, 0.003), std::invalid_argument);
   EXPECT_EQ(SymmetricGrid(0.01, 0.001).size(), 21u);
   const ContactTable t = ComputeContactTable(g, {0.0, 0.2}, {});
-  EXPECT_EQ(t.status, analysis::SolveStatus::kNoConvergence);
+  EXPECT_EQ(t.status, core::SolveStatus::kNoConvergence);
   EXPECT_EQ(t.states.size(), 1u);
 }
 

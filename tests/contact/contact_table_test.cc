@@ -89,7 +89,7 @@ TEST_F(ContactTableTest, AgreesWithTheDirectSolveOffGrid) {
   for (std::size_t i = 1; i + 2 < y.size(); i += 5) {
     const double ym = y[i] + 0.5 * h;
     const ContactState d = geometry_->Solve(ym);
-    ASSERT_EQ(d.status, analysis::SolveStatus::kSuccess) << ym;
+    ASSERT_EQ(d.status, core::SolveStatus::kSuccess) << ym;
     const ContactTableSample t = table_->Evaluate(ym);
     const ContactTableSample a = table_->Evaluate(y[i]), b = table_->Evaluate(y[i + 1]);
     for (int s = 0; s < 2; ++s) {

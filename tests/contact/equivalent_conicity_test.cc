@@ -280,7 +280,7 @@ TEST(EquivalentConicityTest, En15302BenchmarkFromTheProfiles) {
       ContactSearchOptions o;
       o.roll = roll;
       const ContactTable t = ComputeContactTable(g, SymmetricGrid(8e-3, 1e-4), o);
-      ASSERT_EQ(t.status, analysis::SolveStatus::kSuccess) << t.message;
+      ASSERT_EQ(t.status, core::SolveStatus::kSuccess) << t.message;
       const auto k = KinematicEquivalentConicity(DeltaRFunction(t.Y(), t.DeltaR()), amps);
       double worst = 0.0, worst_at = 0.0, worst_ratio = 0.0;
       int strict_misses = 0;
@@ -328,7 +328,7 @@ TEST(EquivalentConicityTest, ConeProfilesGiveTheirConicity) {
   ContactSearchOptions o;
   o.roll = RollTreatment::kIgnore;
   const ContactTable t = ComputeContactTable(g, SymmetricGrid(0.01, 1e-4), o);
-  ASSERT_EQ(t.status, analysis::SolveStatus::kSuccess);
+  ASSERT_EQ(t.status, core::SolveStatus::kSuccess);
   const auto k = KinematicEquivalentConicity(DeltaRFunction(t.Y(), t.DeltaR()),
                                              AmplitudeGrid(5e-4, 5e-4, 0.01));
   for (const auto& p : k) {
@@ -378,7 +378,7 @@ TEST(EquivalentConicityTest, En15302AsymmetricCasesE5AndE9) {
       ContactSearchOptions o;
       o.roll = roll;
       const ContactTable t = ComputeContactTable(g, SymmetricGrid(9e-3, 1e-4), o);
-      ASSERT_EQ(t.status, analysis::SolveStatus::kSuccess) << t.message;
+      ASSERT_EQ(t.status, core::SolveStatus::kSuccess) << t.message;
       if (c == 5 && roll == RollTreatment::kIgnore) {
         // Centred, each wheel on its own rail as for 920/920 mm: r_L − r_R = 459 − 460 mm.
         // (With roll the smaller left wheel tilts the wheelset and both contacts move.)

@@ -53,7 +53,7 @@ TEST(EqualizerSpringDamperTest, AnalyticJacobianMatchesCentralDifferences) {
 TEST(EqualizerSpringDamperTest, StiffnessByHandAndForcesBalance) {
   const double k = 3e6;
   const Vehicle v = Truck(k, 0.0);
-  const analysis::LinearSystem s = linearize::Linearize(v, linearize::LinearizeOptions::AtSpeed(1.0));
+  const linearize::LinearSystem s = linearize::Linearize(v, linearize::LinearizeOptions::AtSpeed(1.0));
   Eigen::RowVectorXd j(4);
   j << 1.0, -0.3, -0.5, 0.0;
   EXPECT_TRUE(CompareMatrices(s.K, k * j.transpose() * j, kRoundoffTol));

@@ -421,14 +421,14 @@ TEST(ProfileWheelsetContactTest, TheLinearizerUsesTheAnalyticJacobian) {
   const Eigen::VectorXd u = Eigen::VectorXd::Zero(2);
   linearize::LinearizeOptions lo = linearize::LinearizeOptions::AtSpeed(kSpeed);
   lo.q0 = Vec2(2.03e-3, 1e-3);
-  const analysis::LinearSystem ls = linearize::Linearize(r->v, lo);
+  const linearize::LinearSystem ls = linearize::Linearize(r->v, lo);
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(2);
   ForceJacobians an = ForceJacobians::Zero(2, 2);
   ASSERT_TRUE(r->element->AddJacobians(r->v, {lo.q0, z, u, u, kSpeed}, &an));
   EXPECT_TRUE(CompareMatrices(ls.K, (-an.dq).eval(), kRoundoffTol));
   lo.finite_difference_only = true;
   lo.relative_step = 1e-8;
-  const analysis::LinearSystem fd = linearize::Linearize(r->v, lo);
+  const linearize::LinearSystem fd = linearize::Linearize(r->v, lo);
   EXPECT_TRUE(CompareMatrices(ls.K, fd.K, kFiniteDifferenceTol));
   EXPECT_TRUE(CompareMatrices(ls.C, fd.C, kFiniteDifferenceTol));
 }

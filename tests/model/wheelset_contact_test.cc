@@ -393,7 +393,7 @@ TEST(WheelsetContactTest, WheelsetFollowingTheTrackFeelsNoContactSpringForce) {
     EXPECT_NEAR(f[roll], 0.0, 1e-9 * kNormalStiffness * a) << "input " << c.input;
   }
   // The vertical profile input's column in Ku is 2 k_n on z, nothing else from the contact.
-  const analysis::LinearSystem only = linearize::Linearize(r.v, linearize::LinearizeOptions::AtSpeed(30.0));
+  const linearize::LinearSystem only = linearize::Linearize(r.v, linearize::LinearizeOptions::AtSpeed(30.0));
   EXPECT_TRUE(CompareRelative(only.Ku(z, r.vert), 2 * kNormalStiffness, 1e-12));
   EXPECT_EQ(only.Ku(roll, r.vert), 0.0);
   EXPECT_EQ(only.Ku(y, r.vert), 0.0);

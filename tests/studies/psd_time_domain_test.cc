@@ -49,7 +49,7 @@ TEST(PsdTimeDomainTest, ThreeComponentRealisationMatchesTheRandomResponse) {
       "RIDEPOINT front X=8 Y=1 Z=1.5\n";
   const PsdProblem problem = BuildPsdProblem(general_vehicle::ParseVehicleDeck(deck, "td.deck"));
   ASSERT_EQ(problem.components.size(), 3u);
-  const analysis::LinearSystem& sys = problem.system;
+  const linearize::LinearSystem& sys = problem.system;
   const double v = problem.run.speed_mps;
   psd::TrackRealisationOptions band;
   band.min_wavelength_m = 1.0;

@@ -49,11 +49,11 @@ double MaxAbs(const std::vector<Complex>& v) {
 TEST(StabilityPresetTest, Lateral15DofModelEqualsTheGeneralDeck) {
   const tsc::LateralInputs lin = tsc::ReadLateralDeck(Input("lateral/tsc_sample_iopt1.deck"));
   const tsc::LateralModel lm = tsc::BuildLateralModel(lin);
-  const analysis::LinearSystem lat = linearize::Linearize(lm.vehicle, linearize::LinearizeOptions::AtSpeed(lin.speed_mps));
+  const linearize::LinearSystem lat = linearize::Linearize(lm.vehicle, linearize::LinearizeOptions::AtSpeed(lin.speed_mps));
   const general_vehicle::VehicleInputs gin = general_vehicle::ReadVehicleDeck(Input("stability/lateral_15dof.deck"));
   const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(gin);
   ASSERT_NEAR(gin.design_speed_mps, lin.speed_mps, 1e-12 * lin.speed_mps);
-  const analysis::LinearSystem gen = StabilitySystem(gv, lin.speed_mps, {});
+  const linearize::LinearSystem gen = StabilitySystem(gv, lin.speed_mps, {});
   ASSERT_EQ(gen.num_dofs(), 15);
   ASSERT_EQ(lat.num_dofs(), 15);
   const auto a = Eigenvalues(analysis::ComputeModes(lat), 0.0);
@@ -69,7 +69,7 @@ TEST(StabilityPresetTest, Lateral15DofModelEqualsTheGeneralDeck) {
 // (QZ on the descriptor pencil, M never inverted) on the full Manchester system.
 TEST(StabilityPresetTest, TwoEigenRoutesAgreeOnTheManchesterVehicle) {
   const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(general_vehicle::ReadVehicleDeck(Input("stability/manchester_vehicle1.deck")));
-  const analysis::LinearSystem s = StabilitySystem(gv, 55.0, {});
+  const linearize::LinearSystem s = StabilitySystem(gv, 55.0, {});
   const analysis::ModesResult reduced = analysis::ComputeModes(s, analysis::EigenMethod::kReduced);
   const analysis::ModesResult qz = analysis::ComputeModes(s, analysis::EigenMethod::kGeneralized);
   ASSERT_TRUE(reduced.ok()) << reduced.message;

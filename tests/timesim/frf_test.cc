@@ -33,7 +33,7 @@ TEST(FrfTest, FullSteadyStateEqualsTheTransferFunction) {
   const tsc::FullInputs in =
       tsc::ReadFullDeck(std::string(RAILFREQ_SOURCE_DIR) + "/inputs/full/intercity_1970s.deck");
   const tsc::FullModel fm = tsc::BuildFullModel(in, in.damping_ratios.front());
-  const analysis::LinearSystem sys =
+  const linearize::LinearSystem sys =
       linearize::Linearize(fm.vehicle, linearize::LinearizeOptions::AtSpeed(in.speed_mps));
   const double v0 = 1e-3, speed = in.speed_mps;
   for (double f : {0.7, 1.3, 4.0, 9.0}) {

@@ -104,7 +104,7 @@ TEST(IntegratorTest, ManchesterFreeDecayMatchesTheEigenvalues) {
   std::vector<int> blocked = gv.blocked_dofs;
   blocked.insert(blocked.end(), gv.wheelset_dofs.begin(), gv.wheelset_dofs.end());
   const double speed = 55.0;
-  const analysis::LinearSystem sys = analysis::RemoveDofs(
+  const linearize::LinearSystem sys = analysis::RemoveDofs(
       linearize::Linearize(gv.vehicle, linearize::LinearizeOptions::AtSpeed(speed)), blocked);
   const analysis::ModesResult modes = analysis::ComputeModes(sys);
   ASSERT_TRUE(modes.ok());
@@ -227,7 +227,7 @@ TEST(IntegratorTest, ElementFailureIsAStatusNotNaN) {
   EXPECT_TRUE(h.states.allFinite());
   IntegratorOptions bad;
   bad.relative_tolerance = 0.0;
-  EXPECT_EQ(Integrate(ode, x, Grid(1.0, 10), bad).status, analysis::SolveStatus::kInvalidInput);
+  EXPECT_EQ(Integrate(ode, x, Grid(1.0, 10), bad).status, core::SolveStatus::kInvalidInput);
 }
 
 }  // namespace

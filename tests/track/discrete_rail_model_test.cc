@@ -11,7 +11,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/track/beam_on_foundation.h"
 #include "railfreq/track/layered_support.h"
 #include "support/compare_matrices.h"
@@ -301,8 +301,8 @@ TEST(DiscreteRailModelTest, SingularDynamicStiffnessThrowsNumericalError) {
   try {
     model.Receptances({0.0}, 0.0);
     ADD_FAILURE() << "no exception";
-  } catch (const analysis::NumericalError& e) {
-    EXPECT_EQ(e.status(), analysis::SolveStatus::kSingular);
+  } catch (const core::NumericalError& e) {
+    EXPECT_EQ(e.status(), core::SolveStatus::kSingular);
     EXPECT_NE(std::string(e.what()).find("singular"), std::string::npos) << e.what();
   }
 }

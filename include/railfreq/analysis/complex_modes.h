@@ -16,8 +16,8 @@
 
 #include <Eigen/Core>
 
-#include "railfreq/analysis/linear_system.h"
-#include "railfreq/analysis/solve_status.h"
+#include "railfreq/linearize/linear_system.h"
+#include "railfreq/core/solve_status.h"
 
 namespace railfreq::analysis {
 
@@ -33,12 +33,12 @@ struct Mode {
 enum class EigenMethod { kReduced, kGeneralized };
 
 struct ModesResult {
-  SolveStatus status = SolveStatus::kSuccess;
+  core::SolveStatus status = core::SolveStatus::kSuccess;
   std::string message;
   std::vector<Mode> modes;             ///< sorted by natural frequency
-  bool ok() const { return status == SolveStatus::kSuccess; }
+  bool ok() const { return status == core::SolveStatus::kSuccess; }
 };
 
-ModesResult ComputeModes(const LinearSystem& system, EigenMethod method = EigenMethod::kReduced);
+ModesResult ComputeModes(const linearize::LinearSystem& system, EigenMethod method = EigenMethod::kReduced);
 
 }  // namespace railfreq::analysis

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "railfreq/analysis/complex_modes.h"
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 
 namespace railfreq::analysis {
 
@@ -48,7 +48,7 @@ struct CriticalSpeedOptions {
 
 /// Builds the linear system at a speed, e.g.
 ///   [&](double v) { return linearize::Linearize(vehicle, {.speed_mps = v}); }
-using LinearSystemBuilder = std::function<LinearSystem(double speed_mps)>;
+using LinearSystemBuilder = std::function<linearize::LinearSystem(double speed_mps)>;
 
 enum class CriticalSpeedStatus {
   kFound,               ///< a tracked mode's ζ falls to ζ* inside (v_min, v_max]

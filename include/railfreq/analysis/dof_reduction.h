@@ -11,18 +11,18 @@
 ///    A damper in series with a stiffness then carries no force, as when it is removed.
 #include <vector>
 
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 
 namespace railfreq::analysis {
 
 /// @throws std::out_of_range if an index is not a DOF of the system (duplicates allowed).
-LinearSystem RemoveDofs(const LinearSystem& system, const std::vector<int>& dofs);
+linearize::LinearSystem RemoveDofs(const linearize::LinearSystem& system, const std::vector<int>& dofs);
 
 /// DOFs whose row and column of M are exactly zero.
-std::vector<int> MasslessDofs(const LinearSystem& system);
+std::vector<int> MasslessDofs(const linearize::LinearSystem& system);
 
 /// @throws NumericalError (kSingular) if K00 of the massless DOFs is singular (a node
 ///         connected to nothing but dampers).
-LinearSystem WithoutDamping(const LinearSystem& system);
+linearize::LinearSystem WithoutDamping(const linearize::LinearSystem& system);
 
 }  // namespace railfreq::analysis

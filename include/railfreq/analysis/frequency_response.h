@@ -12,8 +12,8 @@
 
 #include <Eigen/Core>
 
-#include "railfreq/analysis/linear_system.h"
-#include "railfreq/analysis/solve_status.h"
+#include "railfreq/linearize/linear_system.h"
+#include "railfreq/core/solve_status.h"
 
 namespace railfreq::analysis {
 
@@ -30,17 +30,17 @@ struct FrequencyResponseOptions {
 using InputAmplitudes = std::function<Eigen::VectorXcd(double frequency_hz)>;
 
 struct FrequencyResponse {
-  SolveStatus status = SolveStatus::kSuccess;
+  core::SolveStatus status = core::SolveStatus::kSuccess;
   std::string message;              ///< why, when status != kSuccess
   std::vector<double> frequencies_hz;
   Eigen::MatrixXcd q;               ///< q̂: num_dofs × num_frequencies
   Eigen::MatrixXcd u;               ///< û: num_inputs × num_frequencies
-  bool ok() const { return status == SolveStatus::kSuccess; }
+  bool ok() const { return status == core::SolveStatus::kSuccess; }
   /// ŷ = Cq q̂ + Du û at every frequency (a displacement output).
-  Eigen::VectorXcd Output(const OutputMap& output) const;
+  Eigen::VectorXcd Output(const linearize::OutputMap& output) const;
 };
 
-FrequencyResponse SolveFrequencyResponse(const LinearSystem& system,
+FrequencyResponse SolveFrequencyResponse(const linearize::LinearSystem& system,
                                          const std::vector<double>& frequencies_hz,
                                          const InputAmplitudes& inputs,
                                          const FrequencyResponseOptions& options = {});
@@ -48,7 +48,7 @@ FrequencyResponse SolveFrequencyResponse(const LinearSystem& system,
 /// Several input cases at once: at each frequency K − ω²M + iωC is factorised once and
 /// solved for every case (e.g. FULL's symmetric, antisymmetric and track inputs).
 /// On failure every result carries the status and message.
-std::vector<FrequencyResponse> SolveFrequencyResponses(const LinearSystem& system,
+std::vector<FrequencyResponse> SolveFrequencyResponses(const linearize::LinearSystem& system,
                                                       const std::vector<double>& frequencies_hz,
                                                       const std::vector<InputAmplitudes>& inputs,
                                                       const FrequencyResponseOptions& options = {});
@@ -57,7 +57,7 @@ std::vector<FrequencyResponse> SolveFrequencyResponses(const LinearSystem& syste
 /// input point: û_j = exp(−iω τ_j), τ_j = (x_lead − x_j)/V, x_lead = max_j x_j
 /// (trailing wheels lag the leading one; TSC eqs. 4-10, 5-27 with the physical
 /// sign of the phase). @param speed_mps V > 0.
-Eigen::VectorXcd TrackInputPhasors(const LinearSystem& system, double frequency_hz,
+Eigen::VectorXcd TrackInputPhasors(const linearize::LinearSystem& system, double frequency_hz,
                                    double speed_mps);
 
 }  // namespace railfreq::analysis

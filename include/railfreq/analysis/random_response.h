@@ -18,7 +18,7 @@
 #include <Eigen/Core>
 
 #include "railfreq/analysis/frequency_response.h"
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 
 namespace railfreq::analysis {
 
@@ -29,20 +29,20 @@ struct RandomComponent {
 };
 
 struct RandomOutput {
-  OutputMap map;
+  linearize::OutputMap map;
   int derivative = 0;                       ///< 0 displacement, 1 velocity, 2 acceleration
 };
 
 struct RandomResponse {
-  SolveStatus status = SolveStatus::kSuccess;
+  core::SolveStatus status = core::SolveStatus::kSuccess;
   std::string message;
   std::vector<double> frequencies_hz;
   Eigen::MatrixXd psd;                      ///< S_y: num_outputs × num_frequencies, one-sided
-  bool ok() const { return status == SolveStatus::kSuccess; }
+  bool ok() const { return status == core::SolveStatus::kSuccess; }
 };
 
 /// @param speed_mps V > 0 (the delays). Numerical failure is a status, never NaN.
-RandomResponse SolveRandomResponse(const LinearSystem& system,
+RandomResponse SolveRandomResponse(const linearize::LinearSystem& system,
                                    const std::vector<RandomOutput>& outputs,
                                    const std::vector<double>& frequencies_hz,
                                    const std::vector<RandomComponent>& components,

@@ -23,9 +23,9 @@
 
 #include <Eigen/Core>
 
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 #include "railfreq/analysis/random_response.h"
-#include "railfreq/analysis/solve_status.h"
+#include "railfreq/core/solve_status.h"
 
 namespace railfreq::analysis {
 
@@ -54,17 +54,17 @@ struct TrackProfile {
 /// u, u̇ = V ξ', …, u^(max_d) = V^max_d ξ^(max_d) at t_i = t0 + i h for a vehicle at speed V.
 /// @throws std::invalid_argument if a gains size differs from num_inputs, a sampler is
 ///         missing or returns the wrong shape, V ≤ 0, h ≤ 0 or n < 1.
-SampledInputs SampleTrackInputs(const LinearSystem& system,
+SampledInputs SampleTrackInputs(const linearize::LinearSystem& system,
                                 const std::vector<TrackProfile>& profiles, double speed_mps,
                                 double start_time_s, double time_step_s, int num_samples,
                                 int max_derivative);
 
 struct TimeResponse {
-  SolveStatus status = SolveStatus::kSuccess;
+  core::SolveStatus status = core::SolveStatus::kSuccess;
   std::string message;
   std::vector<double> times_s;   ///< t_i
   Eigen::MatrixXd outputs;       ///< y_o^(r_o)(t_i): num_outputs × num_samples
-  bool ok() const { return status == SolveStatus::kSuccess; }
+  bool ok() const { return status == core::SolveStatus::kSuccess; }
 };
 
 /// Integrates from rest (q = q̇ = 0 at t_0) over every sample of `inputs`.
@@ -72,7 +72,7 @@ struct TimeResponse {
 /// derivatives; kSingular if M of the DOFs with mass or C00 of the massless DOFs is
 /// singular; kNoConvergence if the discretisation or the response is not finite (an
 /// unstable system growing beyond the range of double). Never NaN.
-TimeResponse SolveTimeResponse(const LinearSystem& system, const std::vector<RandomOutput>& outputs,
+TimeResponse SolveTimeResponse(const linearize::LinearSystem& system, const std::vector<RandomOutput>& outputs,
                                const SampledInputs& inputs);
 
 }  // namespace railfreq::analysis

@@ -18,7 +18,7 @@
 #include <Eigen/Core>
 
 #include "railfreq/analysis/frequency_response.h"
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 
 namespace railfreq::analysis {
 
@@ -42,7 +42,7 @@ using IrregularityAmplitudes = std::function<Eigen::VectorXcd(double frequency_h
 
 /// @param inputs  the vehicle's own inputs û (size num_inputs; may be empty when it has none).
 /// Numerical failure (singular matrix, non-finite G) is a status in vehicle.status.
-CoupledFrequencyResponse SolveCoupledFrequencyResponse(const LinearSystem& system,
+CoupledFrequencyResponse SolveCoupledFrequencyResponse(const linearize::LinearSystem& system,
                                                        const TrackCoupling& coupling,
                                                        const std::vector<double>& frequencies_hz,
                                                        const IrregularityAmplitudes& irregularity,

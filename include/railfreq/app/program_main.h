@@ -33,7 +33,7 @@ struct ProgramSpec {
 int ProgramMain(int argc, char** argv, const ProgramSpec& spec);
 
 /// The exit-code contract for a program with its own command line: runs `body` and maps
-/// deck::DeckError to 2 (its located message on stderr), analysis::NumericalError to 3
+/// deck::DeckError to 2 (its located message on stderr), core::NumericalError to 3
 /// ("railfreq-<name>: numerical error: …"), std::invalid_argument to 1
 /// ("railfreq-<name>: …") and any other std::exception to 1 ("railfreq-<name>: error: …");
 /// otherwise returns what `body` returns.

@@ -64,7 +64,7 @@
 #include <string>
 #include <vector>
 
-#include "railfreq/analysis/solve_status.h"
+#include "railfreq/core/solve_status.h"
 #include "railfreq/contact/profile.h"
 
 namespace railfreq::contact {
@@ -154,7 +154,7 @@ struct ContactState {
   double z_m = 0.0;      ///< height of the axle centre above the rail tops
   std::array<WheelContact, 2> wheel;   ///< indexed by Side
   int roll_iterations = 0;
-  analysis::SolveStatus status = analysis::SolveStatus::kSuccess;
+  core::SolveStatus status = core::SolveStatus::kSuccess;
   std::string message;   ///< why, if status != kSuccess
 
   const WheelContact& left() const { return wheel[0]; }
@@ -221,7 +221,7 @@ class ContactGeometry {
 /// The tabulated contact geometry functions.
 struct ContactTable {
   std::vector<ContactState> states;   ///< ascending y
-  analysis::SolveStatus status = analysis::SolveStatus::kSuccess;
+  core::SolveStatus status = core::SolveStatus::kSuccess;
   std::string message;                ///< the first failure, if any
 
   std::vector<double> Y() const;              ///< y, m

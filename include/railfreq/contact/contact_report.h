@@ -90,7 +90,7 @@ struct ContactRun {
 
 /// Runs everything and renders the output files (no I/O).
 /// @throws std::invalid_argument for inconsistent inputs (no mode or both, empty grids,
-///         invalid options); analysis::NumericalError if the contact search fails at some y.
+///         invalid options); core::NumericalError if the contact search fails at some y.
 ContactRun RunContact(const ContactRunInputs& inputs);
 
 /// The stdout report: inputs, placement, contact table (every `print_every` rows and

@@ -83,7 +83,7 @@ class ContactLookupTable {
  public:
   /// Solves the geometry at every node.
   /// @throws std::invalid_argument if !options.IsValid();
-  /// @throws analysis::NumericalError if the contact search fails at a node (the message
+  /// @throws core::NumericalError if the contact search fails at a node (the message
   ///         names y) or a Hertz solution fails.
   static ContactLookupTable Compute(const ContactGeometry& geometry,
                                     const ContactTableOptions& options = {});

@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 #include "railfreq/analysis/mode_labels.h"
 #include "railfreq/contact/contact_table.h"
 #include "railfreq/linearize/quasi_linear_contact.h"
@@ -89,7 +89,7 @@ struct GeneralVehicleOptions {
 
 /// @throws deck::DeckError for inconsistencies found only when building (a BLOCK of an
 ///         inactive axis, an element that the model rejects) at the card;
-///         analysis::NumericalError if a profile contact cannot be linearised.
+///         core::NumericalError if a profile contact cannot be linearised.
 GeneralVehicle BuildGeneralVehicle(const VehicleInputs& inputs,
                                    const GeneralVehicleOptions& options = {});
 
@@ -99,6 +99,6 @@ GeneralVehicle BuildGeneralVehicle(const VehicleInputs& inputs,
 int FindDofIgnoringCase(const model::Vehicle& vehicle, const std::string& name);
 
 analysis::ModeLabeling LabelingFor(const GeneralVehicle& vehicle,
-                                   const analysis::LinearSystem& system);
+                                   const linearize::LinearSystem& system);
 
 }  // namespace railfreq::general_vehicle

@@ -6,7 +6,7 @@
 /// differences of its forces otherwise. M is the vehicle's constant mass matrix.
 #include <Eigen/Core>
 
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 #include "railfreq/model/vehicle.h"
 
 namespace railfreq::linearize {
@@ -26,7 +26,7 @@ struct LinearizeOptions {
   }
 };
 
-analysis::LinearSystem Linearize(const model::Vehicle& vehicle, const LinearizeOptions& options);
+linearize::LinearSystem Linearize(const model::Vehicle& vehicle, const LinearizeOptions& options);
 
 /// Central-difference Jacobians of one element's forces (or of all forces of
 /// the vehicle when element == nullptr): the oracle for the analytic ones.

@@ -46,7 +46,7 @@ struct QuasiLinearContact {
 };
 
 /// @throws std::invalid_argument if !options.IsValid();
-/// @throws analysis::NumericalError if the contact search or the conicity fails (e.g. the
+/// @throws core::NumericalError if the contact search or the conicity fails (e.g. the
 ///         amplitude reaches the flange or beyond the table).
 QuasiLinearContact QuasiLineariseContact(const contact::ContactGeometry& geometry,
                                          const QuasiLinearContactOptions& options);

@@ -87,7 +87,7 @@ struct CriticalRampComparison {
 };
 
 /// @throws std::invalid_argument (options, no linear critical speed and no V_max given,
-///   unknown signal), analysis::NumericalError (eigenvalues, integration).
+///   unknown signal), core::NumericalError (eigenvalues, integration).
 /// @param deck_linear  the deck's linear model (quasi-linear contact) when `model` has the
 ///   nonlinear profile contact, else null.
 CriticalRampComparison RunCriticalRamp(const general_vehicle::VehicleInputs& inputs, const general_vehicle::GeneralVehicle& model,

@@ -26,7 +26,7 @@
 
 #include <Eigen/Core>
 
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 #include "railfreq/analysis/random_response.h"
 #include "railfreq/psd/ride_indices.h"
 #include "railfreq/psd/track_spectrum.h"
@@ -90,7 +90,7 @@ struct PsdRun {
 /// and `run` with everything but the PSDs filled in. For independent checks (the
 /// time-domain realisation test) and other front-ends.
 struct PsdProblem {
-  analysis::LinearSystem system;
+  linearize::LinearSystem system;
   std::vector<analysis::RandomOutput> outputs;
   std::vector<analysis::RandomComponent> components;   ///< applied, in run.applied order
   std::vector<psd::TrackSpectrum> spectra;             ///< of the applied components
@@ -102,7 +102,7 @@ struct PsdProblem {
 PsdProblem BuildPsdProblem(const general_vehicle::VehicleInputs& inputs, const PsdOptions& options = {});
 
 /// @throws deck::DeckError for a bad PSD card spec or a missing speed/spectrum given in the
-///   deck; std::invalid_argument for a bad --track or --speed; analysis::NumericalError if
+///   deck; std::invalid_argument for a bad --track or --speed; core::NumericalError if
 ///   the system is singular at a frequency.
 PsdRun RunPsd(const general_vehicle::VehicleInputs& inputs, const PsdOptions& options = {});
 

@@ -22,7 +22,7 @@
 
 #include "railfreq/analysis/complex_modes.h"
 #include "railfreq/analysis/critical_speed.h"
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 #include "railfreq/general_vehicle/general_vehicle.h"
 #include "railfreq/general_vehicle/vehicle_inputs.h"
 #include "railfreq/report/output_files.h"
@@ -73,7 +73,7 @@ struct StabilityRun {
   StabilityOptions options;
   double design_speed_mps = 0.0;
   double threshold = 0.0;
-  analysis::LinearSystem system;                   ///< at the design speed (reduced as above)
+  linearize::LinearSystem system;                   ///< at the design speed (reduced as above)
   SpeedModes design;
   std::vector<SpeedModes> sweep;                   ///< empty: no sweep
   std::vector<ModeTrack> tracks;
@@ -86,11 +86,11 @@ struct StabilityRun {
 };
 
 /// The reduced linear system at speed V (see the file comment).
-analysis::LinearSystem StabilitySystem(const general_vehicle::GeneralVehicle& model, double speed_mps,
+linearize::LinearSystem StabilitySystem(const general_vehicle::GeneralVehicle& model, double speed_mps,
                                        const StabilityOptions& options);
 
 /// @throws deck::DeckError when no speed is given anywhere or a range is invalid (at the
-///         deck end); analysis::NumericalError when the eigenvalues cannot be computed.
+///         deck end); core::NumericalError when the eigenvalues cannot be computed.
 StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const StabilityOptions& options);
 
 /// Text report: model summary, eigenvalue table at the design speed, real roots, the

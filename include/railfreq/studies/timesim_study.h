@@ -141,7 +141,7 @@ void ParseRampSpeeds(const std::string& text, CriticalRampOptions* ramp);
 std::pair<std::string, double> ParseInitial(const std::string& text);
 
 /// @throws deck::DeckError (deck values), std::invalid_argument (options, unknown DOF),
-///   analysis::NumericalError (integration failure).
+///   core::NumericalError (integration failure).
 TimesimRun RunTimesim(const general_vehicle::VehicleInputs& inputs, const TimesimOptions& options = {},
                       const timesim::OutputCallback& progress = {});
 

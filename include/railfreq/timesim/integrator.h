@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "railfreq/analysis/solve_status.h"
+#include "railfreq/core/solve_status.h"
 #include "railfreq/timesim/vehicle_ode.h"
 
 namespace railfreq::timesim {
@@ -42,13 +42,13 @@ struct IntegratorStats {
 };
 
 struct TimeHistory {
-  analysis::SolveStatus status = analysis::SolveStatus::kSuccess;
+  core::SolveStatus status = core::SolveStatus::kSuccess;
   std::string message;
   std::vector<double> times_s;   ///< the output times reached
   Eigen::MatrixXd states;        ///< size × times (column k at times_s[k])
   IntegratorStats stats;
   double wall_time_s = 0.0;
-  bool ok() const { return status == analysis::SolveStatus::kSuccess; }
+  bool ok() const { return status == core::SolveStatus::kSuccess; }
 };
 
 /// Called after each output time with (k, t, x); return false to stop (status kSuccess,

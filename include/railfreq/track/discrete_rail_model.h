@@ -59,7 +59,7 @@ class DiscreteRailModel {
   /// consistent load vector of the Hermite shape functions and the same interpolation.
   /// @param points_x_m  inside [−L/2, L/2]. @param omega_rad_s  finite.
   /// @throws std::invalid_argument for a point outside the track or non-finite ω.
-  /// @throws analysis::NumericalError (kSingular) if D(ω) is singular (rcond < min_rcond).
+  /// @throws core::NumericalError (kSingular) if D(ω) is singular (rcond < min_rcond).
   Eigen::MatrixXcd Receptances(const std::vector<double>& points_x_m, double omega_rad_s) const;
 
   int num_dofs() const { return static_cast<int>(mass_.rows()); }

@@ -11,7 +11,7 @@
 #include "tsc/internal/random_track.h"
 #include "tsc/internal/random_track_cards.h"
 #include "railfreq/analysis/frequency_response.h"
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/analysis/random_response.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/linearize/linearize.h"
@@ -156,7 +156,7 @@ namespace {
 // f: the run's frequencies (FW included when ECCEN adds it; the random response has the
 // track input only).
 void AddFlexRandomResponse(const FlexInputs& in, const std::vector<double>& f,
-                           const analysis::LinearSystem& system, const FlexModel& fm,
+                           const linearize::LinearSystem& system, const FlexModel& fm,
                            report::Results* res) {
   const std::vector<psd::TrackSpectrum> spectra =
       internal::CardSpectra(in.random_track, in.deck_file);
@@ -184,7 +184,7 @@ void AddFlexRandomResponse(const FlexInputs& in, const std::vector<double>& f,
          2});
   }
   if (fm.hanging_z >= 0) {
-    analysis::OutputMap z1{"hanging", Eigen::RowVectorXd::Zero(system.num_dofs()), {}};
+    linearize::OutputMap z1{"hanging", Eigen::RowVectorXd::Zero(system.num_dofs()), {}};
     z1.Cq[fm.hanging_z] = 1.0;
     outputs.push_back({z1, 2});
   }
@@ -193,7 +193,7 @@ void AddFlexRandomResponse(const FlexInputs& in, const std::vector<double>& f,
       {{"vertical", Eigen::VectorXd::Ones(system.num_inputs()),
         [&](double fr) { return s.Temporal(fr, in.speed_mps); }}},
       in.speed_mps);
-  if (!r.ok()) throw analysis::NumericalError(r.status, "FLEX random response: " + r.message);
+  if (!r.ok()) throw core::NumericalError(r.status, "FLEX random response: " + r.message);
   auto row = [&](int i) {   // (a row of the column-major matrix is strided)
     std::vector<double> g(f.size());
     for (size_t k = 0; k < f.size(); ++k) g[k] = r.psd(i, static_cast<Eigen::Index>(k));
@@ -282,7 +282,7 @@ FlexRun RunFlex(const FlexInputs& in) {
   options.speed_mps = constant_speed ? in.speed_mps : 0.0;
   run.system = linearize::Linearize(fm.vehicle, options);
   run.modes = analysis::ComputeModes(run.system);
-  if (!run.modes.ok()) throw analysis::NumericalError(run.modes.status, "FLEX: " + run.modes.message);
+  if (!run.modes.ok()) throw core::NumericalError(run.modes.status, "FLEX: " + run.modes.message);
   internal::AppendModes(run.system, run.modes, std::nullopt, &res);
 
   const double fw = run.fw_hz;
@@ -298,17 +298,17 @@ FlexRun RunFlex(const FlexInputs& in) {
     }
     return u;
   });
-  if (!response.ok()) throw analysis::NumericalError(response.status, "FLEX: " + response.message);
+  if (!response.ok()) throw core::NumericalError(response.status, "FLEX: " + response.message);
   run.q = response.q;
 
   auto point = [&](double x_from_lead) {
-    return analysis::OutputMap{
+    return linearize::OutputMap{
         "", fm.vehicle.Kinematics(Attachment::BodyPoint(fm.car, {fm.ForwardOffset(x_from_lead), 0, 0}))
                 .Jq.row(2),
         {}};
   };
-  const analysis::OutputMap cg = point(fm.cg_position_m);
-  const analysis::OutputMap truck = point(in.body_length_m - in.truck_inset_m);
+  const linearize::OutputMap cg = point(fm.cg_position_m);
+  const linearize::OutputMap truck = point(in.body_length_m - in.truck_inset_m);
   const Eigen::VectorXcd y_cg = response.Output(cg), y_truck = response.Output(truck);
   const std::vector<double> ones = internal::Ones(nf);
   const std::vector<double> acc = internal::AccelerationScale(f, in.gravity_mps2);
@@ -330,10 +330,10 @@ FlexRun RunFlex(const FlexInputs& in) {
        {"fig5-6_displacement_truck", "fig5-7_acceleration_truck", "fig5-11_spectra_truck"}}};
   Eigen::VectorXcd y_hang, y_rel;
   if (fm.hanging_z >= 0) {
-    analysis::OutputMap z1{"z1", Eigen::RowVectorXd::Zero(run.system.num_dofs()), {}};
+    linearize::OutputMap z1{"z1", Eigen::RowVectorXd::Zero(run.system.num_dofs()), {}};
     z1.Cq[fm.hanging_z] = 1.0;
     y_hang = response.Output(z1);
-    const analysis::OutputMap at_b = point(in.hanging_mass_position_m);
+    const linearize::OutputMap at_b = point(in.hanging_mass_position_m);
     y_rel = response.Output({"", z1.Cq - at_b.Cq, {}});
     points.push_back({"Hanging Mass", "z1", y_hang,
                       {"fig5-8_displacement_hanging_mass", "fig5-9_acceleration_hanging_mass",

@@ -13,7 +13,7 @@
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/psd/track_spectrum_spec.h"
 #include "railfreq/analysis/frequency_response.h"
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/linearize/linearize.h"
 #include "railfreq/model/linear_spring_damper.h"
 
@@ -70,7 +70,7 @@ using internal::MakeCurve;
 
 void Check(const analysis::FrequencyResponse& r, double beta) {
   if (!r.ok()) {
-    throw analysis::NumericalError(r.status,
+    throw core::NumericalError(r.status,
                                    fmt::format("FULL, BETA = {}: {}", beta, r.message));
   }
 }
@@ -116,17 +116,17 @@ FullRun RunFull(const FullInputs& in) {
     c.system = linearize::Linearize(fm.vehicle, options);
     c.modes = analysis::ComputeModes(c.system);
     if (!c.modes.ok()) {
-      throw analysis::NumericalError(c.modes.status,
+      throw core::NumericalError(c.modes.status,
                                      fmt::format("FULL, BETA = {}: {}", beta, c.modes.message));
     }
     const int n = c.system.num_dofs();
     const double a = fm.half_wheelbase_m;
     // Car outputs: z2, aφ, and the car over the trailing truck z2 + aφ.
-    analysis::OutputMap z2{"z2", Eigen::RowVectorXd::Zero(n), {}};
+    linearize::OutputMap z2{"z2", Eigen::RowVectorXd::Zero(n), {}};
     z2.Cq[fm.car_z] = 1.0;
-    analysis::OutputMap aphi{"a*phi", Eigen::RowVectorXd::Zero(n), {}};
+    linearize::OutputMap aphi{"a*phi", Eigen::RowVectorXd::Zero(n), {}};
     aphi.Cq[fm.car_pitch] = a;
-    analysis::OutputMap over{"z2+a*phi", z2.Cq + aphi.Cq, {}};
+    linearize::OutputMap over{"z2+a*phi", z2.Cq + aphi.Cq, {}};
 
     // Transmissibilities: symmetric (v̄ = 1, vΔ = 0) and antisymmetric (vΔ = 1) wheel inputs;
     // and a sinusoidal track irregularity of amplitude v0 = 1 with the wheel delays. One

@@ -14,7 +14,7 @@
 #include "tsc/internal/random_track.h"
 #include "tsc/internal/random_track_cards.h"
 #include "railfreq/analysis/dof_reduction.h"
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/linearize/linearize.h"
 #include "railfreq/model/equalizer_spring_damper.h"
 #include "railfreq/model/linear_spring_damper.h"
@@ -184,7 +184,7 @@ HalfRun RunHalf(const HalfInputs& in) {
   const int nc = static_cast<int>(hm.wheels.size());
   // The vehicle alone (no speed dependence): M, C, K.
   run.system = linearize::Linearize(hm.vehicle, linearize::LinearizeOptions::AtSpeed(1.0));
-  const analysis::LinearSystem rigid = analysis::RemoveDofs(run.system, hm.wheels);
+  const linearize::LinearSystem rigid = analysis::RemoveDofs(run.system, hm.wheels);
   run.rigid_track_modes = analysis::ComputeModes(rigid);
   analysis::TrackCoupling coupling;
   coupling.wheel_displacement = Eigen::MatrixXd::Zero(nc, run.system.num_dofs());
@@ -255,7 +255,7 @@ HalfRun RunHalf(const HalfInputs& in) {
   };
   run.response = analysis::SolveCoupledFrequencyResponse(run.system, coupling, f, irregularity);
   if (!run.response.ok()) {
-    throw analysis::NumericalError(run.response.vehicle.status, "HALF: " + run.response.vehicle.message);
+    throw core::NumericalError(run.response.vehicle.status, "HALF: " + run.response.vehicle.message);
   }
   for (size_t k = 0; k < f.size(); ++k) {
     run.compliance.push_back({rail_receptance[k](0, 0), rail_receptance[k](0, 1)});

@@ -72,7 +72,7 @@ void StartResults(const std::string& program, const std::string& title,
   results->extra["input_units"] = units;
 }
 
-std::string ModeLabel(const analysis::LinearSystem& system, const analysis::Mode& mode) {
+std::string ModeLabel(const linearize::LinearSystem& system, const analysis::Mode& mode) {
   if (mode.dominant_dof < 0 || mode.dominant_dof >= static_cast<int>(system.dof_names.size())) {
     return "";
   }
@@ -85,7 +85,7 @@ std::string ModeLabel(const analysis::LinearSystem& system, const analysis::Mode
   return body + " " + axis;
 }
 
-void AppendModes(const analysis::LinearSystem& system, const analysis::ModesResult& modes,
+void AppendModes(const linearize::LinearSystem& system, const analysis::ModesResult& modes,
                  std::optional<double> beta, report::Results* results) {
   for (const analysis::Mode& m : modes.modes) {
     report::ModeSummary s;
@@ -126,7 +126,7 @@ void PrintEcho(std::ostream& out, const deck::InputEcho& echo) {
   }
 }
 
-void PrintModes(std::ostream& out, const analysis::LinearSystem& system,
+void PrintModes(std::ostream& out, const linearize::LinearSystem& system,
                 const analysis::ModesResult& modes) {
   fmt::print(out, "  {:>4} {:>14} {:>14} {:>12}  {}\n", "MODE", "NATURAL (HZ)", "DAMPED (HZ)",
              "DAMPING", "DOMINANT MOTION");

@@ -31,7 +31,7 @@ std::vector<double> Ones(size_t n);
 }  // namespace railfreq::tsc::internal
 
 #include "railfreq/analysis/complex_modes.h"
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 #include "railfreq/deck/input_echo.h"
 
 namespace railfreq::tsc::internal {
@@ -45,10 +45,10 @@ nlohmann::json EchoToJson(const deck::InputEcho& echo, nlohmann::json* units);
 
 /// Human label of a mode from its dominant DOF name: "car.z" → "car bounce",
 /// "car.pitch" → "car pitch", "car.bending" → "car bending", "x.node" → "x node".
-std::string ModeLabel(const analysis::LinearSystem& system, const analysis::Mode& mode);
+std::string ModeLabel(const linearize::LinearSystem& system, const analysis::Mode& mode);
 
 /// Appends the modes (with beta) to results.modes.
-void AppendModes(const analysis::LinearSystem& system, const analysis::ModesResult& modes,
+void AppendModes(const linearize::LinearSystem& system, const analysis::ModesResult& modes,
                  std::optional<double> beta, report::Results* results);
 
 /// Prints a matrix with row/column DOF names.
@@ -59,7 +59,7 @@ void PrintMatrix(std::ostream& out, const std::string& title, const Eigen::Matri
 void PrintEcho(std::ostream& out, const deck::InputEcho& echo);
 
 /// Prints the modes table.
-void PrintModes(std::ostream& out, const analysis::LinearSystem& system,
+void PrintModes(std::ostream& out, const linearize::LinearSystem& system,
                 const analysis::ModesResult& modes);
 
 }  // namespace railfreq::tsc::internal

@@ -10,7 +10,7 @@
 #include "tsc/internal/random_track.h"
 #include "tsc/internal/random_track_cards.h"
 #include "railfreq/analysis/frequency_response.h"
-#include "railfreq/analysis/numerical_error.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/analysis/random_response.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/linearize/linearize.h"
@@ -188,7 +188,7 @@ void AddLateralRandomResponse(const LateralInputs& in, report::Results* res) {
   const LateralModel lm = BuildLateralModel(in, LateralTrackInputs::kAlignmentAndCrossLevel);
   linearize::LinearizeOptions options;
   options.speed_mps = in.speed_mps;
-  const analysis::LinearSystem system = linearize::Linearize(lm.vehicle, options);
+  const linearize::LinearSystem system = linearize::Linearize(lm.vehicle, options);
   // Components: S_y = Σ_c |H a_c|² S_c, gain 1 on every input of the component's kind:
   // alignment y (m, half-sum) and cross-level roll about +x (rad) = (z_L − z_R)/(2b), the
   // spectrum's angle (its sign is irrelevant to a PSD).
@@ -221,7 +221,7 @@ void AddLateralRandomResponse(const LateralInputs& in, report::Results* res) {
   const std::vector<double>& f = in.frequencies_hz;
   const analysis::RandomResponse r =
       analysis::SolveRandomResponse(system, outputs, f, components, in.speed_mps);
-  if (!r.ok()) throw analysis::NumericalError(r.status, "LATERAL random response: " + r.message);
+  if (!r.ok()) throw core::NumericalError(r.status, "LATERAL random response: " + r.message);
   std::vector<internal::RandomQuantity> quantities;
   for (size_t i = 0; i < points.size(); ++i) {
     std::vector<double> g(f.size());   // (a row of the column-major matrix is strided)
@@ -293,7 +293,7 @@ LateralRun RunLateral(const LateralInputs& in) {
   run.system = linearize::Linearize(lm.vehicle, options);
   run.modes = analysis::ComputeModes(run.system);
   if (!run.modes.ok()) {
-    throw analysis::NumericalError(run.modes.status, "LATERAL: " + run.modes.message);
+    throw core::NumericalError(run.modes.status, "LATERAL: " + run.modes.message);
   }
   internal::AppendModes(run.system, run.modes, std::nullopt, &res);
   bool stable = true;
@@ -306,7 +306,7 @@ LateralRun RunLateral(const LateralInputs& in) {
   const auto response = analysis::SolveFrequencyResponse(run.system, f, [&](double fr) {
     return Eigen::VectorXcd(input_sign * analysis::TrackInputPhasors(run.system, fr, in.speed_mps));
   });
-  if (!response.ok()) throw analysis::NumericalError(response.status, "LATERAL: " + response.message);
+  if (!response.ok()) throw core::NumericalError(response.status, "LATERAL: " + response.message);
 
   // Report coordinates: wheelset lateral relative to the rails for IOPT 2,
   // y_rel = y + r0 θ_x (θ_x = roll of the track about +x at the wheelset).
@@ -314,7 +314,7 @@ LateralRun RunLateral(const LateralInputs& in) {
   run.q_report.resize(15, static_cast<Eigen::Index>(f.size()));
   const double half_gauge = lm.contact.contact_half_distance_m;
   for (int j = 0; j < 15; ++j) {
-    analysis::OutputMap out{kLateralCoordinates[j].symbol, Eigen::RowVectorXd::Zero(n),
+    linearize::OutputMap out{kLateralCoordinates[j].symbol, Eigen::RowVectorXd::Zero(n),
                             Eigen::RowVectorXd::Zero(m)};
     out.Cq[lm.dof[j]] = lm.sign[j];
     const bool wheelset_lateral = (j == 0 || j == 4 || j == 9 || j == 13);

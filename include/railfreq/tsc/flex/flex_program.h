@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "railfreq/analysis/complex_modes.h"
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 #include "railfreq/model/vehicle.h"
 #include "railfreq/tsc/flex/flex_inputs.h"
 #include "railfreq/report/results.h"
@@ -47,7 +47,7 @@ FlexModel BuildFlexModel(const FlexInputs& inputs);
 
 struct FlexRun {
   FlexModel model;
-  analysis::LinearSystem system;
+  linearize::LinearSystem system;
   analysis::ModesResult modes;
   std::vector<double> frequencies_hz;   ///< the deck's, plus FW when eccentricity applies
   int eccentricity_index = -1;          ///< index of FW in frequencies_hz, −1 if none
@@ -57,7 +57,7 @@ struct FlexRun {
   report::Results results;
 };
 
-/// @throws analysis::NumericalError on solver failure; deck::DeckError as BuildFlexModel.
+/// @throws core::NumericalError on solver failure; deck::DeckError as BuildFlexModel.
 FlexRun RunFlex(const FlexInputs& inputs);
 
 void PrintFlexReport(std::ostream& out, const FlexInputs& inputs, const FlexRun& run);

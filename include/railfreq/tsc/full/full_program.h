@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "railfreq/analysis/complex_modes.h"
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 #include "railfreq/model/vehicle.h"
 #include "railfreq/tsc/full/full_inputs.h"
 #include "railfreq/report/results.h"
@@ -38,7 +38,7 @@ FullModel BuildFullModel(const FullInputs& inputs, double damping_ratio);
 /// Per damping ratio: the linear system, its modes and the complex responses.
 struct FullCase {
   double beta = 0.0;
-  analysis::LinearSystem system;
+  linearize::LinearSystem system;
   analysis::ModesResult modes;
   Eigen::MatrixXcd q_track;   ///< q̂ per unit v0 (num_dofs × num_frequencies)
 };
@@ -49,7 +49,7 @@ struct FullRun {
 };
 
 /// Runs FULL over all damping ratios and frequencies.
-/// @throws analysis::NumericalError if a solve fails (singular system, no convergence).
+/// @throws core::NumericalError if a solve fails (singular system, no convergence).
 FullRun RunFull(const FullInputs& inputs);
 
 /// Printed output in the spirit of the report: input echo, natural frequencies,

@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "railfreq/analysis/complex_modes.h"
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 #include "railfreq/analysis/track_coupled_response.h"
 #include "railfreq/model/vehicle.h"
 #include "railfreq/tsc/half/half_inputs.h"
@@ -51,7 +51,7 @@ HalfModel BuildHalfModel(const HalfInputs& inputs);
 
 struct HalfRun {
   HalfModel model;
-  analysis::LinearSystem system;              ///< vehicle alone (4 DOFs)
+  linearize::LinearSystem system;              ///< vehicle alone (4 DOFs)
   analysis::ModesResult rigid_track_modes;    ///< body and truck modes with the wheelsets on rigid track
   analysis::CoupledFrequencyResponse response;
   std::vector<track::TrackCompliance> compliance;   ///< G11, G12 per frequency
@@ -59,7 +59,7 @@ struct HalfRun {
   report::Results results;
 };
 
-/// @throws analysis::NumericalError if the vehicle–track system is singular.
+/// @throws core::NumericalError if the vehicle–track system is singular.
 HalfRun RunHalf(const HalfInputs& inputs);
 
 void PrintHalfReport(std::ostream& out, const HalfInputs& inputs, const HalfRun& run);

@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "railfreq/analysis/complex_modes.h"
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 #include "railfreq/model/vehicle.h"
 #include "railfreq/tsc/lateral/lateral_inputs.h"
 #include "railfreq/report/results.h"
@@ -64,20 +64,20 @@ enum class LateralTrackInputs { kIopt, kAlignmentAndCrossLevel };
 
 /// With profile contact (inputs.profile_contact), ALPHA, KG, FSUBL, FT and 2L are derived
 /// by linearize::QuasiLineariseContact at the static wheel load Q.
-/// @throws deck::DeckError if LL − 2D ≠ W; analysis::NumericalError if the profile
+/// @throws deck::DeckError if LL − 2D ≠ W; core::NumericalError if the profile
 ///         contact cannot be linearised.
 LateralModel BuildLateralModel(const LateralInputs& inputs,
                                 LateralTrackInputs track_inputs = LateralTrackInputs::kIopt);
 
 struct LateralRun {
   LateralModel model;
-  analysis::LinearSystem system;
+  linearize::LinearSystem system;
   analysis::ModesResult modes;
   Eigen::MatrixXcd q_report;     ///< report coordinates, normalised (15 × num_frequencies)
   report::Results results;
 };
 
-/// @throws analysis::NumericalError on solver failure.
+/// @throws core::NumericalError on solver failure.
 LateralRun RunLateral(const LateralInputs& inputs);
 
 void PrintLateralReport(std::ostream& out, const LateralInputs& inputs, const LateralRun& run);

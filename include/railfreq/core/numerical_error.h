@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "railfreq/analysis/solve_status.h"
+#include "railfreq/core/solve_status.h"
 
-namespace railfreq::analysis {
+namespace railfreq::core {
 
 class NumericalError : public std::runtime_error {
  public:
@@ -19,4 +19,4 @@ class NumericalError : public std::runtime_error {
   SolveStatus status_;
 };
 
-}  // namespace railfreq::analysis
+}  // namespace railfreq::core

@@ -3,7 +3,7 @@
 /// message, never silent NaN output (DESIGN.md; Ceres' LinearSolverTerminationType).
 #include <string>
 
-namespace railfreq::analysis {
+namespace railfreq::core {
 
 enum class SolveStatus {
   kSuccess,
@@ -14,4 +14,4 @@ enum class SolveStatus {
 
 const char* ToString(SolveStatus status);
 
-}  // namespace railfreq::analysis
+}  // namespace railfreq::core

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-namespace railfreq::analysis {
+namespace railfreq::linearize {
 
 struct LinearSystem {
   Eigen::MatrixXd M;    ///< mass (kg, kg·m²)
@@ -41,4 +41,4 @@ struct FirstOrderSystem {
 };
 FirstOrderSystem FirstOrderForm(const LinearSystem& system);
 
-}  // namespace railfreq::analysis
+}  // namespace railfreq::linearize

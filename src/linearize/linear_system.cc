@@ -1,6 +1,6 @@
-#include "railfreq/analysis/linear_system.h"
+#include "railfreq/linearize/linear_system.h"
 
-namespace railfreq::analysis {
+namespace railfreq::linearize {
 
 FirstOrderSystem FirstOrderForm(const LinearSystem& s) {
   const int n = s.num_dofs();
@@ -20,4 +20,4 @@ FirstOrderSystem FirstOrderForm(const LinearSystem& s) {
   return f;
 }
 
-}  // namespace railfreq::analysis
+}  // namespace railfreq::linearize
