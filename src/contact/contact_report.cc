@@ -15,9 +15,10 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "railfreq/core/numerical_error.h"
 #include "railfreq/contact/hertz.h"
 #include "railfreq/contact/kalker.h"
+#include "railfreq/core/csv.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/report/svg_plot.h"
 
 namespace railfreq::contact {
@@ -31,22 +32,12 @@ constexpr double kPi = 3.14159265358979323846;
 
 std::string CsvNumber(double v) { return std::isfinite(v) ? fmt::format("{}", v) : ""; }
 
-std::string CsvQuote(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"') q += '"';
-    q += c;
-  }
-  return q + "\"";
-}
-
 struct Csv {
   std::string text;
   void Row(const std::vector<std::string>& fields) {
     for (std::size_t i = 0; i < fields.size(); ++i) {
       if (i) text += ',';
-      text += CsvQuote(fields[i]);
+      text += core::CsvField(fields[i]);
     }
     text += '\n';
   }

@@ -1,3 +1,4 @@
+#include "railfreq/core/text.h"
 #include "railfreq/deck/field_value.h"
 
 #include <cctype>
@@ -12,11 +13,7 @@ namespace {
 
 bool IsDigit(char c) { return c >= '0' && c <= '9'; }
 
-std::string Upper(std::string_view text) {
-  std::string out(text);
-  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return out;
-}
+using core::Upper;
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include <system_error>
 #include <utility>
 
+#include "railfreq/core/text.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/deck/field_value.h"
 
@@ -55,11 +56,7 @@ bool IsCardName(std::string_view text) {
   return digits == 0 || !ParseReal(text).has_value();
 }
 
-std::string Upper(std::string_view text) {
-  std::string out(text);
-  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return out;
-}
+using core::Upper;
 
 std::vector<std::string> SplitLines(std::string_view text) {
   std::vector<std::string> lines;

@@ -10,6 +10,7 @@
 
 #include "railfreq/contact/profile_error.h"
 #include "railfreq/contact/profile_io.h"
+#include "railfreq/core/text.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/deck/field_value.h"
 #include "railfreq/deck/reader.h"
@@ -29,15 +30,8 @@ using units::Quantity;
 constexpr const char* kGround = "GROUND";
 constexpr int kMaxAssemblyDepth = 16;
 
-std::string Upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::string Lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
+using core::Upper;
+using core::Lower;
 
 std::optional<Axis> ParseAxis(const std::string& text) {
   const std::string t = Lower(text);

@@ -1,3 +1,4 @@
+#include "railfreq/core/text.h"
 #include "railfreq/psd/track_spectrum_spec.h"
 
 #include <algorithm>
@@ -11,11 +12,7 @@
 namespace railfreq::psd {
 namespace {
 
-std::string Lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
-  return s;
-}
+using core::Lower;
 
 std::vector<std::string> Split(const std::string& s, char sep) {
   std::vector<std::string> out;

@@ -6,21 +6,14 @@
 
 #include <fmt/format.h>
 
+#include "railfreq/core/csv.h"
 #include "railfreq/report/results.h"
 
 namespace railfreq::report {
 namespace {
 
 /// RFC 4180 field: quoted (with "" for ") only if it holds ',', '"', CR or LF.
-std::string CsvField(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
+using core::CsvField;
 
 }  // namespace
 

@@ -11,22 +11,23 @@
 #include <nlohmann/json.hpp>
 
 #include "railfreq/analysis/complex_modes.h"
+#include "railfreq/analysis/frequency_response.h"
 #include "railfreq/analysis/mode_labels.h"
+#include "railfreq/analysis/random_response.h"
 #include "railfreq/core/numerical_error.h"
+#include "railfreq/core/text.h"
 #include "railfreq/deck/deck_error.h"
-#include "railfreq/model/profile_wheelset_contact.h"
 #include "railfreq/general_vehicle/general_vehicle.h"
-#include "railfreq/studies/psd_study.h"
-#include "railfreq/studies/stability_study.h"
+#include "railfreq/model/profile_wheelset_contact.h"
+#include "railfreq/psd/spectral_integrals.h"
 #include "railfreq/psd/tabulated_realisation.h"
 #include "railfreq/psd/track_realisation.h"
 #include "railfreq/psd/track_spectrum_spec.h"
-#include "railfreq/report/svg_plot.h"
-#include "railfreq/analysis/frequency_response.h"
-#include "railfreq/timesim/harmonic_fit.h"
-#include "railfreq/analysis/random_response.h"
-#include "railfreq/psd/spectral_integrals.h"
 #include "railfreq/psd/welch_psd.h"
+#include "railfreq/report/svg_plot.h"
+#include "railfreq/studies/psd_study.h"
+#include "railfreq/studies/stability_study.h"
+#include "railfreq/timesim/harmonic_fit.h"
 
 namespace railfreq::studies {
 namespace {
@@ -89,11 +90,7 @@ struct Track {
   }
 };
 
-std::string Upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
+using core::Upper;
 
 }  // namespace
 

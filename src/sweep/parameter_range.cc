@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "railfreq/core/text.h"
 #include "railfreq/deck/field_value.h"
 
 namespace railfreq::sweep {
@@ -19,17 +20,8 @@ namespace {
 // 0.30000000000000004.
 constexpr double kRoundingTol = 1e-13;
 
-std::string Trim(std::string_view text) {
-  std::size_t b = 0, e = text.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(text[b])) != 0) ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(text[e - 1])) != 0) --e;
-  return std::string(text.substr(b, e - b));
-}
-
-std::string Lower(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
+using core::Trim;
+using core::Lower;
 
 std::vector<std::string> Split(const std::string& text, char separator) {
   std::vector<std::string> parts;

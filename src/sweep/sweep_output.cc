@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "railfreq/core/csv.h"
 #include "railfreq/deck/field_value.h"
 #include "railfreq/report/heat_map.h"
 #include "railfreq/report/svg_plot.h"
@@ -23,15 +24,7 @@ using Json = nlohmann::ordered_json;
 
 constexpr std::size_t kMaxListedRanges = 20;
 
-std::string CsvField(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) {
-    if (c == '"') quoted += '"';
-    quoted += c;
-  }
-  return quoted + "\"";
-}
+using core::CsvField;
 
 std::string CsvNumber(double v) { return std::isfinite(v) ? deck::FormatNumber(v) : ""; }
 
