@@ -84,6 +84,16 @@ if(RAILFREQ_BUILD_TESTS)
     RAILFREQ_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(railfreq_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        DISCOVERY_TIMEOUT 60)
+  # The layout rules of ARCHITECTURE.md: layer order of the includes, file and function
+  # lengths (tests/layout/check_layout.py), and the checker's own tests.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)    # python3
+  foreach(rule includes files functions)
+    add_test(NAME LayoutTest.${rule}
+             COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/layout/check_layout.py
+                     ${PROJECT_SOURCE_DIR} ${rule})
+  endforeach()
+  add_test(NAME LayoutTest.CheckerCatchesViolations
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/layout/check_layout_test.py)
 endif()
 
 # --- Benchmarks (outside the test suite; bench/run.sh reports ratios) --------------

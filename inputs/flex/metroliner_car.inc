@@ -13,9 +13,9 @@ $       Bo'Bo', outboard-bearing equalized trucks, 4 traction motors of 300 hp (
 $       in service 125 mph, later 90 mph.
 $  [S3] FRA, "Metroliner Truck Improvement Program" (Seely, 1980, FRA eLib L17721): steel
 $       equalizer springs (primary), bolster air springs (secondary).
-$  [S4] /work/shared/data/manchester_vehicle1.md: bogie frame 5,765 lb, wheelset 3,997 lb
+$  [S4] Manchester benchmark vehicle 1 (Iwnicki 1998): bogie frame 5,765 lb, wheelset 3,997 lb
 $       (order-of-magnitude check only).
-$  [S5] TSC report (seed 002) Table 5-1 (cards, units), Eq. 5-42a (C2 = 2 M2 sqrt(K2/M2) BETA2).
+$  [S5] TSC report Table 5-1 (cards, units), Eq. 5-42a (C2 = 2 M2 sqrt(K2/M2) BETA2).
 $
 $ Weight breakdown (lb), total = 166,000 [S2]:
 $   car body W2 110,000 + transformer WT 12,000 (transformer decks; see transformer_tuned.deck)

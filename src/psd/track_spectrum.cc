@@ -19,7 +19,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kCm2ToM2 = 1e-4;
 
 // --- FRA six classes (index 0 = class 1, worst) -------------------------------------------
-// Av: track_psd.md (Hamid–Yang) = seed 003 Table 2.2.1; Aa, Ωs: seed 003 Table 2.2.1.
+// Av: track_psd.md (Hamid–Yang) = Alkan 2013 Table 2.2.1; Aa, Ωs: Alkan 2013 Table 2.2.1.
 // All A in cm²·rad/m; Ωc = 0.8245 rad/m for every class.
 constexpr std::array<double, 6> kFraAv = {1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339};
 constexpr std::array<double, 6> kFraAa = {3.3634, 1.2107, 0.4128, 0.3027, 0.0762, 0.0339};
@@ -238,8 +238,8 @@ TrackSpectrum TrackSpectrum::Limited(double min_wavelength_m, double max_wavelen
 
 // --- Forms ----------------------------------------------------------------------------------
 
-// Rail convention of the FRA forms: neither track_psd.md nor seed 003 says for the
-// Hamid–Yang k-form. Taken as the half-sum, as seed 003 (UM) labels the same shape; this is
+// Rail convention of the FRA forms: neither track_psd.md nor Alkan 2013 says for the
+// Hamid–Yang k-form. Taken as the half-sum, as Alkan 2013 (Marmara MSc thesis, the UM set) labels the same shape; this is
 // also what makes the FRA cross-level form 4·k·Av… (4× the profile at short wavelengths)
 // the full difference of two uncorrelated rails: S_(zL−zR) = 4 S_(zL+zR)/2.
 TrackSpectrum FraHamidYang(int track_class, Irregularity c) {
@@ -265,7 +265,7 @@ TrackSpectrum FraHamidYang(int track_class, Irregularity c) {
   return TrackSpectrum(std::move(d));
 }
 
-// Seed 003 §2.2 (OCR text), re-derived:
+// Alkan 2013 (Marmara MSc thesis) §2.2 (OCR text), re-derived:
 //  * eqs. 2.2, 2.3 print the numerator "A·Ω²": the Ω² would cancel, leaving A/(Ω²+Ωc²), a
 //    Lorentzian that is not the FRA form the table's Ωc belongs to. Read as A·Ωc² (the
 //    Hamid–Yang shape of track_psd.md, OCR dropping the subscript c).
@@ -328,7 +328,7 @@ TrackSpectrum FraSixClassSeed003(int track_class, Irregularity c) {
 
 // track_psd.md lists A "(m³)"; S(n) = A·[Ω2²(n²+Ω1²)/(n⁴(n²+Ω2²))] and the bracket is in
 // m², so S in m²/(cycle/m) = m³ needs A in m: m³ is the unit of S. The values are used as
-// printed. Seed 003 eq. 1.2 prints (φ²+φ1²) in the denominator too (it would cancel); it is
+// printed. Alkan 2013 eq. 1.2 prints (φ²+φ1²) in the denominator too (it would cancel); it is
 // (φ²+φ2²) as here. These A give S(n) 13–74× below the Hamid–Yang classes at n = 0.1
 // cycle/m (not the same data; not resolved here).
 TrackSpectrum FraFryba(int track_class) {

@@ -133,7 +133,7 @@ TEST(WheelsetContactTest, SaturatedLawHasKalkerTangentAtZeroCreepage) {
 }
 
 TEST(WheelsetContactTest, FreeWheelsetTendsToKlingelFrequency) {
-  // ω = V sqrt(λ/(ℓ r0)) (seed 001 eq. 8, seed 003 eq. 2.11): the kinematic oscillation
+  // ω = V sqrt(λ/(ℓ r0)) (Jiang (LUT MSc thesis) eq. 8, Alkan 2013 eq. 2.11): the kinematic oscillation
   // of a free wheelset; approached as the creep coefficients grow (inertia negligible).
   const double speed = 30.0;
   const double klingel_hz = speed * std::sqrt(kLambda / (kL * kR0)) / (2 * M_PI);

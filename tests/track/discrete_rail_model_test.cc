@@ -23,7 +23,7 @@ using Complex = std::complex<double>;
 using testing::CompareMatrices;
 using testing::CompareRelative;
 
-/// FE rail vs the closed-form infinite beam, away from resonance peaks (issue 5 §5).
+/// FE rail vs the closed-form infinite beam, away from resonance peaks (the HALF track-model check).
 constexpr double kModelTol = 0.01;
 /// Discrete supports vs the smeared continuous support s = SupportStiffness/d at 1 Hz.
 constexpr double kSmearedSupportTol = 0.03;

@@ -8,7 +8,7 @@
 ///   f33 = κ G (ab)² C33        spin, N·m²
 /// with a, b the Hertz semi-axes (a along the rolling direction), C_ij Kalker's coefficients
 /// at a/b and ν (kalker.h), G the shear modulus and κ the user's "Kalker factor" (default 1;
-/// seed 003 reports ADAMS/Rail's range 0.5 … 1 and uses 0.5; commonly an allowance for
+/// Alkan 2013 reports ADAMS/Rail's range 0.5 … 1 and uses 0.5; commonly an allowance for
 /// surface contamination). For two
 /// materials G and ν are combined as in CONTACT (m_hierarch_data.f90):
 ///   G = 2 / (1/G1 + 1/G2),   ν = G (ν1/G1 + ν2/G2) / 2.
@@ -20,7 +20,7 @@
 /// (slip velocity of body 1 relative to body 2 over the rolling speed, dimensionless), φ the
 /// spin creepage (1/m), as in Kalker 1990 and CONTACT. The coupling is antisymmetric, so it
 /// does no work: ξFx + ηFy + φMz = −(f11 ξ² + f22 η² + f33 φ²) ≤ 0.
-/// Other notations: seed 003 (ADAMS/Rail) numbers the coefficients f33 (longitudinal), f11
+/// Other notations: Alkan 2013 (ADAMS/Rail) numbers the coefficients f33 (longitudinal), f11
 /// (lateral), f12 (lateral/spin), f22 (spin) and writes the coupling symmetric,
 /// Mz = −f12 η − f22 φ: there f12 = railfreq's f23, with the opposite sign in Mz. TSC
 /// LATERAL's f_L is f22 and f_T is f11 (no spin terms).

@@ -45,7 +45,7 @@ struct ElasticMaterial {
   double ShearModulus() const { return youngs_modulus_pa / (2.0 * (1.0 + poisson_ratio)); }
 };
 
-/// Wheel and rail steel as in seed 001 and data/contact.md: E = 210 GPa, ν = 0.3
+/// Wheel and rail steel as in Jiang (LUT MSc thesis) and data/contact.md: E = 210 GPa, ν = 0.3
 /// (G = 80.77 GPa). Kalker's tables are given for ν = 0, 0.25, 0.5; 0.3 is interpolated.
 inline constexpr ElasticMaterial kSteel{210e9, 0.3};
 

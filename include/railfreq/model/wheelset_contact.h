@@ -37,7 +37,7 @@
 ///     λ = Δr'/2 also contains the contact points' travel across curved profiles (a factor
 ///     R_w/(R_w − R_r) for circular-arc profiles: λ ≈ 8 tan δ0 for S1002/UIC60). Using λ
 ///     for the rise made the roll of a profiled wheelset 8 times too large and its
-///     lateral–roll stiffness too large by the same factor (found in issue 7 against the
+///     lateral–roll stiffness too large by the same factor (found by the time-domain validation against the
 ///     nonlinear profile contact; linearize::QuasiLineariseContact now sets ε from the
 ///     contact table's roll).
 /// (b) Longitudinal creepage from x and β: the contact points at r = (0, ±ℓ, −r0) slip by

@@ -1,6 +1,6 @@
 #pragma once
 /// Ride indices of car-body accelerations from one-sided PSDs, and the ride table.
-/// EN 14363 ride characteristic (seed 004, Table 6; ../shared/data/comfort.md): the rms of
+/// EN 14363 ride characteristic (Ravichandran (PoliMi MSc thesis), Table 6; ../shared/data/comfort.md): the rms of
 /// the acceleration band-limited to 0.4–10 Hz, taken here as an ideal (rectangular) band
 ///   a*_rms = √(∫_{0.4}^{10} G(f) df)
 /// (the standard's band-pass filter has sloped skirts; an ideal band is the spectral

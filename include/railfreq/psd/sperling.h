@@ -1,6 +1,6 @@
 #pragma once
 /// Sperling's ride index Wz from a one-sided acceleration PSD (../shared/data/comfort.md;
-/// seed 004 §2.10.2).
+/// Ravichandran (PoliMi MSc thesis) §2.10.2).
 ///   Bz(f) = 0.588 √((1.911 f² + (0.25 f²)²) / ((1 − 0.277 f²)² + (1.563 f − 0.0368 f³)²))
 ///   By(f) = 1.25 Bz(f)                                   (f in Hz; B dimensionless)
 ///   Wz = (kSperlingAmplitudeFactor · ∫_{f_lo}^{f_hi} (100 B(f))² G(f) df)^0.15
@@ -8,7 +8,7 @@
 /// Constant: the classic amplitude form for one harmonic of amplitude b (cm/s²) at f,
 ///   Wz = 0.896 (b³/f · F(f))^0.1,
 /// equals (b B(f))^0.3 when F(f) = f B(f)³ / 0.896^10 (B is the smooth fit of that
-/// correction: with the piecewise F = 0.325 f² of seed 004 (0.5–5.4 Hz), (0.896^10 F/f)^(1/3)
+/// correction: with the piecewise F = 0.325 f² of Ravichandran (PoliMi MSc thesis) (0.5–5.4 Hz), (0.896^10 F/f)^(1/3)
 /// is 0.477 at 1 Hz and 0.815 at 5 Hz against Bz = 0.489 and 0.813). A sinusoid of
 /// amplitude b has mean square b²/2, so the spectral form gives the same Wz only with the
 /// factor 2 = kSperlingAmplitudeFactor (without it Wz is lower by 2^0.15 = 1.110).

@@ -1,6 +1,6 @@
 #pragma once
 /// One realisation of a TrackSpectrum along the track: a sum of harmonics with random
-/// phases (Shinozuka's spectral representation; issue 6 §4),
+/// phases (Shinozuka's spectral representation),
 ///   ξ(x) = Σ_{k=0}^{N−1} a_k cos(Ω_k x + φ_k),   a_k = √(2 S(Ω_k) ΔΩ),
 /// S the one-sided spatial PSD per rad/m (scale and limits of the spectrum applied), x in m,
 /// φ_k independent and uniform on [0, 2π) from std::mt19937_64 seeded with `seed`

@@ -1,6 +1,6 @@
 #pragma once
-/// One-sided spatial PSD of one track irregularity component (issue 6 §1,
-/// shared/data/track_psd.md; TSC RAILPL / TRKVPSD, seed 002 §3 and §8.4).
+/// One-sided spatial PSD of one track irregularity component (railfreq random-track extension;
+/// shared/data/track_psd.md; TSC RAILPL / TRKVPSD, TSC report §3 and §8.4).
 ///
 /// Conventions (every description() says which applies):
 ///   Ω = 2π/λ in rad/m, n = 1/λ in cycles/m. The library works in S(Ω), one-sided per rad/m:
@@ -17,9 +17,9 @@
 /// Forms (coefficients in track_spectrum.cc, each with its source):
 ///   FRA Hamid–Yang   S(Ω) = k A Ωc²/(Ω²(Ω²+Ωc²)), k = 0.25, Ωc = 0.8245 rad/m, A in
 ///                    cm²·rad/m (×1e-4 → m²·rad/m); per rad/m; vertical (Av, track_psd.md)
-///                    and alignment (Aa, seed 003 Table 2.2.1). No source gives cross-level
+///                    and alignment (Aa, Alkan 2013 Table 2.2.1). No source gives cross-level
 ///                    or gauge in this k-form: use FraSixClassSeed003.
-///   FRA seed 003     UM six-class set, seed 003 eqs. 2.2–2.5 as re-derived (no k):
+///   FRA-SEED003      UM six-class set, Alkan 2013 eqs. 2.2–2.5 as re-derived (no k):
 ///                    half-sums Φ = A Ωc²/(Ω²(Ω²+Ωc²)) (A = Aa horizontal, Av vertical),
 ///                    half-differences Φ_d = 4 Av Ωc²/((Ω²+Ωc²)(Ω²+Ωs²)); per rad/m.
 ///   FRA Fryba        S(n) = A Ω2²(n²+Ω1²)/(n⁴(n²+Ω2²)), Ω1 = 0.0233, Ω2 = 0.131 cycle/m,
@@ -29,7 +29,7 @@
 ///                    Sc = (Av/b²) Ωc²Ω²/((Ω²+Ωr²)(Ω²+Ωc²)(Ω²+Ωs²)), Sg likewise with Ag.
 ///   SNCF             S(n) = A/(1 + n/n0)³, n0 = 0.0489 cycle/m, A in m³ (m²/(cycle/m)),
 ///                    per cycle/m, vertical.
-///   Power law        TRKVPSD S = C·λⁿ (seed 002 §8.4 gives the form only, no units): here
+///   Power law        TRKVPSD S = C·λⁿ (TSC report §8.4 gives the form only, no units): here
 ///                    λ in m and S per cycle/m (or per rad/m if asked), C in (unit)²·m^(1−n)
 ///                    for S(n) [(unit)²·m^(1−n)/rad for S(Ω)].
 ///   Tabulated        log-log interpolation between points, 0 outside the table.
@@ -118,11 +118,11 @@ class TrackSpectrum {
 };
 
 /// FRA classes 1 (worst) … 6 (best), Hamid–Yang form with k = 0.25 (track_psd.md): kVertical
-/// (Av) and kAlignment (Aa of seed 003 Table 2.2.1). Convention: half-sum of the two rails
+/// (Av) and kAlignment (Aa of Alkan 2013 Table 2.2.1). Convention: half-sum of the two rails
 /// (the sources do not say; see the .cc). @throws std::invalid_argument for a class outside
 /// 1..6 or kCrossLevel / kGauge (no source gives them in this form: FraSixClassSeed003).
 TrackSpectrum FraHamidYang(int track_class, Irregularity c);
-/// Seed 003 Table 2.2.1 (UM set), eqs. 2.2–2.5 re-derived: vertical/alignment half-sums
+/// Alkan 2013 Table 2.2.1 (UM set), eqs. 2.2–2.5 re-derived: vertical/alignment half-sums
 /// Φ = A Ωc²/(Ω²(Ω²+Ωc²)); cross-level = eq. 2.5 half-difference / b² (rad²/(rad/m));
 /// gauge = 4 × eq. 2.4 half-difference. A in cm²·rad/m → S in m². All four components.
 /// @throws std::invalid_argument for a class outside 1..6.

@@ -5,7 +5,7 @@
 ///   spec      := form { "," option }
 ///   form      := "ERRI:" ("low" | "high") [":" component]       ORE B176 / ERRI
 ///              | "FRA:" class [":" component]                    Hamid–Yang, k = 0.25
-///              | "FRA-SEED003:" class [":" component]            seed 003 Table 2.2.1
+///              | "FRA-SEED003:" class [":" component]            Alkan 2013 Table 2.2.1
 ///              | "FRYBA:" class                                  Fryba, vertical
 ///              | "SNCF:" ("good" | "poor")                       vertical
 ///              | "TABLE:" path                                   ReadTabulated (path without ',')
