@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "model/internal/line_element.h"
 #include "railfreq/model/vehicle.h"
 
 namespace railfreq::model {
@@ -50,23 +51,15 @@ AxialSpringDamper AxialSpringDamper::BetweenPoints(std::string name, const Vehic
 
 void AxialSpringDamper::AddForces(const Vehicle& vehicle, const ElementState& s,
                                   Eigen::VectorXd* f) const {
-  const PointKinematics ka = vehicle.Kinematics(a_), kb = vehicle.Kinematics(b_);
-  // Rows of the elongation e = nᵀ(d_B − d_A) = g q + g_u u.
-  const Eigen::RowVectorXd g = n_.transpose() * (kb.Jq - ka.Jq);
-  const Eigen::RowVectorXd gu = n_.transpose() * (kb.Ju - ka.Ju);
-  const double force = -k_ * (g.dot(s.q) + gu.dot(s.u)) - c_ * (g.dot(s.qd) + gu.dot(s.ud));
-  *f += g.transpose() * force;
+  // The elongation e = nᵀ(d_B − d_A) = g q + g_u u.
+  const internal::LineGradients line = internal::AlongLine(vehicle, a_, b_, n_);
+  const double force = -k_ * line.Elongation(s) - c_ * line.Rate(s);
+  *f += line.g.transpose() * force;
 }
 
 bool AxialSpringDamper::AddJacobians(const Vehicle& vehicle, const ElementState& /*s*/,
                                      ForceJacobians* jac) const {
-  const PointKinematics ka = vehicle.Kinematics(a_), kb = vehicle.Kinematics(b_);
-  const Eigen::RowVectorXd g = n_.transpose() * (kb.Jq - ka.Jq);
-  const Eigen::RowVectorXd gu = n_.transpose() * (kb.Ju - ka.Ju);
-  jac->dq -= k_ * g.transpose() * g;
-  jac->dqd -= c_ * g.transpose() * g;
-  jac->du -= k_ * g.transpose() * gu;
-  jac->dud -= c_ * g.transpose() * gu;
+  internal::AddLineJacobians(internal::AlongLine(vehicle, a_, b_, n_), k_, c_, jac);
   return true;
 }
 

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "model/internal/line_element.h"
 #include "railfreq/model/vehicle.h"
 
 namespace railfreq::model {
@@ -21,12 +22,7 @@ DryFriction::DryFriction(std::string name, Attachment a, Attachment b,
   auto fail = [&](const std::string& why) {
     throw std::invalid_argument(fmt::format("dry friction '{}': {}", name_, why));
   };
-  const double length = direction.norm();
-  if (!direction.allFinite() || !(length > 0.0)) fail("direction must be finite and non-zero");
-  n_ = direction / length;
-  if (a_.kind == Attachment::Kind::kInternalNode || b_.kind == Attachment::Kind::kInternalNode) {
-    fail("an end cannot be an internal node (the massless nodes must stay affine)");
-  }
+  n_ = internal::UnitLineDirection("dry friction", name_, direction, a_, b_);
   if (!(f0_ >= 0.0) || !std::isfinite(f0_)) fail("the friction force F0 must be finite and >= 0");
   if (!(v0_ > 0.0) || !std::isfinite(v0_)) {
     fail("the regularisation velocity v0 must be finite and > 0");
@@ -43,24 +39,14 @@ double DryFriction::TangentDamping(double v) const {
 
 void DryFriction::AddForces(const Vehicle& vehicle, const ElementState& s,
                             Eigen::VectorXd* f) const {
-  const PointKinematics ka = vehicle.Kinematics(a_), kb = vehicle.Kinematics(b_);
-  const Eigen::RowVectorXd g = n_.transpose() * (kb.Jq - ka.Jq);
-  const Eigen::RowVectorXd gu = n_.transpose() * (kb.Ju - ka.Ju);
-  const double elongation = g.dot(s.q) + gu.dot(s.u);
-  const double rate = g.dot(s.qd) + gu.dot(s.ud);
-  *f -= g.transpose() * (FrictionForce(rate) + k_ * elongation);
+  const internal::LineGradients line = internal::AlongLine(vehicle, a_, b_, n_);
+  *f -= line.g.transpose() * (FrictionForce(line.Rate(s)) + k_ * line.Elongation(s));
 }
 
 bool DryFriction::AddJacobians(const Vehicle& vehicle, const ElementState& s,
                                ForceJacobians* jac) const {
-  const PointKinematics ka = vehicle.Kinematics(a_), kb = vehicle.Kinematics(b_);
-  const Eigen::RowVectorXd g = n_.transpose() * (kb.Jq - ka.Jq);
-  const Eigen::RowVectorXd gu = n_.transpose() * (kb.Ju - ka.Ju);
-  const double ct = TangentDamping(g.dot(s.qd) + gu.dot(s.ud));
-  jac->dq -= k_ * g.transpose() * g;
-  jac->du -= k_ * g.transpose() * gu;
-  jac->dqd -= ct * g.transpose() * g;
-  jac->dud -= ct * g.transpose() * gu;
+  const internal::LineGradients line = internal::AlongLine(vehicle, a_, b_, n_);
+  internal::AddLineJacobians(line, k_, TangentDamping(line.Rate(s)), jac);
   return true;
 }
 

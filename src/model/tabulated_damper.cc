@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "model/internal/line_element.h"
 #include "railfreq/model/vehicle.h"
 
 namespace railfreq::model {
@@ -17,12 +18,7 @@ TabulatedDamper::TabulatedDamper(std::string name, Attachment a, Attachment b,
   auto fail = [&](const std::string& why) {
     throw std::invalid_argument(fmt::format("tabulated damper '{}': {}", name_, why));
   };
-  const double length = direction.norm();
-  if (!direction.allFinite() || !(length > 0.0)) fail("direction must be finite and non-zero");
-  n_ = direction / length;
-  if (a_.kind == Attachment::Kind::kInternalNode || b_.kind == Attachment::Kind::kInternalNode) {
-    fail("an end cannot be an internal node (the massless nodes must stay affine)");
-  }
+  n_ = internal::UnitLineDirection("tabulated damper", name_, direction, a_, b_);
   if (v_.size() < 2) fail("the force-velocity table needs at least 2 points");
   if (v_.size() != f_.size()) fail("velocity and force tables differ in length");
   double scale = 0.0;
@@ -61,20 +57,14 @@ double TabulatedDamper::TangentDamping(double v) const {
 
 void TabulatedDamper::AddForces(const Vehicle& vehicle, const ElementState& s,
                                 Eigen::VectorXd* f) const {
-  const PointKinematics ka = vehicle.Kinematics(a_), kb = vehicle.Kinematics(b_);
-  const Eigen::RowVectorXd g = n_.transpose() * (kb.Jq - ka.Jq);
-  const Eigen::RowVectorXd gu = n_.transpose() * (kb.Ju - ka.Ju);
-  *f -= g.transpose() * Force(g.dot(s.qd) + gu.dot(s.ud));
+  const internal::LineGradients line = internal::AlongLine(vehicle, a_, b_, n_);
+  *f -= line.g.transpose() * Force(line.Rate(s));
 }
 
 bool TabulatedDamper::AddJacobians(const Vehicle& vehicle, const ElementState& s,
                                    ForceJacobians* jac) const {
-  const PointKinematics ka = vehicle.Kinematics(a_), kb = vehicle.Kinematics(b_);
-  const Eigen::RowVectorXd g = n_.transpose() * (kb.Jq - ka.Jq);
-  const Eigen::RowVectorXd gu = n_.transpose() * (kb.Ju - ka.Ju);
-  const double ct = TangentDamping(g.dot(s.qd) + gu.dot(s.ud));
-  jac->dqd -= ct * g.transpose() * g;
-  jac->dud -= ct * g.transpose() * gu;
+  const internal::LineGradients line = internal::AlongLine(vehicle, a_, b_, n_);
+  internal::AddLineJacobians(line, 0.0, TangentDamping(line.Rate(s)), jac);
   return true;
 }
 
