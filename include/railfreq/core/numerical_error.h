@@ -1,7 +1,7 @@
 #pragma once
-/// Thrown by program-level drivers (presets) when an analysis returns a
-/// non-success SolveStatus, so that front-ends report numerical trouble and
-/// exit non-zero instead of writing NaN.
+/// Thrown by the application layers (studies, the tsc program runs, app) when a library
+/// analysis returns a non-success SolveStatus (the error rule in solve_status.h), so that
+/// the programs report numerical trouble and exit with code 3 instead of writing NaN.
 #include <stdexcept>
 #include <string>
 

@@ -1,6 +1,11 @@
 #pragma once
-/// Outcome of a numerical solve: numerical trouble is a returned status with a
-/// message, never silent NaN output (DESIGN.md; Ceres' LinearSolverTerminationType).
+/// Outcome of a numerical solve. The error rule of railfreq (ARCHITECTURE.md):
+///  - library numerics (contact, track, psd, model, linearize, analysis, timesim) report
+///    numerical trouble as a returned SolveStatus with a message in their result, never as
+///    silent NaN output and never as an exception (Ceres' LinearSolverTerminationType);
+///  - only the application layers (studies, the tsc program runs, app) turn a non-success
+///    status into core::NumericalError, and app:: into exit code 3;
+///  - a user's input error is a deck::DeckError (located) or std::invalid_argument.
 #include <string>
 
 namespace railfreq::core {

@@ -1,7 +1,7 @@
 #pragma once
 /// The constant description of a vehicle: bodies (rigid, optionally with modes),
 /// internal nodes, track input points and force elements. Analyses never mutate
-/// it (DESIGN.md: Model/Data split). Kinematics are linear (small motions about
+/// it (ARCHITECTURE.md; the Model/Data split of Pinocchio). Kinematics are linear (small motions about
 /// the reference configuration): a body point P at offset r from the body
 /// reference moves by
 ///   d_P = t + θ × r + Σ_k ẑ W_k(r_x) e_k,
