@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "railfreq/core/numerical_error.h"
 #include "railfreq/contact/hertz.h"
 
 namespace railfreq::contact {
@@ -71,11 +70,17 @@ ContactLookupTable ContactLookupTable::Compute(const ContactGeometry& geometry,
   t.options_ = o;
   t.step_ = o.step_m;
   t.y_ = SymmetricGrid(o.half_range_m, o.step_m);
+  auto failed = [&t](core::SolveStatus status, std::string message) {
+    t.status_ = status;
+    t.message_ = std::move(message);
+    t.channels_.clear();
+    return t;
+  };
   const ContactTable raw = ComputeContactTable(geometry, t.y_, o.search);
   if (raw.status != core::SolveStatus::kSuccess) {
-    throw core::NumericalError(
-        raw.status, fmt::format("contact lookup table: contact search failed at y = {:.4g} mm: {}",
-                                1e3 * t.y_[raw.states.size()], raw.message));
+    return failed(raw.status,
+                  fmt::format("contact lookup table: contact search failed at y = {:.4g} mm: {}",
+                              1e3 * t.y_[raw.states.size()], raw.message));
   }
   const std::size_t n = t.y_.size();
   t.channels_.assign(kNumCommon + 2 * kNumWheel, Channel{std::vector<double>(n), {}});
@@ -108,10 +113,9 @@ ContactLookupTable ContactLookupTable::Compute(const ContactGeometry& geometry,
       try {
         h = SolveHertz(c, o.reference_normal_load_n, o.kalker.wheel, o.kalker.rail);
       } catch (const std::invalid_argument& e) {
-        throw core::NumericalError(
-            core::SolveStatus::kInvalidInput,
-            fmt::format("contact lookup table: Hertz at y = {:.4g} mm, {} wheel: {}",
-                        1e3 * t.y_[i], ToString(static_cast<Side>(side)), e.what()));
+        return failed(core::SolveStatus::kInvalidInput,
+                      fmt::format("contact lookup table: Hertz at y = {:.4g} mm, {} wheel: {}",
+                                  1e3 * t.y_[i], ToString(static_cast<Side>(side)), e.what()));
       }
       const CreepCoefficients f = KalkerCreepCoefficients(h, o.kalker);
       wheel(side, kA)[i] = h.a_m;
@@ -127,6 +131,9 @@ ContactLookupTable ContactLookupTable::Compute(const ContactGeometry& geometry,
 }
 
 ContactTableSample ContactLookupTable::Evaluate(double y_m) const {
+  if (status_ != core::SolveStatus::kSuccess) {
+    throw std::logic_error("contact lookup table: evaluated after a failed Compute: " + message_);
+  }
   if (!std::isfinite(y_m)) throw std::invalid_argument("contact lookup table: y is not finite");
   ContactTableSample s;
   s.y_m = y_m;

@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "railfreq/core/numerical_error.h"
 #include "railfreq/contact/delta_r_function.h"
 #include "railfreq/contact/equivalent_conicity.h"
 
@@ -39,7 +38,6 @@ bool QuasiLinearContactOptions::IsValid(std::string* why) const {
 
 namespace {
 
-using core::NumericalError;
 using core::SolveStatus;
 using contact::Side;
 
@@ -59,17 +57,20 @@ QuasiLinearContact QuasiLineariseContact(const contact::ContactGeometry& geometr
   const double wanted = tangent ? 2.0 * o.table_step_m : 2.5 * o.amplitude_m + 2 * o.table_step_m;
   const double half_range = std::ceil(wanted / o.table_step_m - 1e-9) * o.table_step_m;
   const std::vector<double> y = contact::SymmetricGrid(half_range, o.table_step_m);
+  QuasiLinearContact q;
+  auto failed = [&q](SolveStatus status, std::string message) {
+    q.status = status;
+    q.message = std::move(message);
+    return q;
+  };
   const contact::ContactTable table = contact::ComputeContactTable(geometry, y, o.search);
-  if (table.status != core::SolveStatus::kSuccess) {
-    throw core::NumericalError(table.status, "contact table: " + table.message);
-  }
+  if (table.status != SolveStatus::kSuccess) return failed(table.status, "contact table: " + table.message);
   const std::vector<double> dr = table.DeltaR();
   const std::vector<double> dl = table.ContactAngle(Side::kLeft), dright = table.ContactAngle(Side::kRight);
   std::vector<double> dtan(y.size());
   for (size_t i = 0; i < y.size(); ++i) dtan[i] = std::tan(dl[i]) - std::tan(dright[i]);
   const size_t mid = y.size() / 2;   // y = 0 on the symmetric grid
 
-  QuasiLinearContact q;
   double lambda = 0.0, slope = 0.0;
   if (tangent) {
     const double h = y[mid + 1] - y[mid - 1];
@@ -82,9 +83,9 @@ QuasiLinearContact QuasiLineariseContact(const contact::ContactGeometry& geometr
     const contact::DeltaRFunction dtan_function(y, dtan);
     const auto reg = contact::RegressionEquivalentConicity(dtan_function, {o.amplitude_m});
     if (reg[0].status != contact::ConicityStatus::kOk) {
-      throw core::NumericalError(core::SolveStatus::kInvalidInput,
-                           fmt::format("contact-angle regression at ŷ = {} mm: {}",
-                                       1e3 * o.amplitude_m, contact::ToString(reg[0].status)));
+      return failed(SolveStatus::kInvalidInput,
+                    fmt::format("contact-angle regression at ŷ = {} mm: {}", 1e3 * o.amplitude_m,
+                                contact::ToString(reg[0].status)));
     }
     slope = 2.0 * reg[0].tan_gamma_e;   // the regression returns half the slope
     std::vector<contact::ConicityPoint> c;
@@ -98,17 +99,17 @@ QuasiLinearContact QuasiLineariseContact(const contact::ContactGeometry& geometr
     }
     if (c[0].status != contact::ConicityStatus::kOk &&
         c[0].status != contact::ConicityStatus::kInfiniteWavelength) {
-      throw core::NumericalError(core::SolveStatus::kInvalidInput,
-                           fmt::format("equivalent conicity at ŷ = {} mm: {}",
-                                       1e3 * o.amplitude_m, contact::ToString(c[0].status)));
+      return failed(SolveStatus::kInvalidInput,
+                    fmt::format("equivalent conicity at ŷ = {} mm: {}", 1e3 * o.amplitude_m,
+                                contact::ToString(c[0].status)));
     }
     lambda = c[0].tan_gamma_e;
     q.description = fmt::format("{} at amplitude ŷ = {:.3g} mm", ToString(o.method),
                                 1e3 * o.amplitude_m);
   }
   if (!(lambda >= 0.0)) {
-    throw core::NumericalError(core::SolveStatus::kInvalidInput,
-                         fmt::format("negative equivalent conicity {:.4g}", lambda));
+    return failed(SolveStatus::kInvalidInput,
+                  fmt::format("negative equivalent conicity {:.4g}", lambda));
   }
   const contact::ContactState& centre = table.states[mid];
   const contact::ContactPoint& pl = centre.wheel[0].primary;

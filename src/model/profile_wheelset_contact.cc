@@ -48,6 +48,10 @@ ProfileWheelsetContact::ProfileWheelsetContact(
     throw std::invalid_argument("profile wheelset contact '" + name_ + "': " + why);
   }
   if (!table_) throw std::invalid_argument("profile wheelset contact '" + name_ + "': no table");
+  if (table_->status() != core::SolveStatus::kSuccess) {
+    throw std::invalid_argument("profile wheelset contact '" + name_ + "': the contact table failed (" +
+                                table_->message() + ")");
+  }
   r0_ = table_->CentredRollingRadius();
   l_ = table_->CentredContactHalfDistance();
   z_centre_ = table_->Evaluate(0.0).z_m;

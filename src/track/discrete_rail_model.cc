@@ -10,7 +10,6 @@
 #include <fmt/format.h>
 #include <umfpack.h>
 
-#include "railfreq/core/numerical_error.h"
 
 namespace railfreq::track {
 
@@ -228,7 +227,7 @@ DiscreteRailModel::DiscreteRailModel(const DiscreteRailOptions& options) : optio
   stiffness_.setFromTriplets(tk.begin(), tk.end());
 }
 
-Eigen::MatrixXcd DiscreteRailModel::Receptances(const std::vector<double>& points_x_m,
+ReceptanceResult DiscreteRailModel::Receptances(const std::vector<double>& points_x_m,
                                                 double omega_rad_s) const {
   if (!Finite(omega_rad_s)) {
     throw std::invalid_argument("DiscreteRailModel::Receptances: ω must be finite");
@@ -277,25 +276,26 @@ Eigen::MatrixXcd DiscreteRailModel::Receptances(const std::vector<double>& point
   double info[UMFPACK_INFO];
   umfpack_zl_defaults(control);
   auto singular = [&](const std::string& what) {
-    return core::NumericalError(
-        core::SolveStatus::kSingular,
-        fmt::format("DiscreteRailModel: UMFPACK: dynamic stiffness K + iωC − ω²M {} at "
-                    "ω = {:.6g} rad/s (f = {:.6g} Hz)",
-                    what, w, w / (2 * M_PI)));
+    ReceptanceResult r;
+    r.status = core::SolveStatus::kSingular;
+    r.message = fmt::format("DiscreteRailModel: UMFPACK: dynamic stiffness K + iωC − ω²M {} at "
+                            "ω = {:.6g} rad/s (f = {:.6g} Hz)",
+                            what, w, w / (2 * M_PI));
+    return r;
   };
   void* symbolic_raw = nullptr;
   SuiteSparse_long status =
       umfpack_zl_symbolic(n, n, ap, ai, ax, nullptr, &symbolic_raw, control, info);
   std::unique_ptr<void, SymbolicDeleter> symbolic(symbolic_raw);
-  if (status != UMFPACK_OK) throw singular(fmt::format("symbolic analysis failed (status {})", status));
+  if (status != UMFPACK_OK) return singular(fmt::format("symbolic analysis failed (status {})", status));
   void* numeric_raw = nullptr;
   status = umfpack_zl_numeric(ap, ai, ax, nullptr, symbolic.get(), &numeric_raw, control, info);
   std::unique_ptr<void, NumericDeleter> numeric(numeric_raw);
   const double rcond = info[UMFPACK_RCOND];
-  if (status == UMFPACK_WARNING_singular_matrix) throw singular("is singular");
-  if (status != UMFPACK_OK) throw singular(fmt::format("factorisation failed (status {})", status));
+  if (status == UMFPACK_WARNING_singular_matrix) return singular("is singular");
+  if (status != UMFPACK_OK) return singular(fmt::format("factorisation failed (status {})", status));
   if (!(rcond >= options_.min_rcond)) {
-    throw singular(fmt::format("is singular (reciprocal condition estimate {:.3g})", rcond));
+    return singular(fmt::format("is singular (reciprocal condition estimate {:.3g})", rcond));
   }
 
   Eigen::MatrixXcd x(n, np);
@@ -304,11 +304,12 @@ Eigen::MatrixXcd DiscreteRailModel::Receptances(const std::vector<double>& point
                               reinterpret_cast<double*>(x.col(p).data()), nullptr,
                               reinterpret_cast<const double*>(b.col(p).data()), nullptr,
                               numeric.get(), control, info);
-    if (status != UMFPACK_OK) throw singular(fmt::format("solve failed (status {})", status));
+    if (status != UMFPACK_OK) return singular(fmt::format("solve failed (status {})", status));
   }
-  const Eigen::MatrixXcd h = b.transpose() * x;
-  if (!h.real().allFinite() || !h.imag().allFinite()) throw singular("gives a non-finite solution");
-  return h;
+  ReceptanceResult r;
+  r.h = b.transpose() * x;
+  if (!r.h.real().allFinite() || !r.h.imag().allFinite()) return singular("gives a non-finite solution");
+  return r;
 }
 
 }  // namespace railfreq::track

@@ -11,7 +11,6 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "railfreq/core/numerical_error.h"
 #include "railfreq/track/beam_on_foundation.h"
 #include "railfreq/track/layered_support.h"
 #include "support/compare_matrices.h"
@@ -20,6 +19,15 @@ namespace railfreq::track {
 namespace {
 
 using Complex = std::complex<double>;
+
+// The receptances of a run that must succeed (the status is part of the check).
+Eigen::MatrixXcd SolvedReceptances(const DiscreteRailModel& model, const std::vector<double>& x,
+                                   double omega_rad_s) {
+  const ReceptanceResult r = model.Receptances(x, omega_rad_s);
+  EXPECT_EQ(r.status, core::SolveStatus::kSuccess) << r.message;
+  return r.h;
+}
+
 using testing::CompareMatrices;
 using testing::CompareRelative;
 
@@ -83,7 +91,7 @@ TEST(DiscreteRailModelTest, ContinuousFoundationMatchesBeamReceptance) {
   double worst = 0.0, worst_mag = 0.0;
   for (double f : f_hz) {
     const double w = 2 * M_PI * f;
-    const Eigen::MatrixXcd h = model.Receptances(points, w);
+    const Eigen::MatrixXcd h = SolvedReceptances(model, points, w);
     for (int i = 0; i < 2; ++i) {
       const Complex exact = BeamReceptance(Uic60(), Complex(kS, w * kC), w, points[i]);
       const double err = RelativeError(h(i, 0), exact);
@@ -109,8 +117,8 @@ TEST(DiscreteRailModelTest, HalvingTheElementSizeChangesLessThanTheTolerance) {
   const std::vector<double> points{0.0, kWheelbase};
   double worst = 0.0;
   for (double f : {20.0, TrackResonanceHz(), 800.0, 2000.0}) {
-    const Eigen::MatrixXcd ha = a.Receptances(points, 2 * M_PI * f);
-    const Eigen::MatrixXcd hb = b.Receptances(points, 2 * M_PI * f);
+    const Eigen::MatrixXcd ha = SolvedReceptances(a, points, 2 * M_PI * f);
+    const Eigen::MatrixXcd hb = SolvedReceptances(b, points, 2 * M_PI * f);
     for (int i = 0; i < 2; ++i) {
       const double change = RelativeError(ha(i, 0), hb(i, 0));
       worst = std::max(worst, change);
@@ -124,7 +132,7 @@ TEST(DiscreteRailModelTest, HalvingTheElementSizeChangesLessThanTheTolerance) {
 TEST(DiscreteRailModelTest, StaticLimitIsZimmermann) {
   const DiscreteRailModel model(Continuous(kS, kC));
   const double w = 2 * M_PI * 1e-3;
-  const Eigen::MatrixXcd h = model.Receptances({0.0, kWheelbase}, w);
+  const Eigen::MatrixXcd h = SolvedReceptances(model, {0.0, kWheelbase}, w);
   const double beta = std::pow(kS / (4 * kE * kI), 0.25);
   const double w0 = beta / (2 * kS);
   const double bl = beta * kWheelbase;
@@ -140,7 +148,7 @@ TEST(DiscreteRailModelTest, StaticLimitIsZimmermann) {
 TEST(DiscreteRailModelTest, DiscreteSupportsAtLowFrequencyMatchSmearedSupport) {
   const DiscreteRailModel model(Discrete());
   const double w = 2 * M_PI * 1.0;
-  const Eigen::MatrixXcd h = model.Receptances({0.0, 0.5 * kSpacing}, w);
+  const Eigen::MatrixXcd h = SolvedReceptances(model, {0.0, 0.5 * kSpacing}, w);
   const Complex s = SupportStiffness(Ballasted(), w) / kSpacing;
   const Complex smeared = BeamReceptance(Uic60(), s, w, 0.0);
   const double above = RelativeError(h(0, 0), smeared);
@@ -166,7 +174,7 @@ TEST(DiscreteRailModelTest, PinnedPinnedResonanceIsAMidSpanPeak) {
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k <= 80; ++k) {
     const double f = (0.9 + 0.0025 * k) * f_pp;
-    const Eigen::MatrixXcd h = model.Receptances(points, 2 * M_PI * f);
+    const Eigen::MatrixXcd h = SolvedReceptances(model, points, 2 * M_PI * f);
     f_hz.push_back(f);
     above.push_back(std::abs(h(0, 0)));
     mid.push_back(std::abs(h(1, 1)));
@@ -208,7 +216,7 @@ TEST(DiscreteRailModelTest, ReceptanceMatrixIsSymmetric) {
   // Node points, a support, mid-span, and two points inside elements (interpolated).
   const std::vector<double> points{-1.23, 0.0, 0.3, 0.7777, kWheelbase, 3.01};
   for (double f : {1.0, 150.0, 1000.0}) {
-    const Eigen::MatrixXcd h = model.Receptances(points, 2 * M_PI * f);
+    const Eigen::MatrixXcd h = SolvedReceptances(model, points, 2 * M_PI * f);
     EXPECT_TRUE(CompareMatrices(h, h.transpose(), kSymmetryTol * h.cwiseAbs().maxCoeff(),
                                 testing::MatrixCompareType::kAbsolute))
         << "f = " << f << " Hz";
@@ -223,8 +231,8 @@ TEST(DiscreteRailModelTest, OffNodePointsAreHermiteInterpolated) {
   const DiscreteRailModel a(with_node), b(without);
   double worst = 0.0;
   for (double f : {20.0, 200.0, 800.0}) {
-    const Eigen::MatrixXcd ha = a.Receptances({0.0, kWheelbase}, 2 * M_PI * f);
-    const Eigen::MatrixXcd hb = b.Receptances({0.0, kWheelbase}, 2 * M_PI * f);
+    const Eigen::MatrixXcd ha = SolvedReceptances(a, {0.0, kWheelbase}, 2 * M_PI * f);
+    const Eigen::MatrixXcd hb = SolvedReceptances(b, {0.0, kWheelbase}, 2 * M_PI * f);
     worst = std::max(worst, RelativeError(hb(1, 0), ha(1, 0)));
     EXPECT_LT(RelativeError(hb(1, 1), ha(1, 1)), kModelTol) << "f = " << f << " Hz";
     EXPECT_LT(RelativeError(hb(1, 0), ha(1, 0)), kModelTol) << "f = " << f << " Hz";
@@ -243,8 +251,8 @@ TEST(DiscreteRailModelTest, EndDampingRampSuppressesReflections) {
   for (double f : {250.0, 400.0, 800.0, 1500.0}) {
     const double w = 2 * M_PI * f;
     const Complex exact = BeamReceptance(Uic60(), Complex(kS, w * 0.1 * kC), w, 0.0);
-    const double e_ramp = RelativeError(with_ramp.Receptances({0.0}, w)(0, 0), exact);
-    const double e_bare = RelativeError(without_ramp.Receptances({0.0}, w)(0, 0), exact);
+    const double e_ramp = RelativeError(SolvedReceptances(with_ramp, {0.0}, w)(0, 0), exact);
+    const double e_bare = RelativeError(SolvedReceptances(without_ramp, {0.0}, w)(0, 0), exact);
     std::cout << fmt::format("  c/10, f = {:6.1f} Hz: error with ramp {:.2e}, without {:.2e}\n",
                              f, e_ramp, e_bare);
     worst_ramp = std::max(worst_ramp, e_ramp);
@@ -293,18 +301,15 @@ TEST(DiscreteRailModelTest, InvalidOptionsThrowWithAMessage) {
   EXPECT_THROW(model.Receptances({0.0}, NAN), std::invalid_argument);
 }
 
-TEST(DiscreteRailModelTest, SingularDynamicStiffnessThrowsNumericalError) {
+TEST(DiscreteRailModelTest, SingularDynamicStiffnessIsReturnedAsStatus) {
   // A free rail (no foundation, no ramp) at ω = 0: rigid-body modes, K singular.
   DiscreteRailOptions o = Continuous(0.0, 0.0);
   o.end_damping_ns_per_m2 = 0.0;
   const DiscreteRailModel model(o);
-  try {
-    model.Receptances({0.0}, 0.0);
-    ADD_FAILURE() << "no exception";
-  } catch (const core::NumericalError& e) {
-    EXPECT_EQ(e.status(), core::SolveStatus::kSingular);
-    EXPECT_NE(std::string(e.what()).find("singular"), std::string::npos) << e.what();
-  }
+  const ReceptanceResult r = model.Receptances({0.0}, 0.0);
+  EXPECT_EQ(r.status, core::SolveStatus::kSingular);
+  EXPECT_NE(r.message.find("singular"), std::string::npos) << r.message;
+  EXPECT_EQ(r.h.size(), 0);
 }
 
 }  // namespace

@@ -82,9 +82,10 @@ struct ContactTableSample {
 class ContactLookupTable {
  public:
   /// Solves the geometry at every node.
-  /// @throws std::invalid_argument if !options.IsValid();
-  /// @throws core::NumericalError if the contact search fails at a node (the message
-  ///         names y) or a Hertz solution fails.
+  /// @throws std::invalid_argument if !options.IsValid().
+  /// A contact search failing at a node or a failed Hertz solution is returned as status()
+  /// with message() naming y (core/solve_status.h: the error rule); such a table has no
+  /// values and Evaluate throws std::logic_error.
   static ContactLookupTable Compute(const ContactGeometry& geometry,
                                     const ContactTableOptions& options = {});
 
@@ -102,6 +103,9 @@ class ContactLookupTable {
   const ContactTableOptions& options() const { return options_; }
   int num_clamped_curvatures() const { return num_clamped_; }
   int num_two_point_nodes() const { return num_two_point_; }
+  /// kSuccess, or why the table could not be computed (message() says where).
+  core::SolveStatus status() const { return status_; }
+  const std::string& message() const { return message_; }
   /// Mean rolling radius and half the contact-point distance of the centred wheelset (y = 0).
   double CentredRollingRadius() const;
   double CentredContactHalfDistance() const;
@@ -126,6 +130,8 @@ class ContactLookupTable {
   double step_ = 0.0;
   std::vector<Channel> channels_;
   int num_clamped_ = 0, num_two_point_ = 0;
+  core::SolveStatus status_ = core::SolveStatus::kSuccess;
+  std::string message_;
 };
 
 }  // namespace railfreq::contact

@@ -1,5 +1,5 @@
 #pragma once
-/// Thrown by the application layers (studies, the tsc program runs, app) when a library
+/// Thrown by the application layers (general_vehicle, tsc, studies, app: the drivers that build a vehicle from a deck and run it) when a library
 /// analysis returns a non-success SolveStatus (the error rule in solve_status.h), so that
 /// the programs report numerical trouble and exit with code 3 instead of writing NaN.
 #include <stdexcept>

@@ -3,7 +3,7 @@
 ///  - library numerics (contact, track, psd, model, linearize, analysis, timesim) report
 ///    numerical trouble as a returned SolveStatus with a message in their result, never as
 ///    silent NaN output and never as an exception (Ceres' LinearSolverTerminationType);
-///  - only the application layers (studies, the tsc program runs, app) turn a non-success
+///  - only the application layers (general_vehicle, tsc, studies, app: the drivers that build a vehicle from a deck and run it) turn a non-success
 ///    status into core::NumericalError, and app:: into exit code 3;
 ///  - a user's input error is a deck::DeckError (located) or std::invalid_argument.
 #include <string>

@@ -18,6 +18,7 @@
 
 #include "railfreq/contact/contact_geometry.h"
 #include "railfreq/contact/creep_coefficients.h"
+#include "railfreq/core/solve_status.h"
 #include "railfreq/contact/hertz.h"
 #include "railfreq/model/wheelset_contact.h"
 
@@ -43,11 +44,14 @@ struct QuasiLinearContact {
   double tan_delta_difference_slope = 0.0;       ///< d(tan δ_L − tan δ_R)/dy, 1/m
   contact::HertzContact patch[2];                ///< left, right, centred wheelset
   std::string description;                       ///< which linearisation, for the report
+  /// kSuccess, or why the contact could not be linearised (then the values above are unset).
+  core::SolveStatus status = core::SolveStatus::kSuccess;
+  std::string message;
 };
 
-/// @throws std::invalid_argument if !options.IsValid();
-/// @throws core::NumericalError if the contact search or the conicity fails (e.g. the
-///         amplitude reaches the flange or beyond the table).
+/// @throws std::invalid_argument if !options.IsValid().
+/// A failed contact search or conicity (e.g. the amplitude reaches the flange or beyond the
+/// table) is returned as `status` with a `message` (core/solve_status.h: the error rule).
 QuasiLinearContact QuasiLineariseContact(const contact::ContactGeometry& geometry,
                                          const QuasiLinearContactOptions& options);
 

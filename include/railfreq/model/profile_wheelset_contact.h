@@ -110,7 +110,8 @@ class ProfileWheelsetContact final : public ForceElement {
   /// @param wheelset body with active y and yaw DOFs (optionally x, z, roll, pitch).
   /// @param alignment_input, cross_level_input  track input indices, −1 for none.
   /// @param table  shared by all wheelsets with the same profiles.
-  /// @throws std::invalid_argument on invalid parameters or a null table.
+  /// @throws std::invalid_argument on invalid parameters, a null table or a table whose
+  ///         Compute failed (the builder checks ContactLookupTable::status() first).
   ProfileWheelsetContact(std::string name, int wheelset, int alignment_input,
                          int cross_level_input,
                          std::shared_ptr<const contact::ContactLookupTable> table,
@@ -118,9 +119,10 @@ class ProfileWheelsetContact final : public ForceElement {
 
   /// The element of a PROFILE contact card: tabulates `setup` (ContactLookupTable with
   /// `table_options`; its Kalker options there) and builds the element. Wiring into
-  /// presets::general_vehicle is this one call (r0 comes from the setup's nominal radii
-  /// through the table's centred contact).
-  /// @throws as the constructor and ContactLookupTable::Compute.
+  /// general_vehicle::BuildGeneralVehicle is this one call (r0 comes from the setup's nominal
+  /// radii through the table's centred contact).
+  /// @throws as the constructor (also when the table could not be computed) and
+  ///         ContactLookupTable::Compute.
   static std::shared_ptr<ProfileWheelsetContact> FromGeometry(
       std::string name, int wheelset, int alignment_input, int cross_level_input,
       const contact::WheelsetTrackSetup& setup, const ProfileWheelsetContactParameters& parameters,

@@ -18,6 +18,8 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include "railfreq/core/solve_status.h"
+
 #include "railfreq/track/beam_on_foundation.h"
 #include "railfreq/track/layered_support.h"
 
@@ -49,6 +51,13 @@ struct DiscreteRailOptions {
   bool IsValid(std::string* why) const;
 };
 
+/// Receptances at one frequency, or why they could not be computed.
+struct ReceptanceResult {
+  Eigen::MatrixXcd h;   ///< m/N; empty unless status == kSuccess
+  core::SolveStatus status = core::SolveStatus::kSuccess;
+  std::string message;  ///< names ω and what failed
+};
+
 class DiscreteRailModel {
  public:
   /// @throws std::invalid_argument if !options.IsValid (the message says why).
@@ -59,8 +68,9 @@ class DiscreteRailModel {
   /// consistent load vector of the Hermite shape functions and the same interpolation.
   /// @param points_x_m  inside [−L/2, L/2]. @param omega_rad_s  finite.
   /// @throws std::invalid_argument for a point outside the track or non-finite ω.
-  /// @throws core::NumericalError (kSingular) if D(ω) is singular (rcond < min_rcond).
-  Eigen::MatrixXcd Receptances(const std::vector<double>& points_x_m, double omega_rad_s) const;
+  /// A singular D(ω) (rcond < min_rcond) or a failed UMFPACK step is returned as status
+  /// kSingular with a message (core/solve_status.h: the error rule).
+  ReceptanceResult Receptances(const std::vector<double>& points_x_m, double omega_rad_s) const;
 
   int num_dofs() const { return static_cast<int>(mass_.rows()); }
   int num_elements() const { return static_cast<int>(node_x_m_.size()) - 1; }
