@@ -11,7 +11,7 @@
 #include "railfreq/analysis/critical_speed.h"
 #include "railfreq/analysis/mode_labels.h"
 #include "railfreq/core/numerical_error.h"
-#include "railfreq/studies/stability_study.h"
+#include "railfreq/general_vehicle/vehicle_system.h"
 #include "railfreq/timesim/vehicle_ode.h"
 
 namespace railfreq::studies {
@@ -125,18 +125,17 @@ double UpStartSpeed(const analysis::CriticalSpeedResult& lin, double rate) {
   return std::max(0.5 * vc, sigma.empty() ? 0.9 * vc : v_prev);
 }
 
-}  // namespace
-
-CriticalRampComparison RunCriticalRamp(const general_vehicle::VehicleInputs& in, const general_vehicle::GeneralVehicle& gv,
-                                       const general_vehicle::GeneralVehicle* deck_linear,
-                                       const CriticalRampOptions& o,
-                                       const timesim::IntegratorOptions& io,
-                                       const timesim::OutputCallback& progress) {
-  CriticalRampComparison c;
-  const int signal = SignalDof(gv, o.signal);
-  c.signal = gv.vehicle.dofs()[signal].name;
-  // Linear critical speed of the same model.
-  analysis::CriticalSpeedOptions co;
+// The linear critical speed of the time-domain model (and of the deck's own linear contact
+// when it differs) into c; *co the search options, *critical_sys the system at V_c.
+analysis::CriticalSpeedResult LinearCriticalSpeeds(const general_vehicle::VehicleInputs& in,
+                                                   const general_vehicle::GeneralVehicle& gv,
+                                                   const general_vehicle::GeneralVehicle* deck_linear,
+                                                   const CriticalRampOptions& o, CriticalRampComparison* c_out,
+                                                   analysis::CriticalSpeedOptions* co_out,
+                                                   linearize::LinearSystem* critical_sys_out) {
+  CriticalRampComparison& c = *c_out;
+  analysis::CriticalSpeedOptions& co = *co_out;
+  linearize::LinearSystem& critical_sys = *critical_sys_out;   // at V_c: the critical mode's DOFs and mass matrix
   co.v_min_mps = o.linear_min_mps.value_or(in.has_critical_range ? in.critical_min_mps : 10.0);
   co.v_max_mps = o.linear_max_mps.value_or(in.has_critical_range ? in.critical_max_mps : 150.0);
   co.v_step_mps = o.linear_step_mps.value_or(in.has_critical_range ? in.critical_step_mps : 2.0);
@@ -146,15 +145,14 @@ CriticalRampComparison RunCriticalRamp(const general_vehicle::VehicleInputs& in,
   co.tolerance_mps = in.tolerance_mps;
   co.max_frequency_hz = in.max_mode_frequency_hz;
   const analysis::CriticalSpeedResult lin = analysis::FindCriticalSpeed(
-      [&](double v) { return StabilitySystem(gv, v, {}); }, co);
+      [&](double v) { return general_vehicle::LinearSystemAt(gv, v); }, co);
   if (lin.status == analysis::CriticalSpeedStatus::kNumericalFailure) {
     throw core::NumericalError(core::SolveStatus::kNoConvergence, lin.message);
   }
-  linearize::LinearSystem critical_sys;   // at V_c: the critical mode's DOFs and mass matrix
   if (lin.found()) {
     c.linear_critical_mps = lin.critical_speed_mps;
     c.linear_frequency_hz = lin.critical_mode.damped_frequency_hz;
-    critical_sys = StabilitySystem(gv, lin.critical_speed_mps, {});
+    critical_sys = general_vehicle::LinearSystemAt(gv, lin.critical_speed_mps);
     c.linear_mode = analysis::LabelMode(lin.critical_mode, critical_sys.M, general_vehicle::LabelingFor(gv, critical_sys));
   } else {
     c.warnings.push_back(fmt::format("no linear critical speed in {:.4g}-{:.4g} m/s ({})", co.v_min_mps,
@@ -162,7 +160,7 @@ CriticalRampComparison RunCriticalRamp(const general_vehicle::VehicleInputs& in,
   }
   if (deck_linear) {
     const analysis::CriticalSpeedResult d = analysis::FindCriticalSpeed(
-        [&](double v) { return StabilitySystem(*deck_linear, v, {}); }, co);
+        [&](double v) { return general_vehicle::LinearSystemAt(*deck_linear, v); }, co);
     if (d.status == analysis::CriticalSpeedStatus::kNumericalFailure) {
       throw core::NumericalError(core::SolveStatus::kNoConvergence, d.message);
     }
@@ -174,6 +172,13 @@ CriticalRampComparison RunCriticalRamp(const general_vehicle::VehicleInputs& in,
     for (const general_vehicle::GeneralContact& k : deck_linear->contacts) desc.push_back(k.name + ": " + k.description);
     c.deck_linear_contact = fmt::format("{}", fmt::join(desc, "; "));
   }
+  return lin;
+}
+
+// The ramp speeds, rate, hold and amplitudes: the options', else the defaults from V_c.
+void ResolveRampSettings(const CriticalRampOptions& o, const analysis::CriticalSpeedResult& lin,
+                         const analysis::CriticalSpeedOptions& co, CriticalRampComparison* c_out) {
+  CriticalRampComparison& c = *c_out;
   const double vc = c.linear_critical_mps.value_or(0.0);
   auto need = [&](const std::optional<double>& given, double factor, const char* what) -> double {
     if (given) return *given;
@@ -204,6 +209,127 @@ CriticalRampComparison RunCriticalRamp(const general_vehicle::VehicleInputs& in,
         "critical ramp: need 0 < VMIN < VMAX and 0 < VUP < VMAX, got VMIN {:.4g}, VUP {:.4g}, VMAX {:.4g} m/s",
         c.v_min_mps, c.v_up_start_mps, c.v_max_mps));
   }
+}
+
+// The ramp down's limit cycle at VMAX and the speed where it is lost.
+void AnalyseRampDown(CriticalRampComparison* c_out) {
+  CriticalRampComparison& c = *c_out;
+  const std::vector<timesim::EnvelopeCycle>& cy = c.down->cycles;
+  // The limit cycle at the end of the hold: the last three cycles before the ramp starts.
+  std::vector<size_t> hold_cycles;
+  for (size_t k = 0; k < cy.size(); ++k) {
+    if (cy[k].time_s <= c.hold_s) hold_cycles.push_back(k);
+  }
+  if (hold_cycles.size() < 6) {
+    c.warnings.push_back("ramp down: fewer than 6 cycles during the hold (no hunting at VMAX, or HOLD too short)");
+  } else {
+    // Mean amplitude and frequency of the last five cycles of the hold, against the five before.
+    const size_t n = hold_cycles.size(), m = std::min<size_t>(5, n / 2);
+    double a = 0.0, f = 0.0, before = 0.0;
+    for (size_t i = n - m; i < n; ++i) {
+      a += cy[hold_cycles[i]].amplitude / m;
+      f += cy[hold_cycles[i]].frequency_hz / m;
+    }
+    for (size_t i = n - 2 * m; i < n - m; ++i) before += cy[hold_cycles[i]].amplitude / m;
+    c.limit_cycle_amplitude_m = a;
+    c.limit_cycle_frequency_hz = f;
+    if (std::abs(a / before - 1.0) > 0.1) {
+      c.warnings.push_back(fmt::format(
+          "ramp down: the mean amplitude of the last {} cycles of the hold differs by {:.1f} % from the "
+          "{} before: the limit cycle is not settled (lengthen HOLD)", m, 100 * (a / before - 1.0), m));
+    }
+    if (a < 0.2 * c.down_amplitude_m) {
+      c.warnings.push_back(fmt::format(
+          "ramp down: the oscillation at VMAX decays ({:.3g} mm after the hold from {:.3g} mm): "
+          "no hunting limit cycle at {:.4g} m/s",
+          a * 1e3, c.down_amplitude_m * 1e3, c.v_max_mps));
+    } else {
+      const auto last = timesim::LastCycleAbove(cy, a, kLossFraction, hold_cycles.back());
+      if (!last) {
+        c.warnings.push_back(fmt::format("ramp down: the hunting persists down to VMIN = {:.4g} m/s", c.v_min_mps));
+      } else {
+        c.nonlinear_critical_mps = cy[*last].speed_mps;
+        const size_t k0 = *last >= 2 ? *last - 2 : 0;
+        double f3 = 0.0;
+        for (size_t k = k0; k <= *last; ++k) f3 += cy[k].frequency_hz;
+        c.nonlinear_frequency_hz = f3 / static_cast<double>(*last - k0 + 1);
+      }
+    }
+  }
+}
+
+// The ramp up from the critical mode's shape: the envelope minimum (Hopf point) and the jump.
+void RunRampUp(const general_vehicle::GeneralVehicle& gv, int signal, const analysis::CriticalSpeedResult& lin,
+               const linearize::LinearSystem& critical_sys, double step, const timesim::IntegratorOptions& io,
+               const timesim::OutputCallback& progress, CriticalRampComparison* c_out) {
+  CriticalRampComparison& c = *c_out;
+  timesim::IntegratorOptions up_io = io;
+  // The envelope minimum (~1e-3 of the initial amplitude with the default VUP) must stand
+  // well above the error tolerance: BDF's amplitude error at |x| ~ atol shifts the apparent
+  // σ. Measured on the suspended wheelset (closed-form V_c 64.8434 m/s, rate 1 m/s²): atol
+  // 1e-6 A_up gives +0.12 %, 1e-7 A_up +0.04 % (used), 1e-8 A_up +0.03 % (the rate's own bias).
+  up_io.absolute_tolerance_m = std::min(io.absolute_tolerance_m, 1e-7 * c.up_amplitude_m);
+  // The perturbed state: the critical mode's shape at V_c (Re φ, Re λφ), scaled so that its
+  // largest component is the up amplitude, so that the other modes (e.g. the second hunting
+  // mode of a two-bogie vehicle, close in frequency and damping) are hardly excited and the
+  // envelope minimum is the critical mode's. Without a linear critical speed: the signal DOF.
+  std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>> initial;
+  if (lin.found()) {
+    const linearize::LinearSystem& sys = critical_sys;
+    const analysis::Mode& m = lin.critical_mode;
+    const double scale = c.up_amplitude_m / m.shape.cwiseAbs().maxCoeff();
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(gv.vehicle.num_dofs()), qd = q;
+    for (int i = 0; i < sys.num_dofs(); ++i) {
+      const int d = gv.vehicle.DofIndex(sys.dof_names[i]);
+      q[d] = scale * m.shape[i].real();
+      qd[d] = scale * (m.eigenvalue * m.shape[i]).real();
+    }
+    initial.emplace(q, qd);
+  }
+  c.up = Ramp(gv, signal, c.up_amplitude_m, c.v_up_start_mps, c.v_max_mps, c.rate_mps2, 0.0, step, up_io,
+              progress, false, initial);
+  const std::vector<timesim::EnvelopeCycle>& cy = c.up->cycles;
+  const auto tmin = timesim::EnvelopeMinimumTime(cy);
+  if (!tmin) {
+    c.warnings.push_back("ramp up: no envelope minimum inside the record (the oscillation decays or grows "
+                         "throughout: widen VUP-VMAX)");
+  } else {
+    c.hopf_mps = std::min(c.v_max_mps, c.v_up_start_mps + c.rate_mps2 * *tmin);
+    size_t near = 0;
+    for (size_t k = 0; k < cy.size(); ++k) {
+      if (std::abs(cy[k].time_s - *tmin) < std::abs(cy[near].time_s - *tmin)) near = k;
+    }
+    c.hopf_frequency_hz = cy[near].frequency_hz;
+    c.hopf_amplitude_m = cy[near].amplitude;
+    if (c.hopf_amplitude_m < 20 * up_io.absolute_tolerance_m) {
+      c.warnings.push_back("ramp up: the amplitude at the minimum is within 20 x atol: raise the "
+                           "up amplitude or start VUP closer to the critical speed");
+    }
+  }
+  if (c.limit_cycle_amplitude_m > 0.0) {
+    for (const timesim::EnvelopeCycle& e : cy) {
+      if (e.amplitude >= 0.5 * c.limit_cycle_amplitude_m && (!tmin || e.time_s > *tmin)) {
+        c.jump_mps = e.speed_mps;
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+CriticalRampComparison RunCriticalRamp(const general_vehicle::VehicleInputs& in, const general_vehicle::GeneralVehicle& gv,
+                                       const general_vehicle::GeneralVehicle* deck_linear,
+                                       const CriticalRampOptions& o,
+                                       const timesim::IntegratorOptions& io,
+                                       const timesim::OutputCallback& progress) {
+  CriticalRampComparison c;
+  const int signal = SignalDof(gv, o.signal);
+  c.signal = gv.vehicle.dofs()[signal].name;
+  analysis::CriticalSpeedOptions co;
+  linearize::LinearSystem critical_sys;
+  const analysis::CriticalSpeedResult lin = LinearCriticalSpeeds(in, gv, deck_linear, o, &c, &co, &critical_sys);
+  ResolveRampSettings(o, lin, co, &c);
   // 40 samples per period of the fastest expected hunting (the linear mode, or 10 Hz).
   const double f_ref = std::max(c.linear_frequency_hz, 1.0);
   const double step = std::min(0.005, 1.0 / (40.0 * std::max(f_ref, 2.0)));
@@ -211,102 +337,9 @@ CriticalRampComparison RunCriticalRamp(const general_vehicle::VehicleInputs& in,
   if (o.run_down) {
     c.down = Ramp(gv, signal, c.down_amplitude_m, c.v_max_mps, c.v_min_mps, c.rate_mps2, c.hold_s, step, io,
                   progress, true);
-    const std::vector<timesim::EnvelopeCycle>& cy = c.down->cycles;
-    // The limit cycle at the end of the hold: the last three cycles before the ramp starts.
-    std::vector<size_t> hold_cycles;
-    for (size_t k = 0; k < cy.size(); ++k) {
-      if (cy[k].time_s <= c.hold_s) hold_cycles.push_back(k);
-    }
-    if (hold_cycles.size() < 6) {
-      c.warnings.push_back("ramp down: fewer than 6 cycles during the hold (no hunting at VMAX, or HOLD too short)");
-    } else {
-      // Mean amplitude and frequency of the last five cycles of the hold, against the five before.
-      const size_t n = hold_cycles.size(), m = std::min<size_t>(5, n / 2);
-      double a = 0.0, f = 0.0, before = 0.0;
-      for (size_t i = n - m; i < n; ++i) {
-        a += cy[hold_cycles[i]].amplitude / m;
-        f += cy[hold_cycles[i]].frequency_hz / m;
-      }
-      for (size_t i = n - 2 * m; i < n - m; ++i) before += cy[hold_cycles[i]].amplitude / m;
-      c.limit_cycle_amplitude_m = a;
-      c.limit_cycle_frequency_hz = f;
-      if (std::abs(a / before - 1.0) > 0.1) {
-        c.warnings.push_back(fmt::format(
-            "ramp down: the mean amplitude of the last {} cycles of the hold differs by {:.1f} % from the "
-            "{} before: the limit cycle is not settled (lengthen HOLD)", m, 100 * (a / before - 1.0), m));
-      }
-      if (a < 0.2 * c.down_amplitude_m) {
-        c.warnings.push_back(fmt::format(
-            "ramp down: the oscillation at VMAX decays ({:.3g} mm after the hold from {:.3g} mm): "
-            "no hunting limit cycle at {:.4g} m/s",
-            a * 1e3, c.down_amplitude_m * 1e3, c.v_max_mps));
-      } else {
-        const auto last = timesim::LastCycleAbove(cy, a, kLossFraction, hold_cycles.back());
-        if (!last) {
-          c.warnings.push_back(fmt::format("ramp down: the hunting persists down to VMIN = {:.4g} m/s", c.v_min_mps));
-        } else {
-          c.nonlinear_critical_mps = cy[*last].speed_mps;
-          const size_t k0 = *last >= 2 ? *last - 2 : 0;
-          double f3 = 0.0;
-          for (size_t k = k0; k <= *last; ++k) f3 += cy[k].frequency_hz;
-          c.nonlinear_frequency_hz = f3 / static_cast<double>(*last - k0 + 1);
-        }
-      }
-    }
+    AnalyseRampDown(&c);
   }
-  if (o.run_up) {
-    timesim::IntegratorOptions up_io = io;
-    // The envelope minimum (~1e-3 of the initial amplitude with the default VUP) must stand
-    // well above the error tolerance: BDF's amplitude error at |x| ~ atol shifts the apparent
-    // σ. Measured on the suspended wheelset (closed-form V_c 64.8434 m/s, rate 1 m/s²): atol
-    // 1e-6 A_up gives +0.12 %, 1e-7 A_up +0.04 % (used), 1e-8 A_up +0.03 % (the rate's own bias).
-    up_io.absolute_tolerance_m = std::min(io.absolute_tolerance_m, 1e-7 * c.up_amplitude_m);
-    // The perturbed state: the critical mode's shape at V_c (Re φ, Re λφ), scaled so that its
-    // largest component is the up amplitude, so that the other modes (e.g. the second hunting
-    // mode of a two-bogie vehicle, close in frequency and damping) are hardly excited and the
-    // envelope minimum is the critical mode's. Without a linear critical speed: the signal DOF.
-    std::optional<std::pair<Eigen::VectorXd, Eigen::VectorXd>> initial;
-    if (lin.found()) {
-      const linearize::LinearSystem& sys = critical_sys;
-      const analysis::Mode& m = lin.critical_mode;
-      const double scale = c.up_amplitude_m / m.shape.cwiseAbs().maxCoeff();
-      Eigen::VectorXd q = Eigen::VectorXd::Zero(gv.vehicle.num_dofs()), qd = q;
-      for (int i = 0; i < sys.num_dofs(); ++i) {
-        const int d = gv.vehicle.DofIndex(sys.dof_names[i]);
-        q[d] = scale * m.shape[i].real();
-        qd[d] = scale * (m.eigenvalue * m.shape[i]).real();
-      }
-      initial.emplace(q, qd);
-    }
-    c.up = Ramp(gv, signal, c.up_amplitude_m, c.v_up_start_mps, c.v_max_mps, c.rate_mps2, 0.0, step, up_io,
-                progress, false, initial);
-    const std::vector<timesim::EnvelopeCycle>& cy = c.up->cycles;
-    const auto tmin = timesim::EnvelopeMinimumTime(cy);
-    if (!tmin) {
-      c.warnings.push_back("ramp up: no envelope minimum inside the record (the oscillation decays or grows "
-                           "throughout: widen VUP-VMAX)");
-    } else {
-      c.hopf_mps = std::min(c.v_max_mps, c.v_up_start_mps + c.rate_mps2 * *tmin);
-      size_t near = 0;
-      for (size_t k = 0; k < cy.size(); ++k) {
-        if (std::abs(cy[k].time_s - *tmin) < std::abs(cy[near].time_s - *tmin)) near = k;
-      }
-      c.hopf_frequency_hz = cy[near].frequency_hz;
-      c.hopf_amplitude_m = cy[near].amplitude;
-      if (c.hopf_amplitude_m < 20 * up_io.absolute_tolerance_m) {
-        c.warnings.push_back("ramp up: the amplitude at the minimum is within 20 x atol: raise the "
-                             "up amplitude or start VUP closer to the critical speed");
-      }
-    }
-    if (c.limit_cycle_amplitude_m > 0.0) {
-      for (const timesim::EnvelopeCycle& e : cy) {
-        if (e.amplitude >= 0.5 * c.limit_cycle_amplitude_m && (!tmin || e.time_s > *tmin)) {
-          c.jump_mps = e.speed_mps;
-          break;
-        }
-      }
-    }
-  }
+  if (o.run_up) RunRampUp(gv, signal, lin, critical_sys, step, io, progress, &c);
   return c;
 }
 

@@ -15,7 +15,7 @@
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/psd/octave_bands.h"
 #include "railfreq/psd/spectral_integrals.h"
-#include "railfreq/studies/stability_study.h"
+#include "railfreq/general_vehicle/vehicle_system.h"
 #include "railfreq/psd/track_spectrum_spec.h"
 
 namespace railfreq::studies {
@@ -113,32 +113,72 @@ std::vector<double> Row(const Eigen::MatrixXd& m, int row) {
   return v;
 }
 
-}  // namespace
-
-double ParseSpeedWithUnit(const std::string& text, const std::string& what) {
-  size_t pos = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &pos);
-  } catch (const std::exception&) {
-    throw std::invalid_argument(fmt::format("{}: expected a speed such as 55, 55m/s, 198km/h or "
-                                            "125mph, got '{}'", what, text));
+// A random response is a steady state only for a stable system: a warning when it is not.
+void WarnIfUnstable(const linearize::LinearSystem& sys, PsdRun* run_out) {
+  PsdRun& run = *run_out;
+  const analysis::ModesResult modes = analysis::ComputeModes(sys);
+  if (modes.ok()) {
+    double scale = 0.0;
+    for (const analysis::Mode& m : modes.modes) scale = std::max(scale, std::abs(m.eigenvalue));
+    for (const analysis::Mode& m : modes.modes) {
+      if (m.eigenvalue.real() > 1e-9 * scale) {
+        run.warnings.push_back(fmt::format(
+            "the linear system is UNSTABLE at V = {:.4g} m/s (eigenvalue {:.4g}{:+.4g}i, "
+            "{:.4g} Hz): it has no steady random response, and the PSDs below describe no "
+            "physical state (run railfreq-stability for the critical speed)",
+            run.speed_mps, m.eigenvalue.real(), m.eigenvalue.imag(),
+            std::abs(m.eigenvalue.imag()) / (2 * M_PI)));
+        break;
+      }
+    }
+  } else {
+    run.warnings.push_back("the eigenvalues could not be computed, stability at V not checked: " +
+                           modes.message);
   }
-  std::string unit = text.substr(pos);
-  for (char& c : unit) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  double factor = 0.0;
-  if (unit.empty() || unit == "m/s") factor = 1.0;
-  else if (unit == "km/h" || unit == "kmh" || unit == "kph") factor = 1.0 / 3.6;
-  else if (unit == "mph") factor = 0.44704;
-  if (factor == 0.0) {
-    throw std::invalid_argument(
-        fmt::format("{}: unknown speed unit '{}' in '{}' (m/s, km/h or mph)", what, unit, text));
-  }
-  if (!(v > 0.0) || !std::isfinite(v)) {
-    throw std::invalid_argument(fmt::format("{}: the speed must be > 0, got '{}'", what, text));
-  }
-  return v * factor;
 }
+
+// Outputs: each ride point's vertical and lateral acceleration, then every rigid-body DOF.
+void AddOutputs(const general_vehicle::VehicleInputs& in, const general_vehicle::GeneralVehicle& gv,
+                PsdProblem* problem_out) {
+  PsdProblem& problem = *problem_out;
+  PsdRun& run = problem.run;
+  const linearize::LinearSystem& sys = problem.system;
+  const std::vector<RidePointSpec> points = RidePoints(in, gv);
+  std::vector<analysis::RandomOutput>& outputs = problem.outputs;
+  for (const RidePointSpec& p : points) {
+    PsdPoint pt;
+    pt.name = p.name;
+    pt.tag = p.tag;
+    pt.body = p.body_name;
+    pt.position_m = p.position_m;
+    run.points.push_back(pt);
+    const Eigen::Vector3d r = p.position_m - gv.vehicle.body(p.body).position_m;
+    const model::PointKinematics kin = gv.vehicle.Kinematics(model::Attachment::BodyPoint(p.body, r));
+    for (int axis : {2, 1}) {
+      analysis::RandomOutput o;
+      o.map.name = fmt::format("{} {}", p.name, axis == 2 ? "vertical" : "lateral");
+      o.map.Cq = Reduce(kin.Jq.row(axis), gv, sys);
+      o.derivative = 2;
+      outputs.push_back(o);
+    }
+  }
+  std::vector<int>& dof_rows = problem.dof_rows;
+  for (int i = 0; i < sys.num_dofs(); ++i) {
+    const model::Dof& d = gv.vehicle.dofs()[gv.vehicle.DofIndex(sys.dof_names[i])];
+    if (d.kind != model::DofKind::kRigid) continue;
+    analysis::RandomOutput o;
+    o.map.name = sys.dof_names[i];
+    o.map.Cq = Eigen::RowVectorXd::Zero(sys.num_dofs());
+    o.map.Cq[i] = 1.0;
+    outputs.push_back(o);
+    dof_rows.push_back(i);
+    const bool rotation = d.axis == model::Axis::kRoll || d.axis == model::Axis::kPitch ||
+                          d.axis == model::Axis::kYaw;
+    run.dof_rms.push_back({sys.dof_names[i], rotation ? "rad" : "m", 0.0});   // rms: RunPsd
+  }
+}
+
+}  // namespace
 
 PsdProblem BuildPsdProblem(const general_vehicle::VehicleInputs& in, const PsdOptions& options) {
   PsdProblem problem;
@@ -168,27 +208,8 @@ PsdProblem BuildPsdProblem(const general_vehicle::VehicleInputs& in, const PsdOp
   const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(in);
   for (const std::string& note : gv.linearisation_notes) run.warnings.push_back(note);
   linearize::LinearSystem& sys = problem.system;
-  sys = StabilitySystem(gv, run.speed_mps, {});   // Linearize, BLOCK DOFs removed
-  // A random response is a steady state only for a stable system.
-  const analysis::ModesResult modes = analysis::ComputeModes(sys);
-  if (modes.ok()) {
-    double scale = 0.0;
-    for (const analysis::Mode& m : modes.modes) scale = std::max(scale, std::abs(m.eigenvalue));
-    for (const analysis::Mode& m : modes.modes) {
-      if (m.eigenvalue.real() > 1e-9 * scale) {
-        run.warnings.push_back(fmt::format(
-            "the linear system is UNSTABLE at V = {:.4g} m/s (eigenvalue {:.4g}{:+.4g}i, "
-            "{:.4g} Hz): it has no steady random response, and the PSDs below describe no "
-            "physical state (run railfreq-stability for the critical speed)",
-            run.speed_mps, m.eigenvalue.real(), m.eigenvalue.imag(),
-            std::abs(m.eigenvalue.imag()) / (2 * M_PI)));
-        break;
-      }
-    }
-  } else {
-    run.warnings.push_back("the eigenvalues could not be computed, stability at V not checked: " +
-                           modes.message);
-  }
+  sys = general_vehicle::LinearSystemAt(gv, run.speed_mps);   // Linearize, BLOCK DOFs removed
+  WarnIfUnstable(sys, &run);
   run.frequencies_hz = LogGrid(in.psd.min_frequency_hz, in.psd.max_frequency_hz, in.psd.num_frequencies);
   const std::vector<double>& f = run.frequencies_hz;
   const double lambda_min = run.speed_mps / f.back(), lambda_max = run.speed_mps / f.front();
@@ -262,40 +283,7 @@ PsdProblem BuildPsdProblem(const general_vehicle::VehicleInputs& in, const PsdOp
         "the spectrum '{}' drives nothing in this vehicle (see the component notes)", run.spec_text));
   }
 
-  // Outputs: each ride point's vertical and lateral acceleration, then every rigid-body DOF.
-  const std::vector<RidePointSpec> points = RidePoints(in, gv);
-  std::vector<analysis::RandomOutput>& outputs = problem.outputs;
-  for (const RidePointSpec& p : points) {
-    PsdPoint pt;
-    pt.name = p.name;
-    pt.tag = p.tag;
-    pt.body = p.body_name;
-    pt.position_m = p.position_m;
-    run.points.push_back(pt);
-    const Eigen::Vector3d r = p.position_m - gv.vehicle.body(p.body).position_m;
-    const model::PointKinematics kin = gv.vehicle.Kinematics(model::Attachment::BodyPoint(p.body, r));
-    for (int axis : {2, 1}) {
-      analysis::RandomOutput o;
-      o.map.name = fmt::format("{} {}", p.name, axis == 2 ? "vertical" : "lateral");
-      o.map.Cq = Reduce(kin.Jq.row(axis), gv, sys);
-      o.derivative = 2;
-      outputs.push_back(o);
-    }
-  }
-  std::vector<int>& dof_rows = problem.dof_rows;
-  for (int i = 0; i < sys.num_dofs(); ++i) {
-    const model::Dof& d = gv.vehicle.dofs()[gv.vehicle.DofIndex(sys.dof_names[i])];
-    if (d.kind != model::DofKind::kRigid) continue;
-    analysis::RandomOutput o;
-    o.map.name = sys.dof_names[i];
-    o.map.Cq = Eigen::RowVectorXd::Zero(sys.num_dofs());
-    o.map.Cq[i] = 1.0;
-    outputs.push_back(o);
-    dof_rows.push_back(i);
-    const bool rotation = d.axis == model::Axis::kRoll || d.axis == model::Axis::kPitch ||
-                          d.axis == model::Axis::kYaw;
-    run.dof_rms.push_back({sys.dof_names[i], rotation ? "rad" : "m", 0.0});   // rms: RunPsd
-  }
+  AddOutputs(in, gv, &problem);
   return problem;
 }
 

@@ -11,7 +11,7 @@
 #include "railfreq/core/numerical_error.h"
 #include "railfreq/deck/field_value.h"
 #include "railfreq/general_vehicle/general_vehicle.h"
-#include "railfreq/studies/stability_study.h"
+#include "railfreq/general_vehicle/vehicle_system.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
 
 namespace railfreq::studies {
@@ -46,9 +46,8 @@ StabilityQuantityValue EvaluateStabilityQuantity(
   const general_vehicle::VehicleInputs in = general_vehicle::ReadVehicleDeck(deck, param_overrides);
   try {
     const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(in);
-    const StabilityOptions options;
     if (quantity.kind == StabilityQuantity::Kind::kMinDamping) {
-      const linearize::LinearSystem s = StabilitySystem(gv, quantity.speed_mps, options);
+      const linearize::LinearSystem s = general_vehicle::LinearSystemAt(gv, quantity.speed_mps);
       const analysis::ModesResult modes = analysis::ComputeModes(s);
       if (!modes.ok()) {
         out.status = "numerical_failure";
@@ -84,7 +83,7 @@ StabilityQuantityValue EvaluateStabilityQuantity(
     o.tolerance_mps = in.tolerance_mps;
     o.max_frequency_hz = in.max_mode_frequency_hz;
     const analysis::CriticalSpeedResult r = analysis::FindCriticalSpeed(
-        [&](double v) { return StabilitySystem(gv, v, options); }, o);
+        [&](double v) { return general_vehicle::LinearSystemAt(gv, v); }, o);
     switch (r.status) {
       case analysis::CriticalSpeedStatus::kFound: out.status = "ok"; break;
       case analysis::CriticalSpeedStatus::kNotFoundInRange: out.status = "not_found"; break;
@@ -95,7 +94,7 @@ StabilityQuantityValue EvaluateStabilityQuantity(
     }
     out.message = r.message;
     if (r.found() || r.status == analysis::CriticalSpeedStatus::kBelowThresholdAtMinimum) {
-      const linearize::LinearSystem s = StabilitySystem(gv, r.critical_speed_mps, options);
+      const linearize::LinearSystem s = general_vehicle::LinearSystemAt(gv, r.critical_speed_mps);
       out.mode_label = analysis::LabelMode(r.critical_mode, s.M, general_vehicle::LabelingFor(gv, s));
       out.frequency_hz = r.critical_mode.damped_frequency_hz;
     }

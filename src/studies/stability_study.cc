@@ -10,12 +10,9 @@
 #include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
 
-#include "railfreq/analysis/dof_reduction.h"
 #include "railfreq/analysis/mode_labels.h"
 #include "railfreq/core/numerical_error.h"
 #include "railfreq/deck/deck_error.h"
-#include "railfreq/deck/field_value.h"
-#include "railfreq/linearize/linearize.h"
 #include "railfreq/report/svg_plot.h"
 
 namespace railfreq::studies {
@@ -139,47 +136,6 @@ std::vector<const ModeTrack*> PlottedTracks(const StabilityRun& run) {
 
 }  // namespace
 
-SpeedRange ParseSpeedRange(const std::string& text, bool require_step, const std::string& what) {
-  std::vector<std::string> parts;
-  std::string cur;
-  for (char c : text + ":") {
-    if (c == ':') {
-      parts.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  const bool ok_count = parts.size() == 3 || (!require_step && parts.size() == 2);
-  auto fail = [&](const std::string& why) {
-    return std::invalid_argument(fmt::format("{} '{}': {} (expected {} in m/s)", what, text, why,
-                                             require_step ? "V1:V2:dV" : "V1:V2[:dV]"));
-  };
-  if (!ok_count) throw fail("wrong number of fields");
-  double v[3] = {0, 0, 1.0};
-  for (size_t i = 0; i < parts.size(); ++i) {
-    const auto x = deck::ParseReal(parts[i]);
-    if (!x) throw fail(fmt::format("'{}' is not a number", parts[i]));
-    v[i] = *x;
-  }
-  if (!(v[0] > 0.0)) throw fail("V1 must be > 0");
-  if (!(v[1] > v[0])) throw fail("V2 must be greater than V1");
-  if (!(v[2] > 0.0)) throw fail("dV must be > 0");
-  return {v[0], v[1], v[2]};
-}
-
-linearize::LinearSystem StabilitySystem(const general_vehicle::GeneralVehicle& model, double speed_mps,
-                                       const StabilityOptions& options) {
-  linearize::LinearSystem s = linearize::Linearize(model.vehicle, linearize::LinearizeOptions::AtSpeed(speed_mps));
-  std::vector<int> removed = model.blocked_dofs;
-  if (options.block_wheelsets) {
-    removed.insert(removed.end(), model.wheelset_dofs.begin(), model.wheelset_dofs.end());
-  }
-  if (!removed.empty()) s = analysis::RemoveDofs(s, removed);
-  if (options.undamped) s = analysis::WithoutDamping(s);
-  return s;
-}
-
 StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const StabilityOptions& options) {
   StabilityRun run;
   run.inputs = inputs;
@@ -198,7 +154,7 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
     throw deck::DeckError(DeckEnd(inputs), "SPEED", "",
                           "no design speed: give a SPEED card or --speed");
   }
-  run.system = StabilitySystem(run.model, run.design_speed_mps, options);
+  run.system = general_vehicle::LinearSystemAt(run.model, run.design_speed_mps, options.Reduction());
   const analysis::ModeLabeling labeling = general_vehicle::LabelingFor(run.model, run.system);
   const analysis::ModesResult modes = analysis::ComputeModes(run.system);
   if (!modes.ok()) {
@@ -235,7 +191,7 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
     return run;
   }
   const analysis::LinearSystemBuilder builder = [&](double v) {
-    return StabilitySystem(run.model, v, options);
+    return general_vehicle::LinearSystemAt(run.model, v, options.Reduction());
   };
   auto search = [&](const SpeedRange& r) {
     analysis::CriticalSpeedOptions o;

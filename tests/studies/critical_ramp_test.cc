@@ -170,9 +170,6 @@ TEST(CriticalRampTest, RampCardFieldsAndErrors) {
   o.v_max_mps = 50.0;
   o.v_min_mps = 60.0;
   EXPECT_THROW(RunCriticalRamp(in, general_vehicle::BuildGeneralVehicle(in, {}), nullptr, o, {}), std::invalid_argument);
-  EXPECT_THROW(ParseRampSpeeds("40:90", &o), std::invalid_argument);
-  ParseRampSpeeds("40:90:120", &o);
-  EXPECT_DOUBLE_EQ(*o.v_up_start_mps, 90.0);
 }
 
 }  // namespace

@@ -225,16 +225,6 @@ TEST(PsdPresetTest, CommandLineOverridesTheDeck) {
   EXPECT_EQ(run.applied.size(), 1u);
 }
 
-TEST(PsdPresetTest, SpeedWithUnits) {
-  EXPECT_TRUE(CompareRelative(ParseSpeedWithUnit("200km/h", "--speed"), 200 / 3.6, 1e-15));
-  EXPECT_TRUE(CompareRelative(ParseSpeedWithUnit("125mph", "--speed"), 125 * 0.44704, 1e-15));
-  EXPECT_EQ(ParseSpeedWithUnit("55", "--speed"), 55.0);
-  EXPECT_EQ(ParseSpeedWithUnit("55m/s", "--speed"), 55.0);
-  EXPECT_THROW(ParseSpeedWithUnit("fast", "--speed"), std::invalid_argument);
-  EXPECT_THROW(ParseSpeedWithUnit("55knots", "--speed"), std::invalid_argument);
-  EXPECT_THROW(ParseSpeedWithUnit("-3", "--speed"), std::invalid_argument);
-}
-
 TEST(PsdPresetTest, BadCardsAreLocated) {
   std::string deck = TwoAxleDeck("PSD ERRI:medium");
   EXPECT_EQ(DeckErrorOf([&] { RunDeck(deck); }).rfind("test.deck:3:5: error: PSD value: ", 0), 0u)

@@ -53,7 +53,7 @@ TEST(StabilityPresetTest, Lateral15DofModelEqualsTheGeneralDeck) {
   const general_vehicle::VehicleInputs gin = general_vehicle::ReadVehicleDeck(Input("stability/lateral_15dof.deck"));
   const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(gin);
   ASSERT_NEAR(gin.design_speed_mps, lin.speed_mps, 1e-12 * lin.speed_mps);
-  const linearize::LinearSystem gen = StabilitySystem(gv, lin.speed_mps, {});
+  const linearize::LinearSystem gen = general_vehicle::LinearSystemAt(gv, lin.speed_mps);
   ASSERT_EQ(gen.num_dofs(), 15);
   ASSERT_EQ(lat.num_dofs(), 15);
   const auto a = Eigenvalues(analysis::ComputeModes(lat), 0.0);
@@ -69,7 +69,7 @@ TEST(StabilityPresetTest, Lateral15DofModelEqualsTheGeneralDeck) {
 // (QZ on the descriptor pencil, M never inverted) on the full Manchester system.
 TEST(StabilityPresetTest, TwoEigenRoutesAgreeOnTheManchesterVehicle) {
   const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(general_vehicle::ReadVehicleDeck(Input("stability/manchester_vehicle1.deck")));
-  const linearize::LinearSystem s = StabilitySystem(gv, 55.0, {});
+  const linearize::LinearSystem s = general_vehicle::LinearSystemAt(gv, 55.0);
   const analysis::ModesResult reduced = analysis::ComputeModes(s, analysis::EigenMethod::kReduced);
   const analysis::ModesResult qz = analysis::ComputeModes(s, analysis::EigenMethod::kGeneralized);
   ASSERT_TRUE(reduced.ok()) << reduced.message;
@@ -129,18 +129,6 @@ TEST(StabilityPresetTest, BlockedUndampedBounceEqualsTheHand2DofChain) {
   }
   EXPECT_TRUE(run.design.real_roots.empty());
   EXPECT_FALSE(run.critical.has_value());
-}
-
-TEST(StabilityPresetTest, ParseSpeedRangeChecksItsText) {
-  const SpeedRange r = ParseSpeedRange("10:120:2.5", true, "--speeds");
-  EXPECT_EQ(r.min_mps, 10.0);
-  EXPECT_EQ(r.max_mps, 120.0);
-  EXPECT_EQ(r.step_mps, 2.5);
-  EXPECT_EQ(ParseSpeedRange("10:20", false, "--critical").step_mps, 1.0);
-  EXPECT_THROW(ParseSpeedRange("10:20", true, "--speeds"), std::invalid_argument);
-  EXPECT_THROW(ParseSpeedRange("20:10:1", true, "--speeds"), std::invalid_argument);
-  EXPECT_THROW(ParseSpeedRange("0:10:1", true, "--speeds"), std::invalid_argument);
-  EXPECT_THROW(ParseSpeedRange("a:10:1", true, "--speeds"), std::invalid_argument);
 }
 
 }  // namespace

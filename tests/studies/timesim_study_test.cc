@@ -119,17 +119,6 @@ TEST(TimesimPresetTest, BadOptionsAreClearErrors) {
   o.duration_s = 0.1;
   o.initial["NOSUCH.y"] = 0.001;
   EXPECT_THROW(RunTimesim(in, o), std::invalid_argument);
-  EXPECT_THROW(ParseInitial("WS.y"), std::invalid_argument);
-  EXPECT_THROW(ParseInitial("WS.y=abc"), std::invalid_argument);
-  EXPECT_EQ(ParseInitial("WS.y=0.002").second, 0.002);
-  EXPECT_THROW(ParseSpeedRamp("40"), std::invalid_argument);
-  EXPECT_EQ(ParseSpeedRamp("36km/h:20").first, 10.0);
-  std::optional<double> t;
-  EXPECT_EQ(ParseSpeedRamp("30:60:15", &t).second, 60.0);
-  ASSERT_TRUE(t.has_value());
-  EXPECT_EQ(*t, 15.0);
-  EXPECT_THROW(ParseSpeedRamp("30:60:-1", &t), std::invalid_argument);
-  EXPECT_THROW(ParseSpeedRamp("30:60:x", &t), std::invalid_argument);
   TimesimOptions none;
   EXPECT_THROW(RunTimesim(in, none), std::invalid_argument);   // no duration
   const std::string bad = "UNITS SI\nSPEED 10\nDURATION 1\nINITIAL WS.q 0.01\n"

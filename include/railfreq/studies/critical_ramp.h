@@ -1,8 +1,8 @@
 #pragma once
-/// The nonlinear critical speed of a general vehicle deck by the ramp method (issue 7), next
+/// The nonlinear critical speed of a general vehicle deck by the ramp method, next
 /// to the linear critical speed of the same model linearised at the centred wheelset.
 ///
-/// Linear: analysis::FindCriticalSpeed on StabilitySystem(model, V) (BLOCK removed), ζ* = 0,
+/// Linear: analysis::FindCriticalSpeed on general_vehicle::LinearSystemAt(model, V) (BLOCK removed), ζ* = 0,
 ///   over the deck's CRITICAL range (else 10–150 m/s in 2 m/s steps), modes up to FMAX: the
 ///   time-domain model linearised at the centred wheelset (for profile contact the tangent
 ///   of the tables, λ(0)). When the model has the nonlinear profile contact, the deck's own

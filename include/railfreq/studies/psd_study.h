@@ -106,9 +106,6 @@ PsdProblem BuildPsdProblem(const general_vehicle::VehicleInputs& inputs, const P
 ///   the system is singular at a frequency.
 PsdRun RunPsd(const general_vehicle::VehicleInputs& inputs, const PsdOptions& options = {});
 
-/// "55", "55m/s", "198km/h", "125mph" → m/s. @throws std::invalid_argument naming `what`.
-double ParseSpeedWithUnit(const std::string& text, const std::string& what);
-
 /// The printed report: conventions, components, ride table, point rms, DOF rms.
 void PrintPsdReport(std::ostream& out, const PsdRun& run);
 

@@ -2,11 +2,8 @@
 /// Linear stability analysis of a general vehicle (railfreq-stability): eigenvalues at a
 /// design speed, speed sweeps with MAC mode tracking, and the linear critical speed.
 ///
-/// The system at speed V is linearize::Linearize(vehicle, V) with, in this order,
-///  - the BLOCK DOFs and, with block_wheelsets, every wheelset DOF eliminated
-///    (analysis::RemoveDofs: held at rest, the limit of infinitely stiff springs);
-///  - with undamped, every damping term removed and the massless nodes condensed
-///    (analysis::WithoutDamping).
+/// The system at speed V is general_vehicle::LinearSystemAt(vehicle, V, reduction) with
+/// block_wheelsets and remove_damping from the options (--block-wheelsets, --undamped).
 /// Eigenvalues: analysis::ComputeModes (kReduced: the massless series-damper nodes are
 /// first-order states); each mode gets λ, the damped frequency |Im λ|/2π, the undamped
 /// |λ|/2π, ζ = −Re λ/|λ| and a label (analysis::LabelMode). Real roots (Im λ = 0: the
@@ -25,18 +22,12 @@
 #include "railfreq/linearize/linear_system.h"
 #include "railfreq/general_vehicle/general_vehicle.h"
 #include "railfreq/general_vehicle/vehicle_inputs.h"
+#include "railfreq/general_vehicle/vehicle_system.h"
 #include "railfreq/report/output_files.h"
 #include "railfreq/report/svg_plot.h"
+#include "railfreq/studies/speed_range.h"
 
 namespace railfreq::studies {
-
-struct SpeedRange {
-  double min_mps = 0.0, max_mps = 0.0, step_mps = 1.0;
-};
-
-/// Parses "V1:V2:dV" or, when !require_step, also "V1:V2" (step left at 1 m/s) in m/s:
-/// 0 < V1 < V2, dV > 0. @throws std::invalid_argument "<what>: …" naming the text.
-SpeedRange ParseSpeedRange(const std::string& text, bool require_step, const std::string& what);
 
 struct StabilityOptions {
   std::optional<double> speed_mps;                 ///< --speed (else the deck's SPEED)
@@ -45,6 +36,8 @@ struct StabilityOptions {
   std::optional<double> threshold;                 ///< --threshold (else the deck's THRESHOLD)
   bool undamped = false;                           ///< --undamped
   bool block_wheelsets = false;                    ///< --block-wheelsets
+  /// The reduction of the linear system these options ask for.
+  general_vehicle::SystemReduction Reduction() const { return {block_wheelsets, undamped}; }
 };
 
 struct LabelledMode {
@@ -85,9 +78,12 @@ struct StabilityRun {
   std::vector<std::string> warnings;
 };
 
-/// The reduced linear system at speed V (see the file comment).
-linearize::LinearSystem StabilitySystem(const general_vehicle::GeneralVehicle& model, double speed_mps,
-                                       const StabilityOptions& options);
+/// general_vehicle::LinearSystemAt(model, V, options.Reduction()). Kept only for
+/// tests/general_vehicle/general_vehicle_test.cc: new code calls LinearSystemAt.
+inline linearize::LinearSystem StabilitySystem(const general_vehicle::GeneralVehicle& model,
+                                               double speed_mps, const StabilityOptions& options) {
+  return general_vehicle::LinearSystemAt(model, speed_mps, options.Reduction());
+}
 
 /// @throws deck::DeckError when no speed is given anywhere or a range is invalid (at the
 ///         deck end); core::NumericalError when the eigenvalues cannot be computed.

@@ -1,7 +1,7 @@
 #pragma once
 /// railfreq-timesim: time integration of the general vehicle deck's nonlinear model
 /// (timesim::VehicleOde, CVODE) on straight track with irregularities, and its comparison
-/// with the linear analyses (issue 7).
+/// with the linear analyses.
 ///
 /// Track (each optional, summed): a lateral shift of the alignment (SHIFT card: cosine ramp
 ///   δ(s) = A (1 − cos(π (s − s0)/L))/2 on s0 ≤ s ≤ s0 + L, A beyond; the smooth ramp keeps
@@ -131,14 +131,6 @@ struct TimesimRun {
   std::optional<CriticalRampComparison> critical_ramp;
   std::vector<std::string> warnings;
 };
-
-/// "V0:V1" or "V0:V1:T" → (V0, V1) in m/s (units as ParseSpeedWithUnit); T (s, > 0), the
-/// ramp's duration, into *duration_s when given. @throws std::invalid_argument.
-std::pair<double, double> ParseSpeedRamp(const std::string& text, std::optional<double>* duration_s = nullptr);
-/// "VMIN:VUP:VMAX" → the ramp speeds (units as ParseSpeedWithUnit). @throws std::invalid_argument.
-void ParseRampSpeeds(const std::string& text, CriticalRampOptions* ramp);
-/// "NAME=VALUE" → (NAME upper-cased up to the axis, VALUE). @throws std::invalid_argument.
-std::pair<std::string, double> ParseInitial(const std::string& text);
 
 /// @throws deck::DeckError (deck values), std::invalid_argument (options, unknown DOF),
 ///   core::NumericalError (integration failure).

@@ -1,0 +1,34 @@
+#pragma once
+/// The command-line string parsers of the study programs (railfreq-stability, -psd,
+/// -timesim): speeds with units, speed ranges and ramps, initial displacements. Each throws
+/// std::invalid_argument with a message naming the option; the programs turn that into
+/// exit code 1 (app::RunReportingErrors).
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "railfreq/studies/critical_ramp.h"
+#include "railfreq/studies/speed_range.h"
+
+namespace railfreq::app {
+
+/// "55", "55m/s", "198km/h", "125mph" → m/s. @throws std::invalid_argument naming `what`.
+double ParseSpeedWithUnit(const std::string& text, const std::string& what);
+
+/// Parses "V1:V2:dV" or, when !require_step, also "V1:V2" (step left at 1 m/s) in m/s:
+/// 0 < V1 < V2, dV > 0. @throws std::invalid_argument "<what>: …" naming the text.
+studies::SpeedRange ParseSpeedRange(const std::string& text, bool require_step,
+                                    const std::string& what);
+
+/// "V0:V1" or "V0:V1:T" → (V0, V1) in m/s (units as ParseSpeedWithUnit); T (s, > 0), the
+/// ramp's duration, into *duration_s when given. @throws std::invalid_argument.
+std::pair<double, double> ParseSpeedRamp(const std::string& text,
+                                         std::optional<double>* duration_s = nullptr);
+
+/// "VMIN:VUP:VMAX" → the ramp speeds (units as ParseSpeedWithUnit). @throws std::invalid_argument.
+void ParseRampSpeeds(const std::string& text, studies::CriticalRampOptions* ramp);
+
+/// "NAME=VALUE" → (NAME upper-cased up to the axis, VALUE). @throws std::invalid_argument.
+std::pair<std::string, double> ParseInitial(const std::string& text);
+
+}  // namespace railfreq::app

@@ -1,0 +1,113 @@
+#include "railfreq/app/stability_command.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include "railfreq/app/cli_parsers.h"
+#include "railfreq/app/program_main.h"
+#include "railfreq/app/stability_default_deck.h"
+#include "railfreq/general_vehicle/vehicle_deck.h"
+#include "railfreq/report/output_files.h"
+#include "railfreq/report/stability_report.h"
+#include "railfreq/studies/stability_report_builder.h"
+#include "railfreq/studies/stability_study.h"
+
+namespace railfreq::app {
+namespace {
+
+struct StabilityArgs {
+  std::string deck, out_dir, speeds, critical, report, time_domain;
+  std::optional<double> speed, threshold;
+  bool undamped = false, block = false;
+};
+
+void AddOptions(CLI::App& app, StabilityArgs* a) {
+  app.add_option("deck", a->deck, "general vehicle deck (README: the general vehicle deck)");
+  app.add_option("--speed", a->speed, "design speed V (m/s) of the eigenvalue table")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--speeds", a->speeds, "speed sweep V1:V2:dV (m/s), with MAC mode tracking");
+  app.add_option("--critical", a->critical, "critical-speed range V1:V2[:dV] (m/s)");
+  app.add_option("--threshold", a->threshold, "damping-ratio threshold of the critical speed (default 0)")
+      ->check(CLI::Range(-0.99, 0.99));
+  app.add_flag("--undamped", a->undamped, "remove every damper: natural frequencies");
+  app.add_flag("--block-wheelsets", a->block, "fix the wheelset DOFs: car body and bogie modes only");
+  app.add_option("--report", a->report, "write the HTML linear stability report to this file");
+  app.add_option("--time-domain", a->time_domain,
+                 "results.json of a railfreq-timesim --critical-ramp run: the report gains the nonlinear "
+                 "critical speed against the linear one");
+  app.add_option("--out,-o", a->out_dir, "output directory (default ./<deck-stem>.out)");
+}
+
+int Run(const StabilityArgs& a) {
+  studies::StabilityOptions options;
+  options.speed_mps = a.speed;
+  options.threshold = a.threshold;
+  options.undamped = a.undamped;
+  options.block_wheelsets = a.block;
+  if (!a.speeds.empty()) options.sweep = ParseSpeedRange(a.speeds, true, "--speeds");
+  if (!a.critical.empty()) options.critical = ParseSpeedRange(a.critical, false, "--critical");
+  const bool embedded = a.deck.empty();
+  const std::string stem = embedded ? std::string(kStabilityDefaultDeckName)
+                                    : std::filesystem::path(a.deck).stem().string();
+  const general_vehicle::VehicleInputs inputs =
+      embedded ? ReadStabilityDefaultDeck() : general_vehicle::ReadVehicleDeck(a.deck);
+  if (options.critical && !a.critical.empty() &&
+      std::count(a.critical.begin(), a.critical.end(), ':') == 1) {
+    options.critical->step_mps = inputs.has_critical_range ? inputs.critical_step_mps : 1.0;
+  }
+  const studies::StabilityRun run = studies::RunStability(inputs, options);
+  studies::PrintStabilityReport(std::cout, run);
+  for (const std::string& w : run.warnings) {
+    fmt::print(std::cerr, "railfreq-stability: warning: {}\n", w);
+  }
+  const std::filesystem::path dir = a.out_dir.empty() ? std::filesystem::path(stem + ".out")
+                                                      : std::filesystem::path(a.out_dir);
+  report::StabilityReport html = studies::MakeStabilityReport(run);
+  if (!a.time_domain.empty()) {
+    studies::AddTimeDomainCriticalSpeed(a.time_domain, run, &html);
+    fmt::print(std::cout, "\nNONLINEAR CRITICAL SPEED (time domain, {}):\n", a.time_domain);
+    for (const auto& row : html.nonlinear_comparison.rows) {
+      fmt::print(std::cout, "  {:<92} {:>8} {:>12} {:>10}\n", row[0], row[1], row[2], row[3]);
+    }
+  }
+  std::vector<report::OutputFile> files = studies::StabilityOutputFiles(run);
+  std::string report_path = a.report;
+  if (report_path.empty() && (embedded || !a.time_domain.empty())) report_path = (dir / "stability_report.html").string();
+  report::WriteOutputFiles(files, dir);
+  if (!report_path.empty()) report::WriteStabilityReport(html, report_path);
+  fmt::print(std::cout, "\nSUMMARY: {} modes, {} real roots at {:.4g} m/s; {} speeds swept; "
+                        "outputs in {}/{}\n",
+             run.design.modes.size(), run.design.real_roots.size(), run.design_speed_mps,
+             run.sweep.size(), dir.string(),
+             report_path.empty() ? "" : "; report " + report_path);
+  return 0;
+}
+
+}  // namespace
+
+int StabilityCommand(int argc, char** argv) {
+  CLI::App app{
+      "Linear stability of a general 3-D vehicle: eigenvalues with mode labels at a design "
+      "speed, speed sweeps with MAC mode tracking, the linear critical speed, and an HTML "
+      "linear stability report. Without DECK the embedded Manchester benchmark vehicle 1 "
+      "deck is run and its report written.",
+      "railfreq-stability"};
+  StabilityArgs args;
+  AddOptions(app, &args);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return RunReportingErrors("stability", [&]() -> int { return Run(args); });
+}
+
+}  // namespace railfreq::app

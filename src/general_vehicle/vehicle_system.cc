@@ -1,0 +1,23 @@
+#include "railfreq/general_vehicle/vehicle_system.h"
+
+#include <vector>
+
+#include "railfreq/analysis/dof_reduction.h"
+#include "railfreq/linearize/linearize.h"
+
+namespace railfreq::general_vehicle {
+
+linearize::LinearSystem LinearSystemAt(const GeneralVehicle& vehicle, double speed_mps,
+                                       const SystemReduction& reduction) {
+  linearize::LinearSystem s =
+      linearize::Linearize(vehicle.vehicle, linearize::LinearizeOptions::AtSpeed(speed_mps));
+  std::vector<int> removed = vehicle.blocked_dofs;
+  if (reduction.block_wheelsets) {
+    removed.insert(removed.end(), vehicle.wheelset_dofs.begin(), vehicle.wheelset_dofs.end());
+  }
+  if (!removed.empty()) s = analysis::RemoveDofs(s, removed);
+  if (reduction.remove_damping) s = analysis::WithoutDamping(s);
+  return s;
+}
+
+}  // namespace railfreq::general_vehicle
