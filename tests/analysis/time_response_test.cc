@@ -18,15 +18,12 @@
 #include "railfreq/analysis/complex_modes.h"
 #include "railfreq/analysis/frequency_response.h"
 #include "railfreq/analysis/random_response.h"
-#include "railfreq/tsc/full/full_deck.h"
-#include "railfreq/tsc/full/full_program.h"
-#include "railfreq/tsc/lateral/lateral_deck.h"
-#include "railfreq/tsc/lateral/lateral_program.h"
 #include "railfreq/psd/spectral_integrals.h"
 #include "railfreq/psd/track_realisation.h"
 #include "railfreq/psd/track_spectrum.h"
 #include "railfreq/psd/welch_psd.h"
 #include "support/compare_matrices.h"
+#include "support/standard_vehicles.h"
 
 namespace railfreq::analysis {
 namespace {
@@ -469,47 +466,41 @@ void ReportAndCheck(const std::string& what, const RealisationCheck& c) {
 }
 
 TEST(TimeResponseTest, FullOnErriHighRealisationMatchesTheRandomResponse) {
-  const tsc::FullInputs in = tsc::ReadFullDeck(
-      std::string(RAILFREQ_SOURCE_DIR) + "/inputs/full/intercity_1970s_random_erri.deck");
-  ASSERT_EQ(in.psd_spec, "ERRI:high");
-  const tsc::FullRun run = tsc::RunFull(in);
-  const tsc::FullCase& fc = run.cases.at(0);   // β = 0.05, the lightest damping
-  const tsc::FullModel fm = tsc::BuildFullModel(in, fc.beta);
-  RandomOutput centre = Dof(fc.system.num_dofs(), fm.car_z, 2, "car body centre acceleration");
+  const testing::FullCar fc = testing::LoadFullCar("full/intercity_1970s_random_erri.deck");
+  ASSERT_EQ(fc.psd_spec, "ERRI:high");
+  // fc: β = 0.05, the lightest damping
+  RandomOutput centre = Dof(fc.system.num_dofs(), fc.car_z, 2, "car body centre acceleration");
   psd::TrackRealisationOptions band;   // 1–100 m: 0.36–36 Hz at 80 mph
   band.min_wavelength_m = 1.0;
   band.max_wavelength_m = 100.0;
   band.num_harmonics = 1000;
   const RealisationCheck c = RunRealisationCheck(
       fc.system, centre, psd::Erri(true, psd::Irregularity::kVertical),
-      Eigen::VectorXd::Ones(fc.system.num_inputs()), in.speed_mps, band, {1, 2, 3, 4}, 1 << 15,
+      Eigen::VectorXd::Ones(fc.system.num_inputs()), fc.speed_mps, band, {1, 2, 3, 4}, 1 << 15,
       1 << 13);
   ReportAndCheck(fmt::format("FULL amfleet coach, beta {}, {:.2f} m/s, ERRI high vertical "
                              "1-100 m, 1000 harmonics, car body centre acceleration (m/s^2)",
-                             fc.beta, in.speed_mps),
+                             fc.damping_ratio, fc.speed_mps),
                  c);
 }
 
 TEST(TimeResponseTest, LateralOnErriHighAlignmentRealisationMatchesTheRandomResponse) {
-  const tsc::LateralInputs in = tsc::ReadLateralDeck(
-      std::string(RAILFREQ_SOURCE_DIR) + "/inputs/lateral/tsc_sample_iopt1.deck");
-  ASSERT_EQ(in.iopt, 1);
-  const tsc::LateralRun run = tsc::RunLateral(in);
-  const tsc::LateralModel& lm = run.model;
+  const testing::LateralSample run = testing::LoadLateralSample("lateral/tsc_sample_iopt1.deck");
+  ASSERT_EQ(run.iopt, 1);
   Eigen::VectorXd gains = Eigen::VectorXd::Zero(run.system.num_inputs());
-  for (int j : lm.wheelset_input) gains[j] = 1.0;   // alignment met by the four wheelsets
-  RandomOutput body = Dof(run.system.num_dofs(), lm.dof[6], 2, "car body lateral acceleration");
+  for (int j : run.wheelset_input) gains[j] = 1.0;   // alignment met by the four wheelsets
+  RandomOutput body = Dof(run.system.num_dofs(), run.dof[6], 2, "car body lateral acceleration");
   psd::TrackRealisationOptions band;
   band.min_wavelength_m = 1.0;
   band.max_wavelength_m = 100.0;
   band.num_harmonics = 1000;
   const RealisationCheck c = RunRealisationCheck(
-      run.system, body, psd::Erri(true, psd::Irregularity::kAlignment), gains, in.speed_mps, band,
+      run.system, body, psd::Erri(true, psd::Irregularity::kAlignment), gains, run.speed_mps, band,
       {1, 2, 3}, 1 << 15, 1 << 13);   // three seeds: five spin-up periods (0.44 Hz sway)
   ReportAndCheck(fmt::format("LATERAL TSC sample vehicle (IOPT 1), {:.2f} m/s, ERRI high "
                              "alignment 1-100 m, 1000 harmonics, car body lateral acceleration "
                              "(m/s^2)",
-                             in.speed_mps),
+                             run.speed_mps),
                  c);
 }
 

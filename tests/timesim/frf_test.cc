@@ -1,6 +1,7 @@
 // FULL's model integrated in time under sinusoidal track input (the four wheels with their
 // delays) keeps FULL's steady state: the fitted harmonic of every DOF equals the transfer
-// function q̂ = (K − ω²M + iωC)⁻¹(Ku + iωCu) û (issue 7 §5, last check).
+// function q̂ = (K − ω²M + iωC)⁻¹(Ku + iωCu) û: the time domain cross-checks the linear
+// frequency response.
 #include <cmath>
 #include <complex>
 
@@ -8,10 +9,9 @@
 
 #include "railfreq/analysis/frequency_response.h"
 #include "railfreq/linearize/linearize.h"
-#include "railfreq/tsc/full/full_deck.h"
-#include "railfreq/tsc/full/full_program.h"
 #include "railfreq/timesim/harmonic_fit.h"
 #include "railfreq/timesim/integrator.h"
+#include "support/standard_vehicles.h"
 
 namespace railfreq::timesim {
 namespace {
@@ -30,12 +30,10 @@ TEST(FrfTest, HarmonicFitRecoversAKnownSinusoid) {
 }
 
 TEST(FrfTest, FullSteadyStateEqualsTheTransferFunction) {
-  const tsc::FullInputs in =
-      tsc::ReadFullDeck(std::string(RAILFREQ_SOURCE_DIR) + "/inputs/full/intercity_1970s.deck");
-  const tsc::FullModel fm = tsc::BuildFullModel(in, in.damping_ratios.front());
+  const testing::FullCar fm = testing::LoadFullCar("full/intercity_1970s.deck");
   const linearize::LinearSystem sys =
-      linearize::Linearize(fm.vehicle, linearize::LinearizeOptions::AtSpeed(in.speed_mps));
-  const double v0 = 1e-3, speed = in.speed_mps;
+      linearize::Linearize(fm.vehicle, linearize::LinearizeOptions::AtSpeed(fm.speed_mps));
+  const double v0 = 1e-3, speed = fm.speed_mps;
   for (double f : {0.7, 1.3, 4.0, 9.0}) {
     const double w = 2 * M_PI * f;
     const Eigen::VectorXcd u_hat = v0 * analysis::TrackInputPhasors(sys, f, speed);

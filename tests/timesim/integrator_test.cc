@@ -13,9 +13,8 @@
 #include "railfreq/linearize/linearize.h"
 #include "railfreq/model/linear_spring_damper.h"
 #include "railfreq/model/vehicle.h"
-#include "railfreq/general_vehicle/general_vehicle.h"
-#include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/timesim/vehicle_ode.h"
+#include "support/standard_vehicles.h"
 
 namespace railfreq::timesim {
 namespace {
@@ -99,8 +98,7 @@ TEST(IntegratorTest, ManchesterFreeDecayMatchesTheEigenvalues) {
   // bars, traction rods; the bumpstops inside their clearance): the nonlinear model's free
   // decay from a mode's initial state Re(φ), Re(λφ) follows Re(φ e^{λt}) of the linearised
   // system's eigen-solution (analysis::ComputeModes, kReduced).
-  const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(general_vehicle::ReadVehicleDeck(
-      std::string(RAILFREQ_SOURCE_DIR) + "/inputs/stability/manchester_vehicle1.deck"));
+  const testing::GeneralVehicleModel gv = testing::ManchesterVehicle1();
   std::vector<int> blocked = gv.blocked_dofs;
   blocked.insert(blocked.end(), gv.wheelset_dofs.begin(), gv.wheelset_dofs.end());
   const double speed = 55.0;
@@ -147,8 +145,7 @@ TEST(IntegratorTest, StateJacobianMatchesCentralDifferencesOfTheRightHandSide) {
   // The full Manchester vehicle (contact, series nodes) at a random state: VehicleOde::Jacobian
   // (element Jacobians and the chain rule through the massless rates) against central
   // differences of Rhs; and the same run with CVODE's own difference quotients.
-  const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(general_vehicle::ReadVehicleDeck(
-      std::string(RAILFREQ_SOURCE_DIR) + "/inputs/stability/manchester_vehicle1.deck"));
+  const testing::GeneralVehicleModel gv = testing::ManchesterVehicle1();
   const VehicleOde ode(gv.vehicle, gv.blocked_dofs, {}, Constant(45.0));
   const Eigen::VectorXd x = Eigen::VectorXd::Random(ode.size()) * 1e-3;
   Eigen::MatrixXd analytic;
@@ -195,8 +192,7 @@ TEST(IntegratorTest, ReducedNewtonSolveGivesTheDenseSolversResult) {
   // reduced to 58): the reduced LU and SUNDIALS' dense LU of the whole matrix solve the same
   // Newton systems, so the runs differ only by round-off amplified through the step
   // control; at rtol 1e-9 that stays below 1e-7 of the largest state.
-  const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(general_vehicle::ReadVehicleDeck(
-      std::string(RAILFREQ_SOURCE_DIR) + "/inputs/stability/manchester_vehicle1.deck"));
+  const testing::GeneralVehicleModel gv = testing::ManchesterVehicle1();
   const VehicleOde ode(gv.vehicle, gv.blocked_dofs, {}, Constant(45.0));
   EXPECT_EQ(ode.size(), 100);
   Eigen::VectorXd x0 = Eigen::VectorXd::Zero(ode.size());
@@ -216,8 +212,7 @@ TEST(IntegratorTest, ReducedNewtonSolveGivesTheDenseSolversResult) {
 
 TEST(IntegratorTest, ElementFailureIsAStatusNotNaN) {
   // The contact needs V > 0: a speed profile reaching 0 stops the run with a message.
-  const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(general_vehicle::ReadVehicleDeck(
-      std::string(RAILFREQ_SOURCE_DIR) + "/inputs/stability/suspended_wheelset.deck"));
+  const testing::GeneralVehicleModel gv = testing::LoadGeneralVehicle("stability/suspended_wheelset.deck");
   const VehicleOde ode(gv.vehicle, {}, {}, [](double t) { return 10.0 - 20.0 * t; });
   Eigen::VectorXd x = Eigen::VectorXd::Zero(ode.size());
   x[0] = 1e-3;
