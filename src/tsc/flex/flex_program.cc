@@ -210,12 +210,8 @@ void AddFlexRandomResponse(const FlexInputs& in, const std::vector<double>& f,
                           "m/s^2", "psd_hanging_mass_acceleration", row(3),
                           internal::RideDirection::kNone});
   }
-  internal::RandomRun run;
+  internal::RandomRun run = internal::MakeRandomRun(in.random_track, in.speed_mps, f);
   run.spectra = {s.description()};
-  run.speed_mps = in.speed_mps;
-  run.f_hz = f;
-  run.band_lo_hz = in.random_track.band_lo_hz;
-  run.band_hi_hz = in.random_track.band_hi_hz;
   run.notes = {
       "input: the vertical spectrum at the four wheels, wheel k delayed by its distance behind "
       "wheel 1 over V (wheelbase filtering)",
@@ -392,24 +388,15 @@ void PrintFlexReport(std::ostream& out, const FlexInputs& in, const FlexRun& run
   for (const auto& rc : r.responses) {
     if (rc.family != "psd") curves.push_back(&rc);
   }
-  fmt::print(out, "\n{:>10}", "FREQ(HZ)");
-  for (const auto* rc : curves) fmt::print(out, " {:>12}", rc->variable.substr(0, 12));
-  fmt::print(out, "\n{:>10}", "");
-  for (const auto* rc : curves) fmt::print(out, " {:>12}", "[" + rc->unit + "]");
-  fmt::print(out, "\n");
-  for (size_t i = 0; i < r.frequencies_hz.size(); ++i) {
-    fmt::print(out, "{:>10.4f}", r.frequencies_hz[i]);
-    for (const auto* rc : curves) fmt::print(out, " {:>12.5e}", rc->magnitude[i]);
-    fmt::print(out, "{}\n", static_cast<int>(i) == run.eccentricity_index ? "  <- FW" : "");
-    if (in.print) {
-      fmt::print(out, "{:>10} QVAR VALUES:", "");
-      for (Eigen::Index d = 0; d < run.q.rows(); ++d) {
-        fmt::print(out, " {}=({:.4e},{:.4e})", run.system.dof_names[d], run.q(d, i).real(),
-                   run.q(d, i).imag());
-      }
-      fmt::print(out, "\n");
-    }
-  }
+  internal::PrintResponseTable(
+      out, r.frequencies_hz, curves, true,
+      [&](size_t i) { return std::string(static_cast<int>(i) == run.eccentricity_index ? "  <- FW" : ""); },
+      [&](size_t i) {
+        if (in.print) {
+          internal::PrintSolutionVector(out, "QVAR VALUES", run.system.dof_names, run.q,
+                                        static_cast<Eigen::Index>(i));
+        }
+      });
   internal::PrintRandomResponse(out, run.results);
 }
 

@@ -248,24 +248,12 @@ void PrintFullReport(std::ostream& out, const FullInputs& in, const FullRun& run
     for (const auto& rc : r.responses) {
       if (rc.beta && *rc.beta == c.beta) curves.push_back(&rc);
     }
-    fmt::print(out, "\n{:>10}", "FREQ(HZ)");
-    for (const auto* rc : curves) fmt::print(out, " {:>12}", rc->variable.substr(0, 12));
-    fmt::print(out, "\n{:>10}", "");
-    for (const auto* rc : curves) fmt::print(out, " {:>12}", "[" + rc->unit + "]");
-    fmt::print(out, "\n");
-    for (size_t i = 0; i < r.frequencies_hz.size(); ++i) {
-      fmt::print(out, "{:>10.4f}", r.frequencies_hz[i]);
-      for (const auto* rc : curves) fmt::print(out, " {:>12.5e}", rc->magnitude[i]);
-      fmt::print(out, "\n");
+    internal::PrintResponseTable(out, r.frequencies_hz, curves, true, {}, [&](size_t i) {
       if (in.print) {
-        fmt::print(out, "{:>10} QVAR VALUES (per unit v0):", "");
-        for (Eigen::Index d = 0; d < c.q_track.rows(); ++d) {
-          fmt::print(out, " {}=({:.4e},{:.4e})", c.system.dof_names[d], c.q_track(d, i).real(),
-                     c.q_track(d, i).imag());
-        }
-        fmt::print(out, "\n");
+        internal::PrintSolutionVector(out, "QVAR VALUES (per unit v0)", c.system.dof_names, c.q_track,
+                                      static_cast<Eigen::Index>(i));
       }
-    }
+    });
   }
   if (r.extra.contains("random_response")) {
     fmt::print(out, "\nRANDOM TRACK RESPONSE ({})\n", in.psd_spec);

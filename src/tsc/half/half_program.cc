@@ -155,12 +155,8 @@ void AddHalfRandomResponse(const HalfInputs& in, const HalfRun& run, report::Res
                           psd_of(run.response.deflection.row(j).transpose(), false),
                           internal::RideDirection::kNone});
   }
-  internal::RandomRun rr;
+  internal::RandomRun rr = internal::MakeRandomRun(in.random_track, in.speed_mps, f);
   rr.spectra = {s.description()};
-  rr.speed_mps = in.speed_mps;
-  rr.f_hz = f;
-  rr.band_lo_hz = in.random_track.band_lo_hz;
-  rr.band_hi_hz = in.random_track.band_hi_hz;
   rr.notes = {
       "input: the vertical spectrum (half-sum, the same irregularity under both rails) under "
       "every wheelset, delayed by its distance behind the leading wheelset over V",
@@ -172,6 +168,98 @@ void AddHalfRandomResponse(const HalfInputs& in, const HalfRun& run, report::Res
                   : "ride point: the half car body y1 (over the truck centre; HALF has no other "
                     "car body point)"};
   internal::AddRandomResponse(rr, quantities, res);
+}
+
+// The report's curves (figs 7-3 to 7-6), track description, modes and random response.
+void AddHalfResults(const HalfInputs& in, const HalfRun& run, const linearize::LinearSystem& rigid,
+                    const track::DiscreteRailModel* fe, report::Results* res_out) {
+  report::Results& res = *res_out;
+  const HalfModel& hm = run.model;
+  const std::vector<double>& f = in.frequencies_hz;
+  const int nc = static_cast<int>(hm.wheels.size());
+  const double l = in.wheelbase_m;
+  internal::StartResults("HALF", in.title, in.echo, &res);
+  res.frequencies_hz = f;
+  std::vector<double> speed, wavelength;
+  for (double fk : f) {
+    speed.push_back(Speed(in, fk));
+    wavelength.push_back(Speed(in, fk) / fk);
+  }
+  res.extra["speed_mps"] = speed;
+  res.extra["wavelength_m"] = wavelength;
+  const track::TscTrack& t = hm.track;
+  if (in.track_model == 1) {
+    res.extra["track"] = {
+        {"model", "continuous foundation (TSC)"},
+        {"foundation_stiffness_n_per_m2", t.foundation_stiffness_n_per_m2},
+        {"mass_per_length_kg_per_m", t.mass_per_length_kg_per_m},
+        {"bending_stiffness_n_m2", t.bending_stiffness_n_m2},
+        {"damping_ratio", t.damping_ratio},
+        {"natural_frequency_hz", std::sqrt(t.foundation_stiffness_n_per_m2 / t.mass_per_length_kg_per_m) / (2 * M_PI)},
+        {"static_point_compliance_m_per_n", std::real(track::ExactTrackCompliance(t, 0.0, l).g11)},
+        {"closed_form_max_relative_difference", run.closed_form_max_relative_difference}};
+  } else {
+    res.extra["track"] = {{"model", "discrete supports (finite elements)"},
+                          {"rail_mass_per_length_kg_per_m", in.rail_mass_per_length_kg_per_m},
+                          {"bending_stiffness_n_m2", t.bending_stiffness_n_m2},
+                          {"sleeper_mass_per_rail_kg", 0.5 * in.tie_mass_kg},
+                          {"support_spacing_m", in.tie_spacing_m},
+                          {"pad_stiffness_n_per_m", in.pad_stiffness_n_per_m},
+                          {"ballast_stiffness_n_per_m", in.ballast_stiffness_n_per_m},
+                          {"fe_dofs", fe->num_dofs()}};
+  }
+  res.extra["secondary_damping_ns_per_m"] = hm.secondary_damping_ns_per_m;
+  res.extra["full_car"] = in.full_car;
+  const std::vector<double> one = internal::Ones(f.size());
+  const Eigen::MatrixXcd& q = run.response.vehicle.q;
+  const char* disp_fig = "fig7-3_displacement_amplitude_ratio";
+  const char* disp_title = "Car Body, Truck, and Wheel Displacement Amplitude Ratio";
+  auto disp = [&](const std::string& var, const Eigen::VectorXcd& values) {
+    res.responses.push_back(internal::MakeCurve("displacement", disp_fig, disp_title, var, "1", std::nullopt, values, one));
+  };
+  const char* force_fig = "fig7-4_wheel_rail_force";
+  const char* defl_fig = "fig7-5_track_deflection";
+  if (!in.full_car) {
+    disp("y1/v0 half car body", q.row(hm.body).transpose());
+    disp("y2/v0 truck", q.row(hm.trucks[0]).transpose());
+    disp("y3/v0 front wheelset", q.row(hm.wheels[0]).transpose());
+    disp("y4/v0 rear wheelset", q.row(hm.wheels[1]).transpose());
+  } else {
+    const double a = 0.5 * in.truck_centres_m;
+    disp("z/v0 car body centre", q.row(hm.body).transpose());
+    disp("z/v0 car body over truck 1", (q.row(hm.body) - a * q.row(hm.pitch)).transpose());
+    disp("z/v0 car body over truck 2", (q.row(hm.body) + a * q.row(hm.pitch)).transpose());
+    for (size_t t = 0; t < hm.trucks.size(); ++t) {
+      disp(fmt::format("z/v0 truck {}", t + 1), q.row(hm.trucks[t]).transpose());
+    }
+    for (size_t w = 0; w < hm.wheels.size(); ++w) {
+      disp(fmt::format("z/v0 wheelset {}", w + 1), q.row(hm.wheels[w]).transpose());
+    }
+  }
+  for (int j = 0; j < nc; ++j) {
+    const std::string who = in.full_car ? fmt::format("wheelset {}", j + 1)
+                                        : std::string(j == 0 ? "front wheelset" : "rear wheelset");
+    res.responses.push_back(internal::MakeCurve("force", force_fig, "Wheel-Rail Forces Produced by Unit Track Irregularity",
+                                      fmt::format("F{}/v0 {}", j + 1, who), "N/m", std::nullopt,
+                                      run.response.force.row(j).transpose(), one));
+  }
+  for (int j = 0; j < nc; ++j) {
+    const std::string who = in.full_car ? fmt::format("wheelset {}", j + 1)
+                                        : std::string(j == 0 ? "front wheel" : "rear wheel");
+    res.responses.push_back(internal::MakeCurve("deflection", defl_fig, "Track Deflection Amplitude Ratio",
+                                      fmt::format("delta{}/v0 {}", j + 1, who), "1", std::nullopt,
+                                      run.response.deflection.row(j).transpose(), one));
+  }
+  Eigen::VectorXcd g11(f.size()), g12(f.size());
+  for (size_t k = 0; k < f.size(); ++k) {
+    g11[k] = run.compliance[k].g11;
+    g12[k] = run.compliance[k].g12;
+  }
+  const char* g_fig = "fig7-6_track_compliance";
+  res.responses.push_back(internal::MakeCurve("compliance", g_fig, "Track Compliance Function", "G11", "m/N", std::nullopt, g11, one));
+  res.responses.push_back(internal::MakeCurve("compliance", g_fig, "Track Compliance Function", "G12", "m/N", std::nullopt, g12, one));
+  internal::AppendModes(rigid, run.rigid_track_modes, std::nullopt, &res);
+  if (in.random_track.enabled()) AddHalfRandomResponse(in, run, &res);
 }
 
 }  // namespace
@@ -268,89 +356,7 @@ HalfRun RunHalf(const HalfInputs& in) {
                   std::abs(tsc.g12 - ex.g12) / std::abs(ex.g11)});
   }
 
-  report::Results& res = run.results;
-  internal::StartResults("HALF", in.title, in.echo, &res);
-  res.frequencies_hz = f;
-  std::vector<double> speed, wavelength;
-  for (double fk : f) {
-    speed.push_back(Speed(in, fk));
-    wavelength.push_back(Speed(in, fk) / fk);
-  }
-  res.extra["speed_mps"] = speed;
-  res.extra["wavelength_m"] = wavelength;
-  const track::TscTrack& t = hm.track;
-  if (in.track_model == 1) {
-    res.extra["track"] = {
-        {"model", "continuous foundation (TSC)"},
-        {"foundation_stiffness_n_per_m2", t.foundation_stiffness_n_per_m2},
-        {"mass_per_length_kg_per_m", t.mass_per_length_kg_per_m},
-        {"bending_stiffness_n_m2", t.bending_stiffness_n_m2},
-        {"damping_ratio", t.damping_ratio},
-        {"natural_frequency_hz", std::sqrt(t.foundation_stiffness_n_per_m2 / t.mass_per_length_kg_per_m) / (2 * M_PI)},
-        {"static_point_compliance_m_per_n", std::real(track::ExactTrackCompliance(t, 0.0, l).g11)},
-        {"closed_form_max_relative_difference", run.closed_form_max_relative_difference}};
-  } else {
-    res.extra["track"] = {{"model", "discrete supports (finite elements)"},
-                          {"rail_mass_per_length_kg_per_m", in.rail_mass_per_length_kg_per_m},
-                          {"bending_stiffness_n_m2", t.bending_stiffness_n_m2},
-                          {"sleeper_mass_per_rail_kg", 0.5 * in.tie_mass_kg},
-                          {"support_spacing_m", in.tie_spacing_m},
-                          {"pad_stiffness_n_per_m", in.pad_stiffness_n_per_m},
-                          {"ballast_stiffness_n_per_m", in.ballast_stiffness_n_per_m},
-                          {"fe_dofs", fe->num_dofs()}};
-  }
-  res.extra["secondary_damping_ns_per_m"] = hm.secondary_damping_ns_per_m;
-  res.extra["full_car"] = in.full_car;
-  const std::vector<double> one = internal::Ones(f.size());
-  const Eigen::MatrixXcd& q = run.response.vehicle.q;
-  const char* disp_fig = "fig7-3_displacement_amplitude_ratio";
-  const char* disp_title = "Car Body, Truck, and Wheel Displacement Amplitude Ratio";
-  auto disp = [&](const std::string& var, const Eigen::VectorXcd& values) {
-    res.responses.push_back(internal::MakeCurve("displacement", disp_fig, disp_title, var, "1", std::nullopt, values, one));
-  };
-  const char* force_fig = "fig7-4_wheel_rail_force";
-  const char* defl_fig = "fig7-5_track_deflection";
-  if (!in.full_car) {
-    disp("y1/v0 half car body", q.row(hm.body).transpose());
-    disp("y2/v0 truck", q.row(hm.trucks[0]).transpose());
-    disp("y3/v0 front wheelset", q.row(hm.wheels[0]).transpose());
-    disp("y4/v0 rear wheelset", q.row(hm.wheels[1]).transpose());
-  } else {
-    const double a = 0.5 * in.truck_centres_m;
-    disp("z/v0 car body centre", q.row(hm.body).transpose());
-    disp("z/v0 car body over truck 1", (q.row(hm.body) - a * q.row(hm.pitch)).transpose());
-    disp("z/v0 car body over truck 2", (q.row(hm.body) + a * q.row(hm.pitch)).transpose());
-    for (size_t t = 0; t < hm.trucks.size(); ++t) {
-      disp(fmt::format("z/v0 truck {}", t + 1), q.row(hm.trucks[t]).transpose());
-    }
-    for (size_t w = 0; w < hm.wheels.size(); ++w) {
-      disp(fmt::format("z/v0 wheelset {}", w + 1), q.row(hm.wheels[w]).transpose());
-    }
-  }
-  for (int j = 0; j < nc; ++j) {
-    const std::string who = in.full_car ? fmt::format("wheelset {}", j + 1)
-                                        : std::string(j == 0 ? "front wheelset" : "rear wheelset");
-    res.responses.push_back(internal::MakeCurve("force", force_fig, "Wheel-Rail Forces Produced by Unit Track Irregularity",
-                                      fmt::format("F{}/v0 {}", j + 1, who), "N/m", std::nullopt,
-                                      run.response.force.row(j).transpose(), one));
-  }
-  for (int j = 0; j < nc; ++j) {
-    const std::string who = in.full_car ? fmt::format("wheelset {}", j + 1)
-                                        : std::string(j == 0 ? "front wheel" : "rear wheel");
-    res.responses.push_back(internal::MakeCurve("deflection", defl_fig, "Track Deflection Amplitude Ratio",
-                                      fmt::format("delta{}/v0 {}", j + 1, who), "1", std::nullopt,
-                                      run.response.deflection.row(j).transpose(), one));
-  }
-  Eigen::VectorXcd g11(f.size()), g12(f.size());
-  for (size_t k = 0; k < f.size(); ++k) {
-    g11[k] = run.compliance[k].g11;
-    g12[k] = run.compliance[k].g12;
-  }
-  const char* g_fig = "fig7-6_track_compliance";
-  res.responses.push_back(internal::MakeCurve("compliance", g_fig, "Track Compliance Function", "G11", "m/N", std::nullopt, g11, one));
-  res.responses.push_back(internal::MakeCurve("compliance", g_fig, "Track Compliance Function", "G12", "m/N", std::nullopt, g12, one));
-  internal::AppendModes(rigid, run.rigid_track_modes, std::nullopt, &res);
-  if (in.random_track.enabled()) AddHalfRandomResponse(in, run, &res);
+  AddHalfResults(in, run, rigid, fe ? &*fe : nullptr, &run.results);
   return run;
 }
 

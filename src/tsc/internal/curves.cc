@@ -139,4 +139,33 @@ void PrintModes(std::ostream& out, const linearize::LinearSystem& system,
   }
 }
 
+void PrintResponseTable(std::ostream& out, const std::vector<double>& f_hz,
+                        const std::vector<const report::ResponseCurve*>& curves, bool with_units,
+                        const std::function<std::string(size_t)>& row_end,
+                        const std::function<void(size_t)>& after_row) {
+  fmt::print(out, "\n{:>10}", "FREQ(HZ)");
+  for (const auto* rc : curves) fmt::print(out, " {:>12}", rc->variable.substr(0, 12));
+  if (with_units) {
+    fmt::print(out, "\n{:>10}", "");
+    for (const auto* rc : curves) fmt::print(out, " {:>12}", "[" + rc->unit + "]");
+  }
+  fmt::print(out, "\n");
+  for (size_t i = 0; i < f_hz.size(); ++i) {
+    fmt::print(out, "{:>10.4f}", f_hz[i]);
+    for (const auto* rc : curves) fmt::print(out, " {:>12.5e}", rc->magnitude[i]);
+    fmt::print(out, "{}\n", row_end ? row_end(i) : std::string());
+    if (after_row) after_row(i);
+  }
+}
+
+void PrintSolutionVector(std::ostream& out, const std::string& heading,
+                         const std::vector<std::string>& names, const Eigen::MatrixXcd& q,
+                         Eigen::Index column) {
+  fmt::print(out, "{:>10} {}:", "", heading);
+  for (Eigen::Index d = 0; d < q.rows(); ++d) {
+    fmt::print(out, " {}=({:.4e},{:.4e})", names[d], q(d, column).real(), q(d, column).imag());
+  }
+  fmt::print(out, "\n");
+}
+
 }  // namespace railfreq::tsc::internal

@@ -2,6 +2,8 @@
 // Helpers shared by the program presets to turn complex responses into
 // report curves and to print tables.
 #include <complex>
+#include <functional>
+#include <ostream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -61,5 +63,20 @@ void PrintEcho(std::ostream& out, const deck::InputEcho& echo);
 /// Prints the modes table.
 void PrintModes(std::ostream& out, const linearize::LinearSystem& system,
                 const analysis::ModesResult& modes);
+
+/// Prints the response table of FULL, FLEX and LATERAL: "FREQ(HZ)" and each curve's variable
+/// (its first 12 characters), with `with_units` a line of "[unit]"; then per frequency k a
+/// row f_hz[k], |response| of each curve, row_end(k) (if given) and a line break, followed
+/// by after_row(k) (if given).
+void PrintResponseTable(std::ostream& out, const std::vector<double>& f_hz,
+                        const std::vector<const report::ResponseCurve*>& curves, bool with_units,
+                        const std::function<std::string(size_t)>& row_end = {},
+                        const std::function<void(size_t)>& after_row = {});
+
+/// Prints one column of a complex solution, a line "<heading>: name=(re,im) …" indented by
+/// ten blanks; names[d] labels row d of q.
+void PrintSolutionVector(std::ostream& out, const std::string& heading,
+                         const std::vector<std::string>& names, const Eigen::MatrixXcd& q,
+                         Eigen::Index column);
 
 }  // namespace railfreq::tsc::internal

@@ -252,4 +252,13 @@ void PrintRandomResponse(std::ostream& out, const report::Results& res) {
   }
 }
 
+RandomRun MakeRandomRun(const RandomTrackCard& card, double speed_mps, const std::vector<double>& f_hz) {
+  RandomRun run;
+  run.speed_mps = speed_mps;
+  run.f_hz = f_hz;
+  run.band_lo_hz = card.band_lo_hz;
+  run.band_hi_hz = card.band_hi_hz;
+  return run;
+}
+
 }  // namespace railfreq::tsc::internal

@@ -1,5 +1,5 @@
 #pragma once
-// Random-track post-processing shared by the program presets (issue 6, RAILPL): the
+// Random-track post-processing shared by the TSC programs (the PSD card, after TSC RAILPL): the
 // acceleration PSD of chosen vertical outputs from their transfer functions per unit
 // irregularity, G_a(f) = (2πf)⁴ |H(f)|² S_t(f), S_t the temporal one-sided PSD of the track
 // spectrum at the speed V (S_t(f) = S(n = f/V)/V); rms over the run's band and over EN 14363's
@@ -18,6 +18,7 @@
 
 #include "railfreq/psd/track_spectrum.h"
 #include "railfreq/report/results.h"
+#include "railfreq/tsc/random_track_card.h"
 
 namespace railfreq::tsc::internal {
 
@@ -27,7 +28,8 @@ struct RandomPoint {
   Eigen::VectorXcd h;        ///< displacement per unit irregularity at each frequency
 };
 
-/// EN 14363 limit of the 0.4–10 Hz vertical rms for passenger coaches (m/s²), seed 004 Table 6.
+/// EN 14363 limit of the 0.4–10 Hz vertical rms for passenger coaches (m/s²), EN 14363 Table 6
+/// "Limit values for ride characteristics" (as quoted by Ravichandran, PoliMi MSc thesis).
 inline constexpr double kEn14363VerticalRmsLimit = 0.75;
 
 /// Adds the PSD curves (family "psd", figure `figure`), the ride table to
@@ -62,6 +64,10 @@ struct RandomRun {
   double band_hi_hz = 10.0;
   std::vector<std::string> notes;     ///< program conventions (output points, inputs, omissions)
 };
+
+/// A RandomRun at speed_mps over the frequencies f_hz with the card's PSDBAND; the program
+/// adds its spectra and notes.
+RandomRun MakeRandomRun(const RandomTrackCard& card, double speed_mps, const std::vector<double>& f_hz);
 
 /// The n-th octave fractions b of RAILPL (n = 1/b = 1, 3/4, 2/3, 1/2, 1/3, 1/4).
 inline constexpr double kOctaveFractions[] = {1.0, 4.0 / 3.0, 1.5, 2.0, 3.0, 4.0};

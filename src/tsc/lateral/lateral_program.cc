@@ -232,12 +232,8 @@ void AddLateralRandomResponse(const LateralInputs& in, report::Results* res) {
                           "psd_car_body_lateral_acceleration", g,
                           internal::RideDirection::kLateral});
   }
-  internal::RandomRun run;
+  internal::RandomRun run = internal::MakeRandomRun(in.random_track, in.speed_mps, f);
   for (const psd::TrackSpectrum& s : spectra) run.spectra.push_back(s.description());
-  run.speed_mps = in.speed_mps;
-  run.f_hz = f;
-  run.band_lo_hz = in.random_track.band_lo_hz;
-  run.band_hi_hz = in.random_track.band_hi_hz;
   run.notes = {
       "inputs: alignment at the four wheelsets and cross-level at the four wheelsets and the two "
       "truck centres (the trucks' roll follows the track), both at once whatever IOPT says, "
@@ -407,22 +403,14 @@ void PrintLateralReport(std::ostream& out, const LateralInputs& in, const Latera
       }
     }
   }
-  fmt::print(out, "\n{:>10}", "FREQ(HZ)");
-  for (const auto* c : printed) fmt::print(out, " {:>12}", c->variable.substr(0, 12));
-  fmt::print(out, "\n");
-  for (size_t i = 0; i < r.frequencies_hz.size(); ++i) {
-    fmt::print(out, "{:>10.4f}", r.frequencies_hz[i]);
-    for (const auto* c : printed) fmt::print(out, " {:>12.5e}", c->magnitude[i]);
-    fmt::print(out, "\n");
+  std::vector<std::string> symbols;
+  for (int j = 0; j < 15; ++j) symbols.push_back(kLateralCoordinates[j].symbol);
+  internal::PrintResponseTable(out, r.frequencies_hz, printed, false, {}, [&](size_t i) {
     if (in.print) {
-      fmt::print(out, "{:>10} SOLUTION VECTOR:", "");
-      for (int j = 0; j < 15; ++j) {
-        fmt::print(out, " {}=({:.4e},{:.4e})", kLateralCoordinates[j].symbol,
-                   run.q_report(j, i).real(), run.q_report(j, i).imag());
-      }
-      fmt::print(out, "\n");
+      internal::PrintSolutionVector(out, "SOLUTION VECTOR", symbols, run.q_report,
+                                    static_cast<Eigen::Index>(i));
     }
-  }
+  });
   internal::PrintRandomResponse(out, run.results);
 }
 
