@@ -13,6 +13,7 @@
 #include "railfreq/general_vehicle/general_vehicle.h"
 #include "railfreq/general_vehicle/vehicle_system.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
+#include "studies/internal/critical_speed_search.h"
 
 namespace railfreq::studies {
 
@@ -73,15 +74,8 @@ StabilityQuantityValue EvaluateStabilityQuantity(
       out.mode_label = analysis::LabelMode(*least, s.M, general_vehicle::LabelingFor(gv, s));
       return out;
     }
-    analysis::CriticalSpeedOptions o;
-    if (in.has_critical_range) {
-      o.v_min_mps = in.critical_min_mps;
-      o.v_max_mps = in.critical_max_mps;
-      o.v_step_mps = in.critical_step_mps;
-    }
-    o.damping_threshold = in.damping_threshold;
-    o.tolerance_mps = in.tolerance_mps;
-    o.max_frequency_hz = in.max_mode_frequency_hz;
+    const analysis::CriticalSpeedOptions o =
+        internal::CriticalSpeedSearch(in, internal::DeckCriticalRange(in), in.damping_threshold);
     const analysis::CriticalSpeedResult r = analysis::FindCriticalSpeed(
         [&](double v) { return general_vehicle::LinearSystemAt(gv, v); }, o);
     switch (r.status) {

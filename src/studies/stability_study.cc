@@ -14,6 +14,7 @@
 #include "railfreq/core/numerical_error.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/report/svg_plot.h"
+#include "studies/internal/critical_speed_search.h"
 
 namespace railfreq::studies {
 namespace {
@@ -178,11 +179,7 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
 
   // Speed ranges: --speeds for the sweep, --critical for the critical speed, each
   // defaulting to the other and then to the deck's CRITICAL card.
-  std::optional<SpeedRange> deck_range;
-  if (inputs.has_critical_range) {
-    deck_range = SpeedRange{inputs.critical_min_mps, inputs.critical_max_mps,
-                            inputs.critical_step_mps};
-  }
+  const std::optional<SpeedRange> deck_range = internal::DeckCriticalRange(inputs);
   run.critical_range = options.critical ? options.critical : options.sweep ? options.sweep : deck_range;
   run.sweep_range = options.sweep ? options.sweep : run.critical_range;
   if (!run.critical_range) {
@@ -194,13 +191,7 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
     return general_vehicle::LinearSystemAt(run.model, v, options.Reduction());
   };
   auto search = [&](const SpeedRange& r) {
-    analysis::CriticalSpeedOptions o;
-    o.v_min_mps = r.min_mps;
-    o.v_max_mps = r.max_mps;
-    o.v_step_mps = r.step_mps;
-    o.damping_threshold = run.threshold;
-    o.tolerance_mps = inputs.tolerance_mps;
-    o.max_frequency_hz = inputs.max_mode_frequency_hz;
+    const analysis::CriticalSpeedOptions o = internal::CriticalSpeedSearch(inputs, r, run.threshold);
     std::string why;
     if (!o.IsValid(&why)) throw deck::DeckError(DeckEnd(inputs), "CRITICAL", "", why);
     analysis::CriticalSpeedResult res = analysis::FindCriticalSpeed(builder, o);

@@ -47,8 +47,25 @@ bool MeasureDecay(const std::vector<double>& t, const std::vector<double>& y, do
 
 
 namespace internal {
+namespace {
 
 using core::Upper;
+
+// The vehicle body of the first ROLE=CARBODY body. @throws std::invalid_argument naming `option`.
+int CarBody(const general_vehicle::VehicleInputs& in, const general_vehicle::GeneralVehicle& gv,
+            const std::string& option) {
+  int car = -1;
+  for (size_t b = 0; b < in.bodies.size(); ++b) {
+    if (in.bodies[b].role == general_vehicle::VehicleBodyRole::kCarBody) {
+      car = gv.body_index[b];
+      break;
+    }
+  }
+  if (car < 0) throw std::invalid_argument(option + ": the deck has no ROLE=CARBODY body");
+  return car;
+}
+
+}  // namespace
 
 
 // --compare-frf: per frequency, the harmonic steady state of the car body's lateral or vertical
@@ -63,14 +80,7 @@ void RunFrfComparison(const general_vehicle::VehicleInputs& in, const TimesimOpt
   else if (o.frf_component == "vertical") comp = psd::Irregularity::kVertical;
   else if (o.frf_component == "cross-level") comp = psd::Irregularity::kCrossLevel;
   else throw std::invalid_argument("--frf-component: alignment, vertical or cross-level, got '" + o.frf_component + "'");
-  int car = -1;
-  for (size_t b = 0; b < in.bodies.size(); ++b) {
-    if (in.bodies[b].role == general_vehicle::VehicleBodyRole::kCarBody) {
-      car = gv.body_index[b];
-      break;
-    }
-  }
-  if (car < 0) throw std::invalid_argument("--compare-frf: the deck has no ROLE=CARBODY body");
+  const int car = CarBody(in, gv, "--compare-frf");
   const model::Axis axis = comp == psd::Irregularity::kVertical ? model::Axis::kZ : model::Axis::kY;
   const int out = v.BodyDof(car, axis);
   if (out < 0) throw std::invalid_argument("--compare-frf: the car body has no such DOF");
@@ -140,14 +150,7 @@ void RunFrfComparison(const general_vehicle::VehicleInputs& in, const TimesimOpt
 void ComparePsd(const general_vehicle::VehicleInputs& in, const general_vehicle::GeneralVehicle& gv, const Track& track, TimesimRun* run) {
   const model::Vehicle& v = gv.vehicle;
   const double speed = run->speed_start_mps;
-  int car = -1;
-  for (size_t b = 0; b < in.bodies.size(); ++b) {
-    if (in.bodies[b].role == general_vehicle::VehicleBodyRole::kCarBody) {
-      car = gv.body_index[b];
-      break;
-    }
-  }
-  if (car < 0) throw std::invalid_argument("--compare-psd: the deck has no ROLE=CARBODY body");
+  const int car = CarBody(in, gv, "--compare-psd");
   const linearize::LinearSystem sys = general_vehicle::LinearSystemAt(gv, speed);
   // Realised band (all components share the options).
   const psd::TrackRealisation& r0 = *track.random.front().second;
