@@ -2,7 +2,7 @@
 # Wall time of the Manchester track case 2 (inputs/timesim/manchester_track_case2.deck) with
 # the nonlinear profile contact and with the quasi-linear contact, measured in the same run,
 # best of N, with CVODE's step statistics; the ratio nonlinear/linear is the figure to track.
-# Published figure for comparison (issue 7): Universal Mechanism 0.90 s CPU for vehicle 1,
+# Published figure for comparison: Universal Mechanism 0.90 s CPU for vehicle 1,
 # track case 2, on a 2.4 GHz Pentium 4. A benchmark, not a test: no thresholds.
 #   bench/timesim_track_case2.sh [RUNS] [railfreq-timesim options for both runs, e.g. --atol 1e-6]
 # With BENCH_ACCURACY=1 it also integrates both contacts at rtol 1e-8, atol 1e-10 m and

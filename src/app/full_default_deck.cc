@@ -67,11 +67,13 @@ $  [S3] FRA, "Metroliner Truck Improvement Program", R.M. Seely, Sept. 1980 (FRA
 $       abstract: primary suspension = steel equalizer springs, secondary = bolster air
 $       springs (Sumiride / Firestone); best ride with a minimum of damping.  This supports
 $       the FULL model's architecture (k1 = equalizer, k2 = bolster spring), not the numbers.
-$  [S4] /work/shared/data/manchester_vehicle1.md (Manchester benchmark vehicle 1): bogie frame
+$  [S4] Manchester benchmark vehicle 1 (Iwnicki, "The Manchester benchmarks for rail vehicle
+$       simulation", Vehicle System Dynamics 30, 1998): bogie frame
 $       2615 kg (5,765 lb), wheelset 1813 kg (3,997 lb), car body 32,000 kg with
 $       Iyy = 1.97e6 kg m^2 (rho = 7.85 m on a ~24.5 m body, rho/length ~ 0.31).
 $       Used only as an order-of-magnitude check on truck, wheelset and pitch-inertia values.
-$  [S5] TSC report (seed 002) Table 4-1: meaning and units of every card below.
+$  [S5] TSC report (US DOT, "Frequency domain computer programs for prediction and analysis
+$       of rail vehicle dynamics", Vol. I) Table 4-1: meaning and units of every card below.
 $
 $ Hand estimates that follow from these values (g = 386.4 in/s^2):
 $   m1 = W1/g = 18.116 lb s^2/in (per truck),  m2 = W2/g = 212.215 lb s^2/in,  mu = m2/m1 = 11.71

@@ -1,7 +1,7 @@
 // analysis::SolveTimeResponse: the exact first-order-hold discretisation against closed
 // forms (single-DOF oscillator, steady state after the transient), against the frequency
 // response (a massless series-damper node), its second-order input-interpolation error,
-// numerical trouble as a status; and issue 6 §4: a random-phase realisation of the ERRI
+// numerical trouble as a status; and a random-phase realisation of the ERRI
 // spectrum through FULL (and LATERAL) in the time domain against SolveRandomResponse.
 #include "railfreq/analysis/time_response.h"
 
@@ -233,7 +233,7 @@ TEST(TimeResponseTest, NumericalTroubleIsAStatusNeverNaN) {
   EXPECT_EQ(SolveTimeResponse(two, {}, in).status, core::SolveStatus::kSingular);
 }
 
-// ---- Issue 6 §4: time-domain realisation against the frequency-domain random response ----
+// ---- Time-domain realisation against the frequency-domain random response ----
 //
 // The realisation is ξ(x) = Σ a_m cos(Ω_m x + φ_m) with Ω_m = (k0 + m)ΔΩ: at speed V the
 // inputs are harmonics f_m = VΩ_m/2π, integer multiples of 1/T_p (T_p = 2π/(ΔΩ V)), and the
@@ -425,7 +425,7 @@ RealisationCheck RunRealisationCheck(const linearize::LinearSystem& s, const Ran
 void ReportAndCheck(const std::string& what, const RealisationCheck& c) {
   const double rms_fd = std::sqrt(c.ms_fd_integral);
   std::cout << fmt::format(
-      "[issue 6 §4] {}\n"
+      "[realisation vs random response] {}\n"
       "  FD: rms sqrt(int S_y df) = {:.6g}, sqrt(sum S_y df) at the harmonics = {:.6g}, "
       "midpoint rule difference {:.3e} of the mean square (bound {:.3e})\n",
       what, rms_fd, std::sqrt(c.ms_fd_discrete),

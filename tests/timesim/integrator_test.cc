@@ -1,5 +1,5 @@
 // The time integrator on the nonlinear model's code path, checked against closed forms and
-// against the eigen-solution of the linearised system (issue 7 §5).
+// against the eigen-solution of the linearised system.
 #include "railfreq/timesim/integrator.h"
 
 #include <cmath>

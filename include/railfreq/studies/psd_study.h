@@ -1,6 +1,6 @@
 #pragma once
 /// railfreq-psd: the response of a general vehicle deck (general_vehicle/vehicle_deck.h) to random
-/// track (issue 6; TSC RAILPL / TRKVPSD, seed 002 §3, §8.4).
+/// track (after the TSC report's RAILPL and TRKVPSD, §3 and §8.4).
 ///
 /// The track spectrum (PSD card or --track) supplies up to three uncorrelated components,
 /// each one stationary random process along the track met by every wheelset with its delay

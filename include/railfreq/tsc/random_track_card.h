@@ -1,5 +1,5 @@
 #pragma once
-/// The random-track cards of FLEX, LATERAL and HALF (railfreq extension, issue 6 §2):
+/// The random-track cards of FLEX, LATERAL and HALF (railfreq extension after TSC RAILPL):
 ///   PSD     track spectrum spec (psd/track_spectrum_spec.h), text, e.g. ERRI:high, FRA:4,
 ///           FRA-SEED003:5, ERRI:high:alignment; needs a constant speed
 ///   PSDBAND f_lo f_hi  the "chosen band" of the rms, Hz, 0 < f_lo < f_hi (optional, default

@@ -39,7 +39,7 @@
 ///   VLTEST 1 or 2 (required), INCODE 1..4 (required)
 ///   frequencies: either NDF IFREQ DF FL or FREQ f_low f_high n [...]
 ///          (deck/frequency_cards.h states the reading of IFREQ).
-///  Random track (railfreq extension, issue 6; tsc/random_track_card.h):
+///  Random track (railfreq extension after TSC RAILPL; tsc/random_track_card.h):
 ///   PSD    track spectrum spec, text (e.g. ERRI:high, FRA:4, SNCF:poor); its vertical
 ///          component drives the four wheels with their delays. Needs VLTEST = 1.
 ///   PSDBAND f_lo f_hi  band of the band rms, Hz (optional, default 0.4 10; only with PSD)

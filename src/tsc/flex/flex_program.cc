@@ -152,7 +152,7 @@ FlexModel BuildFlexModel(const FlexInputs& in) {
 
 namespace {
 
-// PSD card (issue 6): vertical random track at the four wheels with their delays.
+// PSD card (random track response, after TSC RAILPL): vertical random track at the four wheels with their delays.
 // f: the run's frequencies (FW included when ECCEN adds it; the random response has the
 // track input only).
 void AddFlexRandomResponse(const FlexInputs& in, const std::vector<double>& f,

@@ -84,7 +84,7 @@ double Speed(const HalfInputs& in, double f_hz) {
   return in.constant_speed ? in.speed_mps : in.wavelength_m * f_hz;
 }
 
-// PSD card (issue 6): the coupled responses per unit v0 already meet the irregularity with
+// PSD card (random track response, after TSC RAILPL): the coupled responses per unit v0 already meet the irregularity with
 // the wheel delays (v̂_j = e^{−iω(x_lead − x_j)/V}), so for the vertical spectrum S_t,
 //   S_y = |H_y|² S_t,  S_ÿ = (2πf)⁴ |H_y|² S_t,
 // for y1…y4 (or the full car's points), F_j (N) and δ_j (m).

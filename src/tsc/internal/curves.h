@@ -1,5 +1,5 @@
 #pragma once
-// Helpers shared by the program presets to turn complex responses into
+// Helpers shared by the TSC programs (FULL, FLEX, LATERAL, HALF) to turn complex responses into
 // report curves and to print tables.
 #include <complex>
 #include <functional>

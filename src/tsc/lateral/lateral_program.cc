@@ -180,7 +180,7 @@ LateralModel BuildLateralModel(const LateralInputs& in, LateralTrackInputs track
 
 namespace {
 
-// PSD card (issue 6): alignment and cross-level random track, two uncorrelated components,
+// PSD card (random track response, after TSC RAILPL): alignment and cross-level random track, two uncorrelated components,
 // on a model with both kinds of input (the deck's IOPT model has one kind only).
 void AddLateralRandomResponse(const LateralInputs& in, report::Results* res) {
   const std::vector<psd::TrackSpectrum> spectra =

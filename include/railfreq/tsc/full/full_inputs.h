@@ -38,7 +38,7 @@ struct FullInputs {
   bool plot_acceleration = true;    ///< OPT2
   bool plot_spectra = true;         ///< OPT3
   bool print = false;               ///< PRINT: print M, C, K and solution vectors
-  /// PSD (railfreq extension, issue 6): a track spectrum spec (psd/track_spectrum_spec.h,
+  /// PSD (railfreq extension after TSC RAILPL): a track spectrum spec (psd/track_spectrum_spec.h,
   /// e.g. "ERRI:high", "FRA:4"); its vertical component drives the random response.
   std::string psd_spec;
   deck::SourceLocation psd_where;
