@@ -1,6 +1,6 @@
 #pragma once
 /// The cycle-by-cycle amplitude of an oscillating signal under a slowly varying speed, and
-/// the two speeds read from it by the ramp method of the nonlinear critical speed:
+/// the two speeds read from it by the ramp method of the nonlinear critical speed (issue 7):
 ///
 /// Cycles: the signal's alternating extrema with hysteresis (an extremum counts once the
 /// signal has moved back from it by h = max(h_min, 0.3 × the largest of the last four

@@ -1,5 +1,5 @@
 #pragma once
-/// The nonlinear vehicle model as a first-order ODE for time integration: the same
+/// The nonlinear vehicle model as a first-order ODE for time integration (issue 7): the same
 /// model::Vehicle and element code the linearizer uses, integrated instead of linearised.
 ///
 ///   M_mm q̈_m = f_m(q, q̇, u(t), u̇(t); V(t))        DOFs with mass (rows of M not zero)

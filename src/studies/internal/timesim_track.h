@@ -2,13 +2,12 @@
 // The track of a railfreq-timesim run (studies/timesim_study.h): the alignment shift of the
 // SHIFT card and the random realisations of the PSD card (or --track), met by each wheelset
 // with its delay behind the leading one.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <algorithm>
 
 #include "railfreq/general_vehicle/general_vehicle.h"
 #include "railfreq/general_vehicle/vehicle_inputs.h"
