@@ -11,8 +11,9 @@
 #include "railfreq/core/numerical_error.h"
 #include "railfreq/deck/field_value.h"
 #include "railfreq/general_vehicle/general_vehicle.h"
-#include "railfreq/studies/stability_study.h"
+#include "railfreq/general_vehicle/vehicle_system.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
+#include "studies/internal/critical_speed_search.h"
 
 namespace railfreq::studies {
 
@@ -46,9 +47,8 @@ StabilityQuantityValue EvaluateStabilityQuantity(
   const general_vehicle::VehicleInputs in = general_vehicle::ReadVehicleDeck(deck, param_overrides);
   try {
     const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(in);
-    const StabilityOptions options;
     if (quantity.kind == StabilityQuantity::Kind::kMinDamping) {
-      const linearize::LinearSystem s = StabilitySystem(gv, quantity.speed_mps, options);
+      const linearize::LinearSystem s = general_vehicle::LinearSystemAt(gv, quantity.speed_mps);
       const analysis::ModesResult modes = analysis::ComputeModes(s);
       if (!modes.ok()) {
         out.status = "numerical_failure";
@@ -74,17 +74,10 @@ StabilityQuantityValue EvaluateStabilityQuantity(
       out.mode_label = analysis::LabelMode(*least, s.M, general_vehicle::LabelingFor(gv, s));
       return out;
     }
-    analysis::CriticalSpeedOptions o;
-    if (in.has_critical_range) {
-      o.v_min_mps = in.critical_min_mps;
-      o.v_max_mps = in.critical_max_mps;
-      o.v_step_mps = in.critical_step_mps;
-    }
-    o.damping_threshold = in.damping_threshold;
-    o.tolerance_mps = in.tolerance_mps;
-    o.max_frequency_hz = in.max_mode_frequency_hz;
+    const analysis::CriticalSpeedOptions o =
+        internal::CriticalSpeedSearch(in, internal::DeckCriticalRange(in), in.damping_threshold);
     const analysis::CriticalSpeedResult r = analysis::FindCriticalSpeed(
-        [&](double v) { return StabilitySystem(gv, v, options); }, o);
+        [&](double v) { return general_vehicle::LinearSystemAt(gv, v); }, o);
     switch (r.status) {
       case analysis::CriticalSpeedStatus::kFound: out.status = "ok"; break;
       case analysis::CriticalSpeedStatus::kNotFoundInRange: out.status = "not_found"; break;
@@ -95,7 +88,7 @@ StabilityQuantityValue EvaluateStabilityQuantity(
     }
     out.message = r.message;
     if (r.found() || r.status == analysis::CriticalSpeedStatus::kBelowThresholdAtMinimum) {
-      const linearize::LinearSystem s = StabilitySystem(gv, r.critical_speed_mps, options);
+      const linearize::LinearSystem s = general_vehicle::LinearSystemAt(gv, r.critical_speed_mps);
       out.mode_label = analysis::LabelMode(r.critical_mode, s.M, general_vehicle::LabelingFor(gv, s));
       out.frequency_hz = r.critical_mode.damped_frequency_hz;
     }

@@ -1,6 +1,6 @@
 #pragma once
 /// railfreq-psd: the response of a general vehicle deck (general_vehicle/vehicle_deck.h) to random
-/// track (issue 6; TSC RAILPL / TRKVPSD, seed 002 §3, §8.4).
+/// track (after the TSC report's RAILPL and TRKVPSD, §3 and §8.4).
 ///
 /// The track spectrum (PSD card or --track) supplies up to three uncorrelated components,
 /// each one stationary random process along the track met by every wheelset with its delay
@@ -105,9 +105,6 @@ PsdProblem BuildPsdProblem(const general_vehicle::VehicleInputs& inputs, const P
 ///   deck; std::invalid_argument for a bad --track or --speed; core::NumericalError if
 ///   the system is singular at a frequency.
 PsdRun RunPsd(const general_vehicle::VehicleInputs& inputs, const PsdOptions& options = {});
-
-/// "55", "55m/s", "198km/h", "125mph" → m/s. @throws std::invalid_argument naming `what`.
-double ParseSpeedWithUnit(const std::string& text, const std::string& what);
 
 /// The printed report: conventions, components, ride table, point rms, DOF rms.
 void PrintPsdReport(std::ostream& out, const PsdRun& run);
