@@ -9,27 +9,10 @@
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/deck/field_value.h"
 #include "railfreq/deck/reader.h"
+#include "railfreq/deck/suggest.h"
 
 namespace railfreq::deck {
 namespace {
-
-// Optimal-string-alignment distance: insertions, deletions, substitutions and
-// transpositions of neighbours each cost 1 ("NFD" is 1 from "NDF").
-size_t EditDistance(std::string_view a, std::string_view b) {
-  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
-  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    }
-  }
-  return d[a.size()][b.size()];
-}
 
 std::string Plural(int n) { return std::to_string(n) + (n == 1 ? " value" : " values"); }
 
@@ -69,17 +52,7 @@ std::string Schema::Suggest(std::string_view name) const {
   std::vector<std::string_view> candidates;
   for (const CardSpec& spec : specs_) candidates.push_back(spec.name);
   for (const std::string& directive : DirectiveNames()) candidates.push_back(directive);
-  const size_t limit = name.size() <= 3 ? 1 : 2;
-  std::string_view best;
-  size_t best_distance = limit + 1;
-  for (std::string_view candidate : candidates) {
-    const size_t d = EditDistance(name, candidate);
-    if (d < best_distance && d < name.size()) {
-      best = candidate;
-      best_distance = d;
-    }
-  }
-  return std::string(best);
+  return SuggestName(name, candidates);
 }
 
 CheckedCard Schema::Check(const Card& card) const {
