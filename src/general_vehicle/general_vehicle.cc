@@ -13,22 +13,12 @@
 #include "railfreq/contact/creep_coefficients.h"
 #include "railfreq/contact/hertz.h"
 #include "railfreq/deck/deck_error.h"
-#include "railfreq/model/axial_spring_damper.h"
-#include "railfreq/model/bumpstop.h"
-#include "railfreq/model/bushing.h"
-#include "railfreq/model/dry_friction.h"
 #include "railfreq/model/profile_wheelset_contact.h"
-#include "railfreq/model/rotational_spring_damper.h"
-#include "railfreq/model/series_spring_damper.h"
-#include "railfreq/model/tabulated_damper.h"
 
 namespace railfreq::general_vehicle {
 namespace {
 
-using model::Attachment;
 using model::Axis;
-
-constexpr const char* kGround = "GROUND";
 
 analysis::BodyRole Role(VehicleBodyRole r) {
   switch (r) {
@@ -80,7 +70,7 @@ GeneralContact ResolveContact(const VehicleContactInput& ci, double q, bool from
     }
     p.gravitational_stiffness_n_per_m = ci.gravitational_stiffness_n_per_m.value_or(0.0);
   } else {
-    const tsc::LateralProfileContact& pc = *ci.profile;
+    const linearize::ProfileContactSettings& pc = *ci.profile;
     linearize::QuasiLinearContactOptions o;
     o.method = pc.method;
     o.amplitude_m = pc.amplitude_m;
@@ -211,71 +201,11 @@ class Builder {
   }
 
  private:
-  Attachment Point(const std::string& body, const Eigen::Vector3d& p) const {
-    if (body == kGround) return Attachment::Ground();
-    const int i = body_.at(body);
-    return Attachment::BodyPoint(i, p - out_.vehicle.bodies()[i].position_m);
-  }
-  int BodyOrGround(const std::string& body) const {
-    return body == kGround ? -1 : body_.at(body);
-  }
-
+  // The element's kind builds it (general_vehicle/elements/).
   void AddElement(const VehicleElementInput& e) {
-    model::Vehicle& v = out_.vehicle;
-    using Kind = VehicleElementInput::Kind;
+    const ElementBuildContext context(&out_.vehicle, &body_, &out_.linearisation_notes);
     try {
-      switch (e.kind) {
-        case Kind::kSpring:
-          v.AddElement(std::make_shared<model::Bushing>(e.name, Point(e.body_a, e.point_m),
-                                                        Point(e.body_b, e.point_m), e.stiffness,
-                                                        e.damping));
-          break;
-        case Kind::kAntiRoll:
-          v.AddElement(std::make_shared<model::RotationalSpringDamper>(
-              e.name, BodyOrGround(e.body_a), BodyOrGround(e.body_b),
-              Eigen::Vector3d(e.stiffness(3, 3), 0, 0), Eigen::Vector3d(e.damping(3, 3), 0, 0)));
-          break;
-        case Kind::kSeries:
-          model::AddSeriesSpringDamper(&v, e.name, Point(e.body_a, e.point_m),
-                                       Point(e.body_b, e.point_m), e.axis, e.k, e.c);
-          break;
-        case Kind::kRod:
-          v.AddElement(std::make_shared<model::AxialSpringDamper>(
-              e.name, Point(e.body_a, e.point_m), Point(e.body_b, e.point_b_m),
-              e.point_b_m - e.point_m, e.k, e.c));
-          break;
-        case Kind::kBumpstop:
-          v.AddElement(std::make_shared<model::Bumpstop>(e.name, Point(e.body_a, e.point_m),
-                                                         Point(e.body_b, e.point_m), e.axis,
-                                                         e.table_deflection_m, e.table_force_n));
-          break;
-        case Kind::kDamper: {
-          const auto damper = std::make_shared<model::TabulatedDamper>(
-              e.name, Point(e.body_a, e.point_m), Point(e.body_b, e.point_b_m), e.direction,
-              e.table_velocity_mps, e.table_force_n);
-          v.AddElement(damper);
-          const double below = damper->TangentDamping(-1e-12), at = damper->TangentDamping(0.0);
-          if (below != at) {
-            out_.linearisation_notes.push_back(fmt::format(
-                "DAMPER {}: the table's slope changes at v = 0 ({:.6g} N s/m below, {:.6g} N s/m "
-                "above); the linear analyses use the slope above (extension)",
-                e.name, below, at));
-          }
-          break;
-        }
-        case Kind::kFriction:
-          v.AddElement(std::make_shared<model::DryFriction>(
-              e.name, Point(e.body_a, e.point_m), Point(e.body_b, e.point_b_m), e.direction,
-              e.friction_force_n, e.regularisation_velocity_mps, e.k));
-          out_.linearisation_notes.push_back(fmt::format(
-              "FRICTION {}: the linear analyses see the regularised friction F0 tanh(v/v0) as a "
-              "viscous damper c = F0/v0 = {:.6g} N s/m (F0 = {:.6g} N, v0 = {:.6g} m/s), a stuck "
-              "(near-rigid) element, not a slipping one; railfreq-timesim integrates the "
-              "friction itself",
-              e.name, e.friction_force_n / e.regularisation_velocity_mps, e.friction_force_n,
-              e.regularisation_velocity_mps));
-          break;
-      }
+      e.parameters->Build(e, context);
     } catch (const std::invalid_argument& ex) {
       throw deck::DeckError(e.where, e.card, "", ex.what());
     }

@@ -36,58 +36,6 @@ std::string Axes(const std::vector<model::Axis>& axes) {
 
 std::string G(double v) { return fmt::format("{:.5g}", v); }
 
-std::string ElementValues(const general_vehicle::VehicleElementInput& e) {
-  using Kind = general_vehicle::VehicleElementInput::Kind;
-  static const char* kAxis[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
-  std::string s;
-  auto add = [&](const std::string& t) { s += (s.empty() ? "" : ", ") + t; };
-  switch (e.kind) {
-    case Kind::kSpring:
-      for (int i = 0; i < 6; ++i) {
-        for (int j = i; j < 6; ++j) {
-          const char* unit_k = i < 3 && j < 3 ? "N/m" : (i >= 3 && j >= 3 ? "N m/rad" : "N/rad");
-          if (e.stiffness(i, j) != 0.0) {
-            add(i == j ? fmt::format("k{} {} {}", kAxis[i], G(e.stiffness(i, j)), unit_k)
-                       : fmt::format("k{}-{} {} {}", kAxis[i], kAxis[j], G(e.stiffness(i, j)), unit_k));
-          }
-          if (e.damping(i, j) != 0.0) {
-            add(i == j ? fmt::format("c{} {}", kAxis[i], G(e.damping(i, j)))
-                       : fmt::format("c{}-{} {}", kAxis[i], kAxis[j], G(e.damping(i, j))));
-          }
-        }
-      }
-      break;
-    case Kind::kAntiRoll:
-      add(fmt::format("k roll {} N m/rad", G(e.stiffness(3, 3))));
-      if (e.damping(3, 3) != 0.0) add(fmt::format("c roll {} N m s/rad", G(e.damping(3, 3))));
-      break;
-    case Kind::kSeries:
-      add(fmt::format("{}: c {} N s/m in series with k {} N/m", model::AxisName(e.axis), G(e.c), G(e.k)));
-      break;
-    case Kind::kRod:
-      add(fmt::format("axial k {} N/m, c {} N s/m", G(e.k), G(e.c)));
-      break;
-    case Kind::kBumpstop:
-      add(fmt::format("{}: clearance {} mm, {} table points (tangent 0 at rest)",
-                      model::AxisName(e.axis), G(e.table_deflection_m.front() * 1e3),
-                      e.table_deflection_m.size()));
-      break;
-    case Kind::kDamper:
-      add(fmt::format("force-velocity table, {} points, {} to {} N at {} to {} m/s",
-                      e.table_velocity_mps.size(), G(e.table_force_n.front()),
-                      G(e.table_force_n.back()), G(e.table_velocity_mps.front()),
-                      G(e.table_velocity_mps.back())));
-      break;
-    case Kind::kFriction:
-      add(fmt::format("dry friction F0 {} N, v0 {} m/s (linear: c = F0/v0 = {} N s/m)",
-                      G(e.friction_force_n), G(e.regularisation_velocity_mps),
-                      G(e.friction_force_n / e.regularisation_velocity_mps)));
-      if (e.k != 0.0) add(fmt::format("parallel k {} N/m", G(e.k)));
-      break;
-  }
-  return s;
-}
-
 std::string Point(const Eigen::Vector3d& p) {
   return fmt::format("({:.3f}, {:.3f}, {:.3f})", p.x(), p.y(), p.z());
 }
@@ -168,8 +116,7 @@ report::StabilityReport MakeStabilityReport(const StabilityRun& run) {
   r.suspension.header = {"Element", "Card", "A", "B", "Point (m)", "Values"};
   for (const general_vehicle::VehicleElementInput& e : in.elements) {
     r.suspension.rows.push_back({e.name, e.card, e.body_a, e.body_b,
-                                 e.kind == general_vehicle::VehicleElementInput::Kind::kAntiRoll ? "-" : Point(e.point_m),
-                                 ElementValues(e)});
+                                 e.has_point ? Point(e.point_m) : "-", e.parameters->Describe()});
   }
   r.contact.caption = "Wheel–rail contact: the inputs that decide the critical speed";
   r.contact.header = {"Contact", "How obtained", "λ", "r0 (m)", "ℓ (m)", "f11 (N)", "f22 (N)",

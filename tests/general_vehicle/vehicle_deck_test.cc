@@ -1,10 +1,16 @@
 #include "railfreq/general_vehicle/vehicle_deck.h"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "railfreq/general_vehicle/elements/bumpstop.h"
+#include "railfreq/general_vehicle/elements/damper.h"
+#include "railfreq/general_vehicle/elements/friction.h"
+#include "railfreq/general_vehicle/elements/spring.h"
 #include "support/deck_error.h"
 
 namespace railfreq::general_vehicle {
@@ -23,6 +29,13 @@ const VehicleElementInput* FindElement(const VehicleInputs& in, const std::strin
     if (e.name == name) return &e;
   }
   return nullptr;
+}
+// The parameters of element `name`, which must be a T.
+template <class T>
+const T& ParametersOf(const VehicleInputs& in, const std::string& name) {
+  const VehicleElementInput* e = FindElement(in, name);
+  if (e == nullptr || e->As<T>() == nullptr) throw std::logic_error("no such element: " + name);
+  return *e->As<T>();
 }
 
 constexpr const char* kBogieDeck = R"(UNITS SI
@@ -65,12 +78,13 @@ TEST(VehicleDeckTest, AssembliesArePlacedWithOffsetsAndPrefixedNames) {
   EXPECT_DOUBLE_EQ(left->point_m.x(), 9.5 + 1.25);
   EXPECT_DOUBLE_EQ(left->point_m.y(), 1.0);
   EXPECT_DOUBLE_EQ(right->point_m.y(), -1.0);
-  EXPECT_DOUBLE_EQ(left->stiffness(0, 0), 3e7);
+  EXPECT_DOUBLE_EQ(ParametersOf<SpringParameters>(in, "B1.PRIM.left").stiffness(0, 0), 3e7);
   // K26 (y–yaw) couples an even number of {y, roll, yaw}: it keeps its sign in the mirror;
   // a K24 (y–roll) would too; x–y would flip.
-  EXPECT_DOUBLE_EQ(left->stiffness(1, 5), 5e3);
-  EXPECT_DOUBLE_EQ(left->stiffness(5, 1), 5e3);
-  EXPECT_DOUBLE_EQ(right->stiffness(1, 5), 5e3);
+  const auto& left_k = ParametersOf<SpringParameters>(in, "B1.PRIM.left").stiffness;
+  EXPECT_DOUBLE_EQ(left_k(1, 5), 5e3);
+  EXPECT_DOUBLE_EQ(left_k(5, 1), 5e3);
+  EXPECT_DOUBLE_EQ(ParametersOf<SpringParameters>(in, "B1.PRIM.right").stiffness(1, 5), 5e3);
   // The car body is not in the assembly: A=car resolves outwards.
   const VehicleElementInput* air = FindElement(in, "B2.AIR");
   ASSERT_NE(air, nullptr);
@@ -87,9 +101,10 @@ TEST(VehicleDeckTest, MirrorFlipsTheCouplingsOfOddReflectionParity) {
   const VehicleElementInput* r = FindElement(in, "S.right");
   ASSERT_NE(l, nullptr);
   ASSERT_NE(r, nullptr);
-  EXPECT_DOUBLE_EQ(l->stiffness(0, 1), 7.0);
-  EXPECT_DOUBLE_EQ(r->stiffness(0, 1), -7.0);   // x–y flips under y → −y
-  EXPECT_DOUBLE_EQ(r->stiffness(0, 4), 3.0);    // x–pitch keeps
+  EXPECT_DOUBLE_EQ(ParametersOf<SpringParameters>(in, "S.left").stiffness(0, 1), 7.0);
+  const auto& r_k = ParametersOf<SpringParameters>(in, "S.right").stiffness;
+  EXPECT_DOUBLE_EQ(r_k(0, 1), -7.0);   // x–y flips under y → −y
+  EXPECT_DOUBLE_EQ(r_k(0, 4), 3.0);    // x–pitch keeps
 }
 
 TEST(VehicleDeckTest, ParamOverridesReachEveryField) {
@@ -113,9 +128,10 @@ TEST(VehicleDeckTest, BumpstopTableAndBlocks) {
       "BUMPSTOP s A=a B=b AXIS=y 0.025 0 0.03 600 0.035 1760\nBLOCK b x pitch\n",
       "b.deck");
   ASSERT_EQ(in.elements.size(), 1u);
-  EXPECT_EQ(in.elements[0].axis, Axis::kY);
-  EXPECT_EQ(in.elements[0].table_deflection_m, (std::vector<double>{0.025, 0.03, 0.035}));
-  EXPECT_EQ(in.elements[0].table_force_n, (std::vector<double>{0, 600, 1760}));
+  const BumpstopParameters& stop = ParametersOf<BumpstopParameters>(in, "S");
+  EXPECT_EQ(stop.axis, Axis::kY);
+  EXPECT_EQ(stop.table_deflection_m, (std::vector<double>{0.025, 0.03, 0.035}));
+  EXPECT_EQ(stop.table_force_n, (std::vector<double>{0, 600, 1760}));
   ASSERT_EQ(in.blocks.size(), 1u);
   EXPECT_EQ(in.blocks[0].body, "B");
   EXPECT_EQ(in.blocks[0].axes, (std::vector<Axis>{Axis::kX, Axis::kPitch}));
@@ -125,7 +141,8 @@ TEST(VehicleDeckTest, ErrorsNameFileLineColumnCardAndField) {
   using testing::DeckErrorOf;
   const std::string body = "UNITS SI\nBODY a MASS=1 IXX=1 IYY=1 IZZ=1\n";
   EXPECT_EQ(DeckErrorOf([&] { ParseVehicleDeck(body + "BODY b MAS=1\n", "e.deck"); }),
-            "e.deck:3:8: error: BODY MAS: unknown field name 'MAS' (expected one of MASS, IXX, "
+            "e.deck:3:8: error: BODY MAS: unknown field name 'MAS' (did you mean MASS? expected one "
+            "of MASS, IXX, "
             "IYY, IZZ, IXY, IXZ, IYZ, X, Y, Z, DOF, LENGTH, WIDTH, ROLE)");
   EXPECT_EQ(DeckErrorOf([&] { ParseVehicleDeck(body + "SPRING s A=a B=nobody KX=1\n", "e.deck"); }),
             "e.deck:3:14: error: SPRING B: no body named 'NOBODY'");
@@ -162,6 +179,83 @@ TEST(VehicleDeckTest, ErrorsNameFileLineColumnCardAndField) {
             "e.deck:3:13: error: CRITICAL value 2: the highest speed must be greater than the lowest");
 }
 
+TEST(VehicleDeckTest, UnknownCardsAndFieldsSuggestTheNearestName) {
+  using testing::DeckErrorOf;
+  const std::string body = "UNITS SI\nBODY a MASS=1 IXX=1 IYY=1 IZZ=1\n";
+  auto error = [&](const std::string& card) {
+    return DeckErrorOf([&] { ParseVehicleDeck(body + card + "\n", "e.deck"); });
+  };
+  // Cards: every element kind of the registry, the vehicle and the top-level cards.
+  EXPECT_EQ(error("SPRNG s A=a B=GROUND KX=1"),
+            "e.deck:3:1: error: SPRNG: unknown card (did you mean SPRING?)");
+  EXPECT_EQ(error("DAMPR d A=a B=GROUND AXIS=x 0 0 1 1"),
+            "e.deck:3:1: error: DAMPR: unknown card (did you mean DAMPER?)");
+  EXPECT_EQ(error("FRICTON f A=a B=GROUND AXIS=x F0=1"),
+            "e.deck:3:1: error: FRICTON: unknown card (did you mean FRICTION?)");
+  EXPECT_EQ(error("WHELSET w MASS=1"),
+            "e.deck:3:1: error: WHELSET: unknown card (did you mean WHEELSET?)");
+  EXPECT_EQ(error("PSDFRQ 1 10"), "e.deck:3:1: error: PSDFRQ: unknown card (did you mean PSDFREQ?)");
+  // Nothing near: the list of the cards.
+  EXPECT_EQ(error("BOGIE x"),
+            "e.deck:3:1: error: BOGIE: unknown card (expected BODY, WHEELSET, CONTACT, SPRING, "
+            "ANTIROLL, SERIES, ROD, BUMPSTOP, DAMPER, FRICTION, BLOCK, ASSEMBLY, PLACE, GRAVITY, "
+            "SPEED, CRITICAL, THRESHOLD, TOLERANCE, FMAX, PSD, PSDFREQ, PSDBAND, OCTAVE, "
+            "RIDEPOINT, DURATION, OUTPUTSTEP, INITIAL, SHIFT, SEED, RAMP)");
+  // NAME= fields: the nearest of the card's keys, then the list.
+  EXPECT_EQ(error("ANTIROLL r A=a B=GROUND KK=1"),
+            "e.deck:3:25: error: ANTIROLL KK: unknown field name 'KK' (did you mean K? expected "
+            "one of A, B, K, C)");
+  EXPECT_EQ(error("FRICTION f A=a B=GROUND AXIS=x FO=1"),
+            "e.deck:3:32: error: FRICTION FO: unknown field name 'FO' (did you mean F0? expected "
+            "one of A, B, X, Y, Z, XB, YB, ZB, AXIS, F0, V0, K, MIRROR)");
+  EXPECT_EQ(error("SERIES s A=a B=GROUND AXIS=y C=1 K=1 MIROR=Y").substr(0, 82),
+            "e.deck:3:38: error: SERIES MIROR: unknown field name 'MIROR' (did you mean MIRROR?");
+  EXPECT_EQ(error("RAMP VMAXX=80").substr(0, 77),
+            "e.deck:3:6: error: RAMP VMAXX: unknown field name 'VMAXX' (did you mean VMAX?");
+  EXPECT_EQ(error("SPRING s A=a B=GROUND KX=1 QQQ=1").substr(0, 78),
+            "e.deck:3:28: error: SPRING QQQ: unknown field name 'QQQ' (expected one of A, B");
+}
+
+// A CONTACT TYPE=PROFILE on the Manchester benchmark's S1002/UIC60 profiles.
+std::string ProfileContactError(const std::string& fields) {
+  return testing::DeckErrorOf([&] {
+    ParseVehicleDeck("UNITS SI\nCONTACT c TYPE=PROFILE WPROF=MBench_S1002_v3.prw "
+                     "RPROF=MBench_UIC60_v3.prr " + fields + "\n"
+                     "BODY a MASS=1 IXX=1 IYY=1 IZZ=1\n",
+                     "p.deck", std::string(RAILFREQ_SOURCE_DIR) + "/inputs/lateral/profiles");
+  });
+}
+
+TEST(VehicleDeckTest, ProfileContactFieldsAreReadAsLateralsCards) {
+  EXPECT_EQ(ProfileContactError(""), "<no error>");
+  EXPECT_EQ(ProfileContactError("METHOD=secant"),
+            "p.deck:2:76: error: CONTACT METHOD: expected TANGENT, KINEMATIC or REGRESSION, got "
+            "'secant'");
+  EXPECT_EQ(ProfileContactError("METHOD=tangent YHAT=0.002"),
+            "p.deck:2:91: error: CONTACT YHAT: not used with METHOD=TANGENT (the tangent at y = 0)");
+  EXPECT_EQ(ProfileContactError("YHAT=0.06"),
+            "p.deck:2:76: error: CONTACT YHAT: must be < 0.05 m (50 mm), got 0.06");
+  EXPECT_EQ(ProfileContactError("YHAT=0"), "p.deck:2:76: error: CONTACT YHAT: must be > 0, got 0");
+  EXPECT_EQ(ProfileContactError("CANT=-40"), "p.deck:2:76: error: CONTACT CANT: must be >= 0, got -40");
+  EXPECT_EQ(ProfileContactError("GAUGE=0.9144"),
+            "p.deck:2:76: error: CONTACT GAUGE: track gauge must be in (1, 2) m, got 0.9144 m");
+  EXPECT_EQ(ProfileContactError("WPROFL=none.prw").rfind(
+                "p.deck:2:76: error: CONTACT WPROFL: cannot read the wheel profile: ", 0),
+            0u);
+  const VehicleInputs in = ParseVehicleDeck(
+      "UNITS SI\nCONTACT c TYPE=PROFILE WPROF=MBench_S1002_v3.prw RPROF=MBench_UIC60_v3.prr "
+      "CANT=20 GAUGE=1.4351 METHOD=Regression YHAT=0.004\nBODY a MASS=1 IXX=1 IYY=1 IZZ=1\n",
+      "p.deck", std::string(RAILFREQ_SOURCE_DIR) + "/inputs/lateral/profiles");
+  const linearize::ProfileContactSettings& pc = in.contacts.at(0).profile.value();
+  EXPECT_EQ(pc.method, linearize::ContactLinearisation::kRegressionConicity);
+  EXPECT_DOUBLE_EQ(pc.amplitude_m, 0.004);
+  EXPECT_DOUBLE_EQ(pc.setup.track_gauge_m, 1.4351);
+  EXPECT_DOUBLE_EQ(pc.setup.back_to_back_m, 1.360);
+  EXPECT_DOUBLE_EQ(pc.setup.rail_inclination_rad, std::atan(1.0 / 20));
+  EXPECT_DOUBLE_EQ(pc.setup.nominal_radius_left_m, 0.46);
+  EXPECT_DOUBLE_EQ(pc.kalker_factor, 1.0);
+}
+
 TEST(VehicleDeckTest, DamperAndFrictionCards) {
   const VehicleInputs in = ParseVehicleDeck(
       "UNITS SI\nBODY a MASS=1 IXX=1 IYY=1 IZZ=1\n"
@@ -175,28 +269,33 @@ TEST(VehicleDeckTest, DamperAndFrictionCards) {
   const VehicleElementInput* right = FindElement(in, "YAW.right");
   ASSERT_NE(left, nullptr);
   ASSERT_NE(right, nullptr);
-  EXPECT_EQ(left->kind, VehicleElementInput::Kind::kDamper);
-  EXPECT_EQ(left->table_velocity_mps, (std::vector<double>{-0.1, 0.0, 0.02}));
-  EXPECT_EQ(left->table_force_n, (std::vector<double>{-11000, 0, 8000}));
-  EXPECT_EQ(left->direction, Eigen::Vector3d::UnitX());
-  EXPECT_EQ(right->direction, Eigen::Vector3d::UnitX());   // x is unchanged by y → −y
-  EXPECT_EQ(left->point_b_m, left->point_m);                // AXIS=: both ends at the point
+  ASSERT_NE(left->As<DamperParameters>(), nullptr);
+  const DamperParameters& left_d = *left->As<DamperParameters>();
+  EXPECT_EQ(left_d.table_velocity_mps, (std::vector<double>{-0.1, 0.0, 0.02}));
+  EXPECT_EQ(left_d.table_force_n, (std::vector<double>{-11000, 0, 8000}));
+  EXPECT_EQ(left_d.line.direction, Eigen::Vector3d::UnitX());
+  // x is unchanged by y → −y
+  EXPECT_EQ(ParametersOf<DamperParameters>(in, "YAW.right").line.direction, Eigen::Vector3d::UnitX());
+  EXPECT_EQ(left_d.line.point_b_m, left->point_m);   // AXIS=: both ends at the point
   EXPECT_DOUBLE_EQ(right->point_m.y(), -1.2);
   // A lateral damper's mirror image acts along −y: its "extension" is the mirrored motion.
-  EXPECT_EQ(FindElement(in, "LAT.left")->direction, Eigen::Vector3d::UnitY());
-  EXPECT_EQ(FindElement(in, "LAT.right")->direction, -Eigen::Vector3d::UnitY());
+  EXPECT_EQ(ParametersOf<DamperParameters>(in, "LAT.left").line.direction, Eigen::Vector3d::UnitY());
+  EXPECT_EQ(ParametersOf<DamperParameters>(in, "LAT.right").line.direction,
+            -Eigen::Vector3d::UnitY());
   const VehicleElementInput* wedge = FindElement(in, "WEDGE");
   ASSERT_NE(wedge, nullptr);
-  EXPECT_EQ(wedge->kind, VehicleElementInput::Kind::kFriction);
-  EXPECT_DOUBLE_EQ(wedge->friction_force_n, 500.0);
-  EXPECT_DOUBLE_EQ(wedge->regularisation_velocity_mps, 1e-3);   // the default, 1 mm/s
-  EXPECT_DOUBLE_EQ(wedge->k, 1e5);
-  EXPECT_EQ(wedge->direction, Eigen::Vector3d::UnitZ());
+  ASSERT_NE(wedge->As<FrictionParameters>(), nullptr);
+  const FrictionParameters& wedge_f = *wedge->As<FrictionParameters>();
+  EXPECT_DOUBLE_EQ(wedge_f.friction_force_n, 500.0);
+  EXPECT_DOUBLE_EQ(wedge_f.regularisation_velocity_mps, 1e-3);   // the default, 1 mm/s
+  EXPECT_DOUBLE_EQ(wedge_f.stiffness_n_per_m, 1e5);
+  EXPECT_EQ(wedge_f.line.direction, Eigen::Vector3d::UnitZ());
   const VehicleElementInput* line = FindElement(in, "LINE");
   ASSERT_NE(line, nullptr);
-  EXPECT_DOUBLE_EQ(line->regularisation_velocity_mps, 0.002);
-  EXPECT_DOUBLE_EQ(line->point_b_m.y(), 0.5);   // YB defaults to Y
-  EXPECT_NEAR((line->direction - Eigen::Vector3d(0.6, 0.0, 0.8)).norm(), 0.0, 1e-15);
+  const FrictionParameters& line_f = ParametersOf<FrictionParameters>(in, "LINE");
+  EXPECT_DOUBLE_EQ(line_f.regularisation_velocity_mps, 0.002);
+  EXPECT_DOUBLE_EQ(line_f.line.point_b_m.y(), 0.5);   // YB defaults to Y
+  EXPECT_NEAR((line_f.line.direction - Eigen::Vector3d(0.6, 0.0, 0.8)).norm(), 0.0, 1e-15);
 }
 
 TEST(VehicleDeckTest, DamperAndFrictionInUsUnits) {
@@ -207,11 +306,13 @@ TEST(VehicleDeckTest, DamperAndFrictionInUsUnits) {
       "FRICTION f A=GROUND B=a AXIS=z F0=100 V0=0.04 K=1000\n",
       "us.deck");
   ASSERT_EQ(in.elements.size(), 2u);
-  EXPECT_NEAR(in.elements[0].table_velocity_mps[1], 0.254, 1e-15);
-  EXPECT_NEAR(in.elements[0].table_force_n[1], 4448.2216152605, 1e-9);
-  EXPECT_NEAR(in.elements[1].friction_force_n, 444.82216152605, 1e-10);
-  EXPECT_NEAR(in.elements[1].regularisation_velocity_mps, 0.04 * 0.0254, 1e-17);
-  EXPECT_NEAR(in.elements[1].k, 1000 * 4.4482216152605 / 0.0254, 1e-6);
+  const DamperParameters& d = ParametersOf<DamperParameters>(in, "D");
+  const FrictionParameters& f = ParametersOf<FrictionParameters>(in, "F");
+  EXPECT_NEAR(d.table_velocity_mps[1], 0.254, 1e-15);
+  EXPECT_NEAR(d.table_force_n[1], 4448.2216152605, 1e-9);
+  EXPECT_NEAR(f.friction_force_n, 444.82216152605, 1e-10);
+  EXPECT_NEAR(f.regularisation_velocity_mps, 0.04 * 0.0254, 1e-17);
+  EXPECT_NEAR(f.stiffness_n_per_m, 1000 * 4.4482216152605 / 0.0254, 1e-6);
 }
 
 TEST(VehicleDeckTest, DamperAndFrictionErrorsAreLocated) {

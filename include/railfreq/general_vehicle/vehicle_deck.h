@@ -48,6 +48,8 @@
 ///     stiffness per wheel, default the Hertz tangent 1.5 N/δ. LOAD: vertical wheel load,
 ///     default g × (total vehicle mass) / (2 × number of wheelsets). Profile paths are
 ///     relative to the file holding the card; CANT is N of 1:N (0: profile already canted).
+///     The profile fields are read as LATERAL's profile cards
+///     (general_vehicle/profile_contact_reader.h: defaults, checks, error locations).
 /// Suspension elements (points X= Y= Z= in the vehicle or assembly frame, default 0;
 /// bodies A= and B=, GROUND for the ground; MIRROR=Y adds the mirror image at −Y, the
 /// two named name.left and name.right by the sign of Y):
@@ -74,7 +76,10 @@
 ///   PLACE assembly AS instance [X= Y= Z=]   places the template shifted by (X, Y, Z);
 ///     names defined inside become "instance.name"; A=, B=, CONTACT= inside resolve to
 ///     the instance's own names first, then outwards.
-/// Every error is a deck::DeckError at the offending card or field.
+/// The element cards are a registry, one file per kind (general_vehicle/elements/<kind>.h).
+/// Every error is a deck::DeckError at the offending card or field; an unknown card or
+/// NAME= field names the nearest one ("SPRNG: unknown card (did you mean SPRING?)",
+/// deck/suggest.h), else the list of those accepted.
 #include <filesystem>
 #include <map>
 #include <string>

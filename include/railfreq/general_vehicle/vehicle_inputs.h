@@ -10,8 +10,9 @@
 #include <Eigen/Core>
 
 #include "railfreq/deck/source_location.h"
+#include "railfreq/general_vehicle/element_input.h"
+#include "railfreq/linearize/profile_contact_settings.h"
 #include "railfreq/model/dof.h"
-#include "railfreq/tsc/lateral/lateral_inputs.h"
 #include "railfreq/units/quantity.h"
 
 namespace railfreq::general_vehicle {
@@ -50,7 +51,7 @@ struct VehicleContactInput {
   std::optional<double> f11_n, f22_n, f23_nm, f33_nm2;   ///< given creep coefficients
   std::optional<double> gravitational_stiffness_n_per_m; ///< k_g given
   // kProfile: profiles, gauge, cant, back-to-back, radius, method, ŷ (kalker_factor unused)
-  std::optional<tsc::LateralProfileContact> profile;
+  std::optional<linearize::ProfileContactSettings> profile;
   // Both
   double creep_factor = 1.0;                          ///< CREEP: scales f11…f33
   double gravitational_yaw_stiffness_nm_per_rad = 0.0;   ///< KA
@@ -58,36 +59,6 @@ struct VehicleContactInput {
   double normal_damping_n_s_per_m = 0.0;              ///< CDAMP per wheel, with KN (default 0)
   std::optional<double> wheel_load_n;                 ///< LOAD per wheel; absent: from the masses
   double rail_head_radius_m = 0.3;                    ///< RRAIL, conical Hertz/Kalker only
-};
-
-/// A suspension element, after placement and mirroring.
-struct VehicleElementInput {
-  enum class Kind {
-    kSpring,      ///< SPRING: 6×6 linear spring–damper at one point (bushing)
-    kAntiRoll,    ///< ANTIROLL: relative roll stiffness/damping
-    kSeries,      ///< SERIES: damper in series with a stiffness, one axis
-    kRod,         ///< ROD: axial spring–damper between two points (traction rod)
-    kBumpstop,    ///< BUMPSTOP: force table with clearance, one axis
-    kDamper,      ///< DAMPER: force–velocity table along an axis or a line
-    kFriction,    ///< FRICTION: regularised dry friction (+ parallel spring), axis or line
-  };
-  Kind kind = Kind::kSpring;
-  std::string card;               ///< card name as written
-  std::string name;
-  deck::SourceLocation where;
-  std::string body_a, body_b;     ///< full body names, "GROUND" for the ground
-  deck::SourceLocation body_a_where, body_b_where;
-  Eigen::Vector3d point_m = Eigen::Vector3d::Zero();     ///< element point (A end for ROD)
-  Eigen::Vector3d point_b_m = Eigen::Vector3d::Zero();   ///< ROD, DAMPER, FRICTION: B end
-  Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  ///< DAMPER, FRICTION: n (unit)
-  Eigen::Matrix<double, 6, 6> stiffness = Eigen::Matrix<double, 6, 6>::Zero();  ///< SPRING, ANTIROLL (roll entry)
-  Eigen::Matrix<double, 6, 6> damping = Eigen::Matrix<double, 6, 6>::Zero();
-  model::Axis axis = model::Axis::kZ;   ///< SERIES, BUMPSTOP
-  double k = 0.0, c = 0.0;              ///< SERIES (series stiffness, damping), ROD; FRICTION k
-  std::vector<double> table_deflection_m, table_force_n;   ///< BUMPSTOP; DAMPER forces
-  std::vector<double> table_velocity_mps;                  ///< DAMPER
-  double friction_force_n = 0.0;             ///< FRICTION F0
-  double regularisation_velocity_mps = 0.0;  ///< FRICTION v0
 };
 
 /// DOFs removed by elimination (BLOCK card): the body is held at its reference position
@@ -157,7 +128,7 @@ struct VehicleInputs {
   double max_mode_frequency_hz = 30.0;        ///< FMAX: modes tracked for the critical speed
   std::vector<VehicleBodyInput> bodies;       ///< deck order (placement order)
   std::vector<VehicleContactInput> contacts;
-  std::vector<VehicleElementInput> elements;
+  std::vector<VehicleElementInput> elements;   ///< general_vehicle/element_input.h
   std::vector<VehicleBlockInput> blocks;
   VehiclePsdInput psd;                        ///< PSD, PSDFREQ, OCTAVE, RIDEPOINT
   VehicleTimesimInput timesim;                ///< DURATION, OUTPUTSTEP, INITIAL, SHIFT, SEED

@@ -92,7 +92,8 @@
 ///          (default all 2)
 ///   ATAG   15 values, acceleration of coordinate N, the same codes (default all 0)
 ///   PRINT  logical: print M, C, K and the solution vectors (default F)
-///  Random track (railfreq extension, issue 6; tsc/random_track_card.h), optional:
+///  Random track (railfreq extension: the random response of the report's RAILPL routine;
+///  tsc/random_track_card.h), optional:
 ///   PSD    track spectrum spec, text: alignment and cross-level, uncorrelated, at every
 ///          wheelset (cross-level also at the truck centres) with their delays, whatever
 ///          IOPT says (ERRI:low|high, FRA-SEED003:1..6 provide both). A spec without
@@ -138,13 +139,11 @@
 
 #include <fmt/format.h>
 
-#include "railfreq/contact/contact_geometry.h"
-#include "railfreq/contact/profile_error.h"
-#include "railfreq/contact/profile_io.h"
 #include "railfreq/deck/field_value.h"
 #include "railfreq/deck/frequency_cards.h"
 #include "railfreq/deck/reader.h"
 #include "railfreq/deck/schema.h"
+#include "railfreq/general_vehicle/profile_contact_reader.h"
 #include "railfreq/units/units.h"
 
 namespace railfreq::tsc {
@@ -165,12 +164,6 @@ constexpr int kCoordinates = 15;
 const std::array<const char*, 5> kDerivedCards = {"2L", "KG", "FSUBL", "FT", "ALPHA"};
 const std::array<const char*, 8> kProfileOnlyCards = {"WPROFL", "RPROFL", "GAUGE", "CANT",
                                                       "B2B",    "LINEARISE", "YHAT", "KALKER"};
-constexpr double kDefaultGaugeM = 1.435;
-constexpr double kDefaultCant = 40.0;
-constexpr double kDefaultBackToBackM = 1.360;
-constexpr double kDefaultAmplitudeM = 3e-3;
-constexpr double kMaxAmplitudeM = 0.05;   // QuasiLinearContactOptions: ŷ in (0, 50 mm)
-
 // `profiles`: the deck gives WPROF or RPROF, so the derived cards are optional.
 deck::Schema MakeLateralSchema(bool profiles) {
   deck::Schema s;
@@ -351,117 +344,56 @@ bool GivenInFixedRecordAsBlank(const deck::CheckedCard& card, bool fixed) {
   return true;
 }
 
-// Profile contact reading (header comment).
-class ProfileContactReader {
+// The profile cards as a general_vehicle::ProfileContactSource: values, error locations
+// and the echo of the text cards (`text_echo`) and of the defaults (`defaults`).
+class LateralProfileSource : public general_vehicle::ProfileContactSource {
  public:
-  ProfileContactReader(const deck::ValidatedDeck& v, fs::path top_dir, bool fixed,
-                       double gravity_mps2)
-      : v_(v), top_dir_(std::move(top_dir)), fixed_(fixed), g_(gravity_mps2) {}
+  using Item = general_vehicle::ProfileContactItem;
 
-  // Without profiles: the profile-only cards must be absent.
-  void RejectProfileCards() const {
-    for (const deck::CheckedCard& card : v_.cards()) {
-      if (IsProfileOnlyCard(card.spec.name)) {
-        throw v_.CardError(card.spec.name, "card used only with WPROF/RPROF (profile contact)");
-      }
-    }
+  LateralProfileSource(const deck::ValidatedDeck& v, fs::path top_dir, double gravity_mps2,
+                       std::map<std::string, deck::InputValue>* text_echo,
+                       deck::InputEcho* defaults)
+      : v_(v), top_dir_(std::move(top_dir)), g_(gravity_mps2), text_echo_(text_echo),
+        defaults_(defaults) {}
+
+  bool Has(Item item) const override { return v_.Has(Name(item)); }
+  std::string Text(Item item) const override { return v_.Get(Name(item)).texts.at(0); }
+  double SiOr(Item item, Quantity q, double fallback_si) const override {
+    const char* name = Name(item);
+    if (v_.Has(name)) return v_.Si(name, g_);
+    defaults_->values.push_back(
+        v_.DefaultValue(name, {units::FromSi(q, v_.units(), fallback_si, g_)}, g_));
+    defaults_->values.back().values_si = {fallback_si};  // exactly, not via the round trip
+    return fallback_si;
   }
-
-  // With profiles. `rolling_radius_m`: RO. Appends the echo entries of the text cards to
-  // `text_echo` and those of the defaults to `defaults`.
-  LateralProfileContact Read(double rolling_radius_m,
-                             std::map<std::string, deck::InputValue>* text_echo,
-                             deck::InputEcho* defaults) const {
-    for (const deck::CheckedCard& card : v_.cards()) {
-      if (IsDerivedCard(card.spec.name) && !GivenInFixedRecordAsBlank(card, fixed_)) {
-        throw v_.CardError(card.spec.name,
-                           fixed_ ? "is derived from the profiles (WPROF/RPROF); leave its "
-                                    "FORMAT FIXED field blank"
-                                  : "is derived from the profiles (WPROF/RPROF); remove it");
-      }
-    }
-    for (const auto& [name, other] : {std::pair{"WPROF", "RPROF"}, std::pair{"RPROF", "WPROF"}}) {
-      if (!v_.Has(name)) {
-        throw v_.MissingCard(name, std::string(other) + " (given at " +
-                                       v_.Get(other).where.ToString() +
-                                       ") needs it: give both WPROF and RPROF");
-      }
-    }
-
-    LateralProfileContact pc;
-    contact::WheelsetTrackSetup& setup = pc.setup;
-    setup.wheel_right = ReadProfileCard("WPROF", contact::ProfileKind::kWheel, text_echo);
-    setup.rail_right = ReadProfileCard("RPROF", contact::ProfileKind::kRail, text_echo);
-    setup.wheel_left = v_.Has("WPROFL")
-                           ? ReadProfileCard("WPROFL", contact::ProfileKind::kWheel, text_echo)
-                           : setup.wheel_right;
-    setup.rail_left = v_.Has("RPROFL")
-                          ? ReadProfileCard("RPROFL", contact::ProfileKind::kRail, text_echo)
-                          : setup.rail_right;
-    setup.nominal_radius_left_m = rolling_radius_m;
-    setup.nominal_radius_right_m = rolling_radius_m;
-    const double cant = RealOr("CANT", kDefaultCant, defaults);
-    const double inclination = cant > 0.0 ? std::atan(1.0 / cant) : 0.0;
-    const double gauge = SiOr("GAUGE", kDefaultGaugeM, defaults);
-    const double back_to_back = SiOr("B2B", kDefaultBackToBackM, defaults);
-    CheckSetup(setup, inclination, gauge, back_to_back);
-    setup.rail_inclination_rad = inclination;
-    setup.track_gauge_m = gauge;
-    setup.back_to_back_m = back_to_back;
-    CheckGeometry(setup);
-
-    pc.method = Method(text_echo, defaults);
-    if (pc.method == linearize::ContactLinearisation::kTangent) {
-      if (v_.Has("YHAT")) {
-        throw v_.UnusedCard("YHAT", "with LINEARISE TANGENT (the tangent at y = 0 has no "
-                                    "amplitude)");
-      }
-    } else {
-      pc.amplitude_m = SiOr("YHAT", kDefaultAmplitudeM, defaults);
-      if (!(pc.amplitude_m < kMaxAmplitudeM)) {
-        const Quantity q = Quantity::kLengthInches;
-        throw v_.ValueError("YHAT", 0,
-                            fmt::format("must be < {:.5g} {} (50 mm), got {}",
-                                        units::FromSi(q, v_.units(), kMaxAmplitudeM, g_),
-                                        units::DeckUnitName(q, v_.units()),
-                                        deck::FormatNumber(v_.Real("YHAT"))));
-      }
-    }
-    pc.kalker_factor = RealOr("KALKER", 1.0, defaults);
-    return pc;
-  }
-
- private:
+  std::string Written(Item item) const override { return deck::FormatNumber(v_.Real(Name(item))); }
   // The directory relative paths of a card are taken from: that of the file holding it.
-  fs::path CardDirectory(const deck::CheckedCard& card) const {
+  fs::path Directory(Item item) const override {
+    const deck::CheckedCard& card = v_.Get(Name(item));
     if (card.where.file == v_.file()) return top_dir_;
     const fs::path parent = fs::path(card.where.file).parent_path();
     return parent.empty() ? fs::path(".") : parent;
   }
+  deck::DeckError Error(Item item, const std::string& message) const override {
+    const char* name = Name(item);
+    if (IsPath(item)) return deck::DeckError(v_.Get(name).value_where.at(0), name, "path", message);
+    return v_.ValueError(name, 0, message);
+  }
+  deck::DeckError SetupError(const std::string& message) const override {
+    return v_.CardError("WPROF", message);
+  }
+  deck::DeckError AmplitudeWithTangent() const override {
+    return v_.UnusedCard("YHAT", "with LINEARISE TANGENT (the tangent at y = 0 has no amplitude)");
+  }
+  units::UnitSystem units() const override { return v_.units(); }
 
-  contact::Profile ReadProfileCard(const char* name, contact::ProfileKind kind,
-                                   std::map<std::string, deck::InputValue>* text_echo) const {
-    const deck::CheckedCard& card = v_.Get(name);
-    const std::string& text = card.texts.at(0);
-    const fs::path path = (CardDirectory(card) / fs::path(text)).lexically_normal();
-    auto error = [&](const std::string& message) {
-      return deck::DeckError(card.value_where.at(0), card.spec.name, "path",
-                             std::string("cannot read the ") + contact::ToString(kind) +
-                                 " profile: " + message);
-    };
-    contact::Profile profile;
-    try {
-      profile = contact::ReadProfile(path, kind);
-    } catch (const contact::ProfileError& e) {
-      throw error(e.file() + (e.line() > 0 ? ":" + std::to_string(e.line()) : "") + ": " +
-                  e.message());
-    } catch (const std::invalid_argument& e) {
-      throw error(path.string() + ": " + e.what());
-    }
+  // Echo: each profile card with its path in the description and the y range read.
+  void ProfileRead(Item item, const contact::Profile& profile) const override {
+    const deck::CheckedCard& card = v_.Get(Name(item));
+    const bool wheel = item == Item::kWheel || item == Item::kWheelLeft;
     deck::InputValue value;
     value.card = card.spec.name;
-    value.description = std::string(kind == contact::ProfileKind::kWheel ? "Wheel" : "Rail") +
-                        " profile " + text;
+    value.description = std::string(wheel ? "Wheel" : "Rail") + " profile " + card.texts.at(0);
     value.values_si = {profile.y_min(), profile.y_max()};
     for (double y : value.values_si) {
       value.values_deck.push_back(units::FromSi(Quantity::kLengthInches, v_.units(), y, g_));
@@ -469,106 +401,83 @@ class ProfileContactReader {
     value.unit_si = units::SiUnitName(Quantity::kLengthInches);
     value.unit_deck = units::DeckUnitName(Quantity::kLengthInches, v_.units());
     value.where = card.where;
-    (*text_echo)[card.spec.name] = std::move(value);
-    return profile;
+    (*text_echo_)[card.spec.name] = std::move(value);
   }
-
-  // The value of real card `name` in deck units, or `fallback` (echoed as a default).
-  double RealOr(const char* name, double fallback, deck::InputEcho* defaults) const {
-    if (v_.Has(name)) return v_.Real(name);
-    defaults->values.push_back(v_.DefaultValue(name, {fallback}, g_));
-    return fallback;
-  }
-  // The SI value of card `name`, or `fallback_si` (echoed in deck units as a default).
-  double SiOr(const char* name, double fallback_si, deck::InputEcho* defaults) const {
-    if (v_.Has(name)) return v_.Si(name, g_);
-    const Quantity q = Quantity::kLengthInches;
-    defaults->values.push_back(
-        v_.DefaultValue(name, {units::FromSi(q, v_.units(), fallback_si, g_)}, g_));
-    defaults->values.back().values_si = {fallback_si};  // exactly, not via the round trip
-    return fallback_si;
-  }
-
-  // WheelsetTrackSetup::IsValid, its reason reported at the card whose value makes the
-  // set-up invalid: the values are set one at a time onto a valid default set-up (RO, then
-  // CANT, then GAUGE with a compatible back-to-back, then B2B).
-  void CheckSetup(contact::WheelsetTrackSetup setup, double inclination, double gauge,
-                  double back_to_back) const {
-    std::string why;
-    auto check = [&](const char* name, const char* fallback) {
-      if (setup.IsValid(&why)) return;
-      const char* at = v_.Has(name) ? name : v_.Has(fallback) ? fallback : "WPROF";
-      if (std::string(at) == "WPROF") throw v_.CardError(at, why);
-      throw v_.ValueError(at, 0, why);
-    };
-    check("RO", "RO");
-    setup.rail_inclination_rad = inclination;
-    check("CANT", "CANT");
-    setup.track_gauge_m = gauge;
-    setup.back_to_back_m = 0.75 * gauge;
-    check("GAUGE", "B2B");
-    setup.back_to_back_m = back_to_back;
-    check("B2B", "GAUGE");
-  }
-
-  // contact::ContactGeometry places the rails by their gauge points; a rail profile that
-  // does not reach the measuring depth on its gauge side is an error at its card.
-  void CheckGeometry(const contact::WheelsetTrackSetup& setup) const {
-    try {
-      const contact::ContactGeometry geometry(setup);
-    } catch (const std::invalid_argument& e) {
-      const std::string message = e.what();
-      const bool left = message.rfind("left ", 0) == 0;
-      const bool wheel = message.rfind("left wheel", 0) == 0 ||
-                         message.rfind("right wheel", 0) == 0;
-      const char* card = wheel ? (left && v_.Has("WPROFL") ? "WPROFL" : "WPROF")
-                               : (left && v_.Has("RPROFL") ? "RPROFL" : "RPROF");
-      throw deck::DeckError(v_.Get(card).value_where.at(0), card, "path", message);
-    }
-  }
-
-  linearize::ContactLinearisation Method(std::map<std::string, deck::InputValue>* text_echo,
-                                         deck::InputEcho* defaults) const {
-    struct Choice {
-      const char* name;
-      linearize::ContactLinearisation method;
-    };
-    static constexpr std::array<Choice, 3> kChoices = {{
-        {"TANGENT", linearize::ContactLinearisation::kTangent},
-        {"KINEMATIC", linearize::ContactLinearisation::kKinematicConicity},
-        {"REGRESSION", linearize::ContactLinearisation::kRegressionConicity},
-    }};
-    int index = 1;  // KINEMATIC
-    if (v_.Has("LINEARISE")) {
-      std::string text = v_.Get("LINEARISE").texts.at(0);
-      for (char& c : text) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-      index = -1;
-      for (int k = 0; k < static_cast<int>(kChoices.size()); ++k) {
-        if (text == kChoices[k].name) index = k;
-      }
-      if (index < 0) {
-        throw v_.ValueError("LINEARISE", 0,
-                            "expected TANGENT, KINEMATIC or REGRESSION, got '" +
-                                v_.Get("LINEARISE").texts.at(0) + "'");
-      }
-    }
-    deck::InputValue value = v_.DefaultValue("LINEARISE", {index + 1.0}, g_);
-    value.description = std::string("Contact linearisation ") + std::to_string(index + 1) +
-                        " = " + kChoices[index].name;
-    if (v_.Has("LINEARISE")) {
+  // LINEARISE as a code, the name in the description.
+  void MethodChosen(int code, const char* name, bool given) const override {
+    deck::InputValue value = v_.DefaultValue("LINEARISE", {static_cast<double>(code)}, g_);
+    value.description = std::string("Contact linearisation ") + std::to_string(code) + " = " + name;
+    if (given) {
       value.where = v_.Get("LINEARISE").where;
-      (*text_echo)["LINEARISE"] = std::move(value);
+      (*text_echo_)["LINEARISE"] = std::move(value);
     } else {
-      defaults->values.push_back(std::move(value));
+      defaults_->values.push_back(std::move(value));
     }
-    return kChoices[index].method;
+  }
+
+ private:
+  static bool IsPath(Item item) {
+    return item == Item::kWheel || item == Item::kRail || item == Item::kWheelLeft ||
+           item == Item::kRailLeft;
+  }
+  static const char* Name(Item item) {
+    switch (item) {
+      case Item::kWheel: return "WPROF";
+      case Item::kRail: return "RPROF";
+      case Item::kWheelLeft: return "WPROFL";
+      case Item::kRailLeft: return "RPROFL";
+      case Item::kRadius: return "RO";
+      case Item::kGauge: return "GAUGE";
+      case Item::kCant: return "CANT";
+      case Item::kBackToBack: return "B2B";
+      case Item::kMethod: return "LINEARISE";
+      case Item::kAmplitude: return "YHAT";
+      case Item::kKalker: return "KALKER";
+    }
+    return "";
   }
 
   const deck::ValidatedDeck& v_;
   fs::path top_dir_;
-  bool fixed_;
   double g_;
+  std::map<std::string, deck::InputValue>* text_echo_;
+  deck::InputEcho* defaults_;
 };
+
+// Without profiles: the profile-only cards must be absent.
+void RejectProfileCards(const deck::ValidatedDeck& v) {
+  for (const deck::CheckedCard& card : v.cards()) {
+    if (IsProfileOnlyCard(card.spec.name)) {
+      throw v.CardError(card.spec.name, "card used only with WPROF/RPROF (profile contact)");
+    }
+  }
+}
+
+// With profiles: no derived card (a blank FORMAT FIXED field is none), WPROF and RPROF both,
+// then general_vehicle::ReadProfileContact. `rolling_radius_m`: RO.
+LateralProfileContact ReadLateralProfileContact(const deck::ValidatedDeck& v,
+                                                const fs::path& top_dir, bool fixed, double g,
+                                                double rolling_radius_m,
+                                                std::map<std::string, deck::InputValue>* text_echo,
+                                                deck::InputEcho* defaults) {
+  for (const deck::CheckedCard& card : v.cards()) {
+    if (IsDerivedCard(card.spec.name) && !GivenInFixedRecordAsBlank(card, fixed)) {
+      throw v.CardError(card.spec.name,
+                        fixed ? "is derived from the profiles (WPROF/RPROF); leave its "
+                                "FORMAT FIXED field blank"
+                              : "is derived from the profiles (WPROF/RPROF); remove it");
+    }
+  }
+  for (const auto& [name, other] : {std::pair{"WPROF", "RPROF"}, std::pair{"RPROF", "WPROF"}}) {
+    if (!v.Has(name)) {
+      throw v.MissingCard(name, std::string(other) + " (given at " +
+                                    v.Get(other).where.ToString() +
+                                    ") needs it: give both WPROF and RPROF");
+    }
+  }
+  const LateralProfileSource source(v, top_dir, g, text_echo, defaults);
+  return general_vehicle::ReadProfileContact(source, rolling_radius_m);
+}
 
 // `top_dir`: the directory of the top-level deck (relative profile paths); `fixed`: the
 // deck uses FORMAT FIXED.
@@ -625,12 +534,12 @@ LateralInputs FromDeck(const deck::Deck& read, const fs::path& top_dir, bool fix
 
   // The wheel-rail coefficients and the gage: given, or derived from the profiles (then
   // left 0 here; the LATERAL preset linearises the profile contact).
-  const ProfileContactReader profile_reader(v, top_dir, fixed, g);
   std::map<std::string, deck::InputValue> text_echo;
   if (profiles) {
-    in.profile_contact = profile_reader.Read(in.rolling_radius_m, &text_echo, &defaults);
+    in.profile_contact = ReadLateralProfileContact(v, top_dir, fixed, g, in.rolling_radius_m,
+                                                   &text_echo, &defaults);
   } else {
-    profile_reader.RejectProfileCards();
+    RejectProfileCards(v);
     in.gauge_m = v.Si("2L", g);
     in.gravitational_stiffness = v.Si("KG", g);
     in.lateral_creep_coefficient_n = v.Si("FSUBL", g);

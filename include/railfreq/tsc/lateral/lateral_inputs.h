@@ -8,9 +8,8 @@
 
 #include <optional>
 
-#include "railfreq/contact/contact_geometry.h"
 #include "railfreq/deck/input_echo.h"
-#include "railfreq/linearize/quasi_linear_contact.h"
+#include "railfreq/linearize/profile_contact_settings.h"
 #include "railfreq/tsc/random_track_card.h"
 
 namespace railfreq::tsc {
@@ -19,12 +18,7 @@ namespace railfreq::tsc {
 /// derived from wheel and rail profiles by linearize::QuasiLineariseContact instead of
 /// being given. Cards (see src/tsc/lateral/lateral_deck.cc): WPROF RPROF [WPROFL RPROFL]
 /// GAUGE CANT B2B [LINEARISE YHAT KALKER].
-struct LateralProfileContact {
-  contact::WheelsetTrackSetup setup;   ///< profiles read, gauge, cant, back-to-back, nominal radii (RO)
-  linearize::ContactLinearisation method = linearize::ContactLinearisation::kKinematicConicity;
-  double amplitude_m = 3e-3;           ///< YHAT, ŷ
-  double kalker_factor = 1.0;          ///< KALKER
-};
+using LateralProfileContact = linearize::ProfileContactSettings;
 
 struct LateralInputs {
   std::string title;

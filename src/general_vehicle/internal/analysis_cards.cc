@@ -1,0 +1,334 @@
+#include "general_vehicle/internal/analysis_cards.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "general_vehicle/internal/keyed_card.h"
+#include "railfreq/core/text.h"
+#include "railfreq/deck/deck_error.h"
+#include "railfreq/deck/field_value.h"
+#include "railfreq/units/units.h"
+
+namespace railfreq::general_vehicle::internal {
+namespace {
+
+using core::Lower;
+using core::Upper;
+using deck::Card;
+using deck::DeckError;
+using deck::Field;
+using units::Quantity;
+
+class TopLevelReader {
+ public:
+  explicit TopLevelReader(VehicleInputs* in) : in_(*in) {}
+
+  void Read(const std::vector<Card>& top) {
+    for (const Card& c : top) {
+      if (c.name == "GRAVITY") in_.gravity_mps2 = Single(c, Quantity::kAcceleration, true);
+    }
+    std::set<std::string> seen_analysis;
+    for (const Card& c : top) {
+      if (!IsAnalysisCard(c.name)) continue;
+      if (!seen_analysis.insert(c.name).second) {
+        throw DeckError(c.where, c.name, "", "duplicate card");
+      }
+      ReadAnalysisCard(c);
+    }
+    for (const Card& c : top) {
+      if (c.name == "RIDEPOINT") ParseRidePoint(c);
+      if (c.name == "INITIAL") ParseInitial(c);
+    }
+  }
+
+ private:
+  void ReadAnalysisCard(const Card& c) {
+    if (c.name == "SPEED") {
+      in_.design_speed_mps = Single(c, Quantity::kSpeed, true);
+    } else if (c.name == "THRESHOLD") {
+      in_.damping_threshold = Single(c, Quantity::kDimensionless, false);
+      if (!(std::abs(in_.damping_threshold) < 1.0)) {
+        throw DeckError(c.fields[0].where, c.name, "value", "must be in (-1, 1)");
+      }
+    } else if (c.name == "TOLERANCE") {
+      in_.tolerance_mps = Single(c, Quantity::kSpeed, true);
+    } else if (c.name == "FMAX") {
+      in_.max_mode_frequency_hz = Single(c, Quantity::kFrequency, true);
+    } else if (c.name == "CRITICAL") {
+      ParseCritical(c);
+    } else if (c.name == "PSD") {
+      ParsePsd(c);
+    } else if (c.name == "PSDFREQ") {
+      ParsePsdFrequencies(c);
+    } else if (c.name == "PSDBAND") {
+      ParsePsdBand(c);
+    } else if (c.name == "DURATION") {
+      in_.timesim.duration_s = Single(c, Quantity::kDimensionless, true);   // s in both unit systems
+    } else if (c.name == "OUTPUTSTEP") {
+      in_.timesim.output_step_s = Single(c, Quantity::kDimensionless, true);   // s in both unit systems
+    } else if (c.name == "SEED") {
+      const double v = Single(c, Quantity::kDimensionless, false);
+      if (!(v >= 0 && v == std::floor(v) && v < 9e15)) {
+        throw DeckError(c.fields[0].where, c.name, "value", "the seed must be an integer >= 0");
+      }
+      in_.timesim.seed = static_cast<long>(v);
+    } else if (c.name == "SHIFT") {
+      ParseShift(c);
+    } else if (c.name == "RAMP") {
+      ParseRamp(c);
+    } else if (c.name == "OCTAVE") {
+      ParseOctave(c);
+    }
+  }
+
+  KeyedCard Keyed(const Card& c, std::vector<std::string> keys) const {
+    return KeyedCard(c, in_.units, in_.gravity_mps2, std::move(keys));
+  }
+
+  // SHIFT AMPLITUDE= START= LENGTH=
+  void ParseShift(const Card& c) {
+    const KeyedCard k = Keyed(c, {"AMPLITUDE", "START", "LENGTH"});
+    if (!k.positional().empty()) {
+      throw k.Error(*k.positional()[0], "value 1", "SHIFT takes AMPLITUDE= START= LENGTH= only");
+    }
+    VehicleTimesimInput& t = in_.timesim;
+    t.shift_amplitude_m = k.Required("AMPLITUDE", Quantity::kLengthInches, "lateral shift");
+    t.shift_start_m = k.RealOr("START", Quantity::kLengthInches, 0.0);
+    t.shift_length_m = k.Required("LENGTH", Quantity::kLengthInches, "length of the shift");
+    k.CheckNonNegative("START", t.shift_start_m);
+    k.CheckPositive("LENGTH", t.shift_length_m);
+    t.has_shift = true;
+    t.shift_where = c.where;
+  }
+
+  // RAMP [VMAX=] [VMIN=] [VUP=] [RATE=] [HOLD=] [DOWN=] [UP=] [SIGNAL=]: critical-speed ramps.
+  void ParseRamp(const Card& c) {
+    const KeyedCard k = Keyed(c, {"VMAX", "VMIN", "VUP", "RATE", "HOLD", "DOWN", "UP", "SIGNAL"});
+    if (!k.positional().empty()) {
+      throw k.Error(*k.positional()[0], "value 1",
+                    "RAMP takes VMAX= VMIN= VUP= RATE= HOLD= DOWN= UP= SIGNAL= only");
+    }
+    VehicleTimesimInput::Ramp& r = in_.timesim.ramp;
+    r.given = true;
+    r.where = c.where;
+    auto real = [&](const char* key, Quantity q, std::optional<double>* out) {
+      *out = k.Real(key, q);
+      if (*out) k.CheckPositive(key, **out);
+    };
+    real("VMAX", Quantity::kSpeed, &r.v_max_mps);
+    real("VMIN", Quantity::kSpeed, &r.v_min_mps);
+    real("VUP", Quantity::kSpeed, &r.v_up_start_mps);
+    real("RATE", Quantity::kSpeed, &r.rate_mps2);          // speed per second
+    real("DOWN", Quantity::kLengthInches, &r.down_amplitude_m);
+    real("UP", Quantity::kLengthInches, &r.up_amplitude_m);
+    r.hold_s = k.Real("HOLD", Quantity::kDimensionless);   // s in both unit systems
+    if (r.hold_s) k.CheckNonNegative("HOLD", *r.hold_s);
+    r.signal = k.Text("SIGNAL").value_or("");
+  }
+
+  // INITIAL dof value [dof value …]: initial displacements (m or rad) of named DOFs.
+  void ParseInitial(const Card& c) {
+    if (c.fields.empty() || c.fields.size() % 2 != 0) {
+      throw DeckError(c.where, c.name, "",
+                      "expected pairs of a DOF name and a value (e.g. INITIAL BOGIE1.WS1.y 0.003)");
+    }
+    for (size_t i = 0; i < c.fields.size(); i += 2) {
+      const Field& name = c.fields[i];
+      const Field& value = c.fields[i + 1];
+      if (!name.key.empty() || !value.key.empty()) {
+        throw DeckError(name.where, c.name, fmt::format("value {}", i + 1),
+                        "expected a DOF name and a value, not NAME=value");
+      }
+      const auto v = deck::ParseReal(value.text);
+      if (!v) {
+        throw DeckError(value.where, c.name, fmt::format("value {}", i + 2),
+                        deck::TypeMismatchMessage(deck::FieldType::kReal, value.text));
+      }
+      // Rotations in rad in both unit systems; translations converted.
+      const std::string axis = Lower(name.text.substr(name.text.rfind('.') + 1));
+      const bool rotation = axis == "roll" || axis == "pitch" || axis == "yaw";
+      const double si =
+          rotation ? *v : units::ToSi(Quantity::kLengthInches, in_.units, *v, in_.gravity_mps2);
+      in_.timesim.initial.push_back({name.text, si, name.where});
+    }
+  }
+
+  // PSD spec [SCALE=s] [LAMBDA=min:max] [COMPONENT=c]: the reader splits the spec's commas
+  // into fields, so the spec text is put back together and parsed by railfreq-psd.
+  void ParsePsd(const Card& c) {
+    if (c.fields.empty() || !c.fields[0].key.empty()) {
+      throw DeckError(c.where, c.name, "", "expected a track spectrum spec, e.g. PSD ERRI:high");
+    }
+    std::string text = c.fields[0].text;
+    for (size_t i = 1; i < c.fields.size(); ++i) {
+      const Field& f = c.fields[i];
+      text += "," + (f.key.empty() ? f.text : Lower(f.key) + "=" + f.text);
+    }
+    in_.psd.spec = text;
+    in_.psd.spec_where = c.fields[0].where;
+  }
+
+  void ParsePsdFrequencies(const Card& c) {
+    if (c.fields.size() < 2 || c.fields.size() > 3) {
+      throw DeckError(c.where, c.name, "",
+                      fmt::format("expected 2 or 3 values (f1 f2 [n]), got {}", c.fields.size()));
+    }
+    double v[3] = {0, 0, 1000};
+    for (size_t i = 0; i < c.fields.size(); ++i) {
+      const auto x = deck::ParseReal(c.fields[i].text);
+      const std::string label = fmt::format("value {}", i + 1);
+      if (!x || !c.fields[i].key.empty()) {
+        throw DeckError(c.fields[i].where, c.name, label,
+                        deck::TypeMismatchMessage(deck::FieldType::kReal, c.fields[i].text));
+      }
+      v[i] = *x;
+    }
+    if (!(v[0] > 0.0)) throw DeckError(c.fields[0].where, c.name, "value 1", "f1 must be > 0 Hz");
+    if (!(v[1] > v[0]) || !std::isfinite(v[1])) {
+      throw DeckError(c.fields[1].where, c.name, "value 2", "f2 must be > f1 and finite");
+    }
+    if (c.fields.size() == 3 && !(v[2] >= 10 && v[2] <= 100000 && v[2] == std::floor(v[2]))) {
+      throw DeckError(c.fields[2].where, c.name, "value 3",
+                      "the number of frequencies must be an integer in 10..100000");
+    }
+    in_.psd.min_frequency_hz = v[0];
+    in_.psd.max_frequency_hz = v[1];
+    in_.psd.num_frequencies = static_cast<int>(v[2]);
+  }
+
+  void ParsePsdBand(const Card& c) {
+    if (c.fields.size() != 2) {
+      throw DeckError(c.where, c.name, "", fmt::format("expected 2 values (f_lo f_hi), got {}",
+                                                       c.fields.size()));
+    }
+    double v[2];
+    for (int i = 0; i < 2; ++i) {
+      const auto x = deck::ParseReal(c.fields[i].text);
+      if (!x || !c.fields[i].key.empty()) {
+        throw DeckError(c.fields[i].where, c.name, fmt::format("value {}", i + 1),
+                        deck::TypeMismatchMessage(deck::FieldType::kReal, c.fields[i].text));
+      }
+      v[i] = *x;
+    }
+    if (!(v[0] >= 0.0)) throw DeckError(c.fields[0].where, c.name, "value 1", "f_lo must be >= 0 Hz");
+    if (!(v[1] > v[0]) || !std::isfinite(v[1])) {
+      throw DeckError(c.fields[1].where, c.name, "value 2", "f_hi must be > f_lo and finite");
+    }
+    in_.psd.band_lo_hz = v[0];
+    in_.psd.band_hi_hz = v[1];
+  }
+
+  void ParseOctave(const Card& c) {
+    if (c.fields.size() != 1 || !c.fields[0].key.empty()) {
+      throw DeckError(c.where, c.name, "", "expected one band width: 1, 3/4, 2/3, 1/2, 1/3 or 1/4");
+    }
+    static const std::map<std::string, double> kB = {{"1", 1.0},       {"1/1", 1.0},
+                                                     {"3/4", 4.0 / 3}, {"2/3", 1.5},
+                                                     {"1/2", 2.0},     {"1/3", 3.0},
+                                                     {"1/4", 4.0}};
+    const auto it = kB.find(c.fields[0].text);
+    if (it == kB.end()) {
+      throw DeckError(c.fields[0].where, c.name, "value",
+                      fmt::format("band width '{}' is not one of 1, 3/4, 2/3, 1/2, 1/3, 1/4 "
+                                  "(octaves, as RAILPL)", c.fields[0].text));
+    }
+    in_.psd.octave_b = it->second;
+  }
+
+  // RIDEPOINT name [BODY=] [X= Y= Z=]: a car-body point of the random response.
+  void ParseRidePoint(const Card& c) {
+    const KeyedCard k = Keyed(c, {"BODY", "X", "Y", "Z"});
+    VehicleRidePointInput r;
+    r.name = k.Name();
+    if (k.positional().size() > 1) {
+      throw k.Error(*k.positional()[1], "value 2", "unexpected positional field (use X= Y= Z=)");
+    }
+    r.where = c.where;
+    if (const auto b = k.Text("BODY")) r.body = Upper(*b);
+    r.position_m = Eigen::Vector3d(k.RealOr("X", Quantity::kLengthInches, 0.0),
+                                   k.RealOr("Y", Quantity::kLengthInches, 0.0),
+                                   k.RealOr("Z", Quantity::kLengthInches, 0.0));
+    for (const auto& other : in_.psd.ride_points) {
+      if (other.name == r.name) throw k.Error(*k.positional()[0], "name", "ride point defined twice");
+    }
+    in_.psd.ride_points.push_back(r);
+  }
+
+  double Single(const Card& c, Quantity q, bool positive) const {
+    if (c.fields.size() != 1 || !c.fields[0].key.empty()) {
+      throw DeckError(c.where, c.name, "", fmt::format("expected 1 value, got {}", c.fields.size()));
+    }
+    const auto v = deck::ParseReal(c.fields[0].text);
+    if (!v) {
+      throw DeckError(c.fields[0].where, c.name, "value",
+                      deck::TypeMismatchMessage(deck::FieldType::kReal, c.fields[0].text));
+    }
+    if (positive && !(*v > 0.0)) {
+      throw DeckError(c.fields[0].where, c.name, "value",
+                      fmt::format("must be > 0, got {}", c.fields[0].text));
+    }
+    return units::ToSi(q, in_.units, *v, in_.gravity_mps2);
+  }
+
+  void ParseCritical(const Card& c) {
+    if (c.fields.size() < 2 || c.fields.size() > 3) {
+      throw DeckError(c.where, c.name, "",
+                      fmt::format("expected 2 or 3 values (V1 V2 [dV]), got {}", c.fields.size()));
+    }
+    double v[3] = {0, 0, 1.0};
+    for (size_t i = 0; i < c.fields.size(); ++i) {
+      const auto x = deck::ParseReal(c.fields[i].text);
+      const std::string label = fmt::format("value {}", i + 1);
+      if (!x) {
+        throw DeckError(c.fields[i].where, c.name, label,
+                        deck::TypeMismatchMessage(deck::FieldType::kReal, c.fields[i].text));
+      }
+      v[i] = units::ToSi(Quantity::kSpeed, in_.units, *x, in_.gravity_mps2);
+      if (i == 0 && !(v[i] > 0.0)) {
+        throw DeckError(c.fields[i].where, c.name, label, "the lowest speed must be > 0");
+      }
+      if (i == 1 && !(v[1] > v[0])) {
+        throw DeckError(c.fields[i].where, c.name, label,
+                        "the highest speed must be greater than the lowest");
+      }
+      if (i == 2 && !(v[2] > 0.0)) {
+        throw DeckError(c.fields[i].where, c.name, label, "the step must be > 0");
+      }
+    }
+    in_.critical_min_mps = v[0];
+    in_.critical_max_mps = v[1];
+    in_.critical_step_mps = v[2];
+    in_.has_critical_range = true;
+  }
+
+  VehicleInputs& in_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& TopLevelCardNames() {
+  static const std::vector<std::string> names = {
+      "GRAVITY", "SPEED",     "CRITICAL", "THRESHOLD", "TOLERANCE",  "FMAX",
+      "PSD",     "PSDFREQ",   "PSDBAND",  "OCTAVE",    "RIDEPOINT",  "DURATION",
+      "OUTPUTSTEP", "INITIAL", "SHIFT",   "SEED",      "RAMP"};
+  return names;
+}
+
+bool IsTopLevelOnly(const std::string& name) {
+  const auto& names = TopLevelCardNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+bool IsAnalysisCard(const std::string& name) {
+  return IsTopLevelOnly(name) && name != "RIDEPOINT" && name != "INITIAL";
+}
+
+void ReadTopLevelCards(const std::vector<Card>& top, VehicleInputs* in) {
+  TopLevelReader(in).Read(top);
+}
+
+}  // namespace railfreq::general_vehicle::internal
