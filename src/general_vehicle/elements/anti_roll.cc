@@ -1,6 +1,8 @@
 // ANTIROLL: card, reader, builder (model::RotationalSpringDamper) and report description.
 #include "railfreq/general_vehicle/elements/anti_roll.h"
 
+#include <tuple>
+
 #include <fmt/format.h>
 
 #include "general_vehicle/internal/element_kind.h"
@@ -14,10 +16,8 @@ using units::Quantity;
 void ReadAntiRoll(const internal::ElementCard& k, VehicleElementInput* e) {
   auto p = std::make_shared<AntiRollParameters>();
   e->has_point = false;
-  p->roll_stiffness_nm_per_rad = k.Required("K", Quantity::kRotationalStiffness, "roll stiffness");
-  p->roll_damping_nms_per_rad = k.RealOr("C", Quantity::kRotationalDamping, 0.0);
-  k.CheckNonNegative("K", p->roll_stiffness_nm_per_rad);
-  k.CheckNonNegative("C", p->roll_damping_nms_per_rad);
+  std::tie(p->roll_stiffness_nm_per_rad, p->roll_damping_nms_per_rad) = k.StiffnessAndDamping(
+      Quantity::kRotationalStiffness, Quantity::kRotationalDamping, "roll stiffness");
   e->parameters = std::move(p);
 }
 

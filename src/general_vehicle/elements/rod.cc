@@ -1,6 +1,8 @@
 // ROD: card, reader, builder (model::AxialSpringDamper) and report description.
 #include "railfreq/general_vehicle/elements/rod.h"
 
+#include <tuple>
+
 #include <fmt/format.h>
 
 #include "general_vehicle/internal/element_kind.h"
@@ -18,10 +20,8 @@ void ReadRod(const internal::ElementCard& k, VehicleElementInput* e) {
   if ((p->point_b_m - e->point_m).norm() < 1e-9) {
     throw k.CardError("the rod's two points coincide (give XB= YB= ZB= apart from X= Y= Z=)");
   }
-  p->stiffness_n_per_m = k.Required("K", Quantity::kStiffness, "axial stiffness");
-  p->damping_n_s_per_m = k.RealOr("C", Quantity::kDamping, 0.0);
-  k.CheckNonNegative("K", p->stiffness_n_per_m);
-  k.CheckNonNegative("C", p->damping_n_s_per_m);
+  std::tie(p->stiffness_n_per_m, p->damping_n_s_per_m) =
+      k.StiffnessAndDamping(Quantity::kStiffness, Quantity::kDamping, "axial stiffness");
   e->parameters = std::move(p);
 }
 

@@ -54,6 +54,15 @@ ElementLine ElementCard::AxisOrLine(const Eigen::Vector3d& point_m) const {
   return line;
 }
 
+std::pair<double, double> ElementCard::StiffnessAndDamping(Quantity qk, Quantity qc,
+                                                       const char* what) const {
+  const double k = Required("K", qk, what);
+  const double c = RealOr("C", qc, 0.0);
+  CheckNonNegative("K", k);
+  CheckNonNegative("C", c);
+  return {k, c};
+}
+
 double ElementCard::TableValue(size_t i, Quantity q) const {
   const deck::Field& f = *positional()[i];
   const auto v = deck::ParseReal(f.text);

@@ -7,6 +7,7 @@
 /// deck reader, the builder and the report builder iterate over them.
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -35,6 +36,9 @@ class ElementCard : public KeyedCard {
   model::Axis TranslationAxis() const;
   /// AXIS=, or the line from `point_m` to XB= YB= ZB= (each defaulting to the point's).
   ElementLine AxisOrLine(const Eigen::Vector3d& point_m) const;
+  /// K= (required, `what`) and C= (default 0), both >= 0, in SI: {k, c}.
+  std::pair<double, double> StiffnessAndDamping(units::Quantity qk, units::Quantity qc,
+                                                const char* what) const;
   /// Positional value `i` (1: the first after the name) converted to SI.
   double TableValue(size_t i, units::Quantity q) const;
   /// An error at positional value `i`, labelled "value i+1".
