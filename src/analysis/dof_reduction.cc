@@ -6,7 +6,6 @@
 #include <Eigen/LU>
 #include <fmt/format.h>
 
-#include "railfreq/core/numerical_error.h"
 
 namespace railfreq::analysis {
 namespace {
@@ -67,7 +66,7 @@ std::vector<int> MasslessDofs(const linearize::LinearSystem& s) {
   return out;
 }
 
-linearize::LinearSystem WithoutDamping(const linearize::LinearSystem& system) {
+UndampedSystem WithoutDamping(const linearize::LinearSystem& system) {
   const std::vector<int> q0 = MasslessDofs(system);
   std::vector<int> q1;
   for (int i = 0, j = 0; i < system.num_dofs(); ++i) {
@@ -80,21 +79,21 @@ linearize::LinearSystem WithoutDamping(const linearize::LinearSystem& system) {
   linearize::LinearSystem r = Restrict(system, q1);
   r.C.setZero();
   r.Cu.setZero();
-  if (q0.empty()) return r;
+  if (q0.empty()) return {r, core::SolveStatus::kSuccess, ""};
   const Eigen::MatrixXd k00 = Select(system.K, q0, q0);
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(k00);
   if (!lu.isInvertible()) {
-    throw core::NumericalError(core::SolveStatus::kSingular,
-                         fmt::format("without damping, the {} massless DOFs (e.g. '{}') are held "
-                                     "by no stiffness: K00 is singular",
-                                     q0.size(), system.dof_names.at(q0[0])));
+    return {{}, core::SolveStatus::kSingular,
+            fmt::format("without damping, the {} massless DOFs (e.g. '{}') are held "
+                        "by no stiffness: K00 is singular",
+                        q0.size(), system.dof_names.at(q0[0]))};
   }
   const Eigen::MatrixXd k10 = Select(system.K, q1, q0);
   const Eigen::MatrixXd k01 = Select(system.K, q0, q1);
   const Eigen::MatrixXd ku0 = Select(system.Ku, q0, AllColumns(system.Ku));
   r.K -= k10 * lu.solve(k01);
   r.Ku -= k10 * lu.solve(ku0);
-  return r;
+  return {r, core::SolveStatus::kSuccess, ""};
 }
 
 }  // namespace railfreq::analysis

@@ -12,6 +12,7 @@
 #include "railfreq/contact/contact_geometry.h"
 #include "railfreq/contact/creep_coefficients.h"
 #include "railfreq/contact/hertz.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/model/profile_wheelset_contact.h"
 
@@ -76,6 +77,9 @@ GeneralContact ResolveContact(const VehicleContactInput& ci, double q, bool from
     o.amplitude_m = pc.amplitude_m;
     o.vertical_wheel_load_n = q;
     gc.quasi_linear = linearize::QuasiLineariseContact(contact::ContactGeometry(pc.setup), o);
+    if (gc.quasi_linear->status != core::SolveStatus::kSuccess) {
+      throw core::NumericalError(gc.quasi_linear->status, gc.quasi_linear->message);
+    }
     p = gc.quasi_linear->parameters;
     approach_m = 0.5 * (gc.quasi_linear->patch[0].approach_m + gc.quasi_linear->patch[1].approach_m);
     gc.description = gc.quasi_linear->description;
@@ -155,6 +159,9 @@ class Builder {
             if (!gc->table) {
               gc->table = std::make_shared<const contact::ContactLookupTable>(
                   contact::ContactLookupTable::Compute(contact::ContactGeometry(ci.profile->setup)));
+              if (gc->table->status() != core::SolveStatus::kSuccess) {
+                throw core::NumericalError(gc->table->status(), gc->table->message());
+              }
             }
             model::ProfileWheelsetContactParameters np;
             np.wheel_load_n = gc->wheel_load_n;

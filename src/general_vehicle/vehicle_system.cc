@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "railfreq/analysis/dof_reduction.h"
+#include "railfreq/core/numerical_error.h"
 #include "railfreq/linearize/linearize.h"
 
 namespace railfreq::general_vehicle {
@@ -16,7 +17,11 @@ linearize::LinearSystem LinearSystemAt(const GeneralVehicle& vehicle, double spe
     removed.insert(removed.end(), vehicle.wheelset_dofs.begin(), vehicle.wheelset_dofs.end());
   }
   if (!removed.empty()) s = analysis::RemoveDofs(s, removed);
-  if (reduction.remove_damping) s = analysis::WithoutDamping(s);
+  if (reduction.remove_damping) {
+    analysis::UndampedSystem u = analysis::WithoutDamping(s);
+    if (u.status != core::SolveStatus::kSuccess) throw core::NumericalError(u.status, u.message);
+    s = std::move(u.system);
+  }
   return s;
 }
 

@@ -48,7 +48,9 @@ TEST(DofReductionTest, WithoutDampingEqualsTheChainWithoutTheSeriesElement) {
   const double k1 = 100.0, k2 = 50.0, m1 = 10.0, m2 = 2.0;
   const linearize::LinearSystem s = linearize::Linearize(Chain(k1, k2, 30.0, 4.0), linearize::LinearizeOptions::AtSpeed(1.0));
   ASSERT_EQ(MasslessDofs(s).size(), 1u);
-  const linearize::LinearSystem u = WithoutDamping(s);
+  const UndampedSystem undamped = WithoutDamping(s);
+  ASSERT_EQ(undamped.status, core::SolveStatus::kSuccess) << undamped.message;
+  const linearize::LinearSystem& u = undamped.system;
   ASSERT_EQ(u.num_dofs(), 2);
   EXPECT_TRUE(u.C.isZero(0.0));
   Eigen::Matrix2d k;
@@ -76,7 +78,10 @@ TEST(DofReductionTest, WithoutDampingReportsANodeHeldOnlyByDampers) {
   v.AddElement(std::make_shared<model::LinearSpringDamper>(model::LinearSpringDamper::Vertical(
       "k", Attachment::Ground(), Attachment::BodyPoint(a, {0, 0, 0}), 5.0, 0.0)));
   const linearize::LinearSystem s = linearize::Linearize(v, linearize::LinearizeOptions::AtSpeed(1.0));
-  EXPECT_THROW(WithoutDamping(s), core::NumericalError);
+  const UndampedSystem u = WithoutDamping(s);
+  EXPECT_EQ(u.status, core::SolveStatus::kSingular);
+  EXPECT_NE(u.message.find("'n.z'"), std::string::npos) << u.message;
+  EXPECT_EQ(u.system.num_dofs(), 0);
 }
 
 }  // namespace

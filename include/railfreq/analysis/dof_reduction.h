@@ -9,8 +9,10 @@
 ///    nodes), which have no dynamics left, are condensed statically:
 ///      K ← K11 − K10 K00⁻¹ K01,   Ku ← Ku1 − K10 K00⁻¹ Ku0.
 ///    A damper in series with a stiffness then carries no force, as when it is removed.
+#include <string>
 #include <vector>
 
+#include "railfreq/core/solve_status.h"
 #include "railfreq/linearize/linear_system.h"
 
 namespace railfreq::analysis {
@@ -21,8 +23,14 @@ linearize::LinearSystem RemoveDofs(const linearize::LinearSystem& system, const 
 /// DOFs whose row and column of M are exactly zero.
 std::vector<int> MasslessDofs(const linearize::LinearSystem& system);
 
-/// @throws NumericalError (kSingular) if K00 of the massless DOFs is singular (a node
-///         connected to nothing but dampers).
-linearize::LinearSystem WithoutDamping(const linearize::LinearSystem& system);
+/// The undamped system, or why it does not exist.
+struct UndampedSystem {
+  linearize::LinearSystem system;
+  /// kSingular if K00 of the massless DOFs is singular (a node connected to nothing but
+  /// dampers); then `system` is empty and `message` names a node.
+  core::SolveStatus status = core::SolveStatus::kSuccess;
+  std::string message;
+};
+UndampedSystem WithoutDamping(const linearize::LinearSystem& system);
 
 }  // namespace railfreq::analysis

@@ -310,7 +310,9 @@ HalfRun RunHalf(const HalfInputs& in) {
     const double w = 2.0 * M_PI * fk;
     Eigen::MatrixXcd g(nc, nc);
     if (fe) {
-      g = fe->Receptances(hm.wheel_x_m, w);
+      track::ReceptanceResult r = fe->Receptances(hm.wheel_x_m, w);
+      if (r.status != core::SolveStatus::kSuccess) throw core::NumericalError(r.status, r.message);
+      g = std::move(r.h);
     } else if (nc == 2) {
       const track::TrackCompliance c = track::ExactTrackCompliance(hm.track, w, l);
       g << c.g11, c.g12, c.g12, c.g11;

@@ -89,6 +89,9 @@ LateralModel BuildLateralModel(const LateralInputs& in, LateralTrackInputs track
     o.vertical_wheel_load_n = lm.static_wheel_load_n;
     o.kalker.kalker_factor = pc.kalker_factor;
     lm.quasi_linear = linearize::QuasiLineariseContact(contact::ContactGeometry(pc.setup), o);
+    if (lm.quasi_linear->status != core::SolveStatus::kSuccess) {
+      throw core::NumericalError(lm.quasi_linear->status, lm.quasi_linear->message);
+    }
     contact = lm.quasi_linear->parameters;
   } else {
     contact.rolling_radius_m = in.rolling_radius_m;
