@@ -2,18 +2,14 @@
 
 namespace railfreq::general_vehicle {
 
-namespace {
-constexpr const char* kGround = "GROUND";
-}  // namespace
-
 model::Attachment ElementBuildContext::At(const std::string& body, const Eigen::Vector3d& p_m) const {
-  if (body == kGround) return model::Attachment::Ground();
+  if (body == kGroundBody) return model::Attachment::Ground();
   const int i = body_index_->at(body);
   return model::Attachment::BodyPoint(i, p_m - vehicle_->bodies()[i].position_m);
 }
 
 int ElementBuildContext::BodyOrGround(const std::string& body) const {
-  return body == kGround ? -1 : body_index_->at(body);
+  return body == kGroundBody ? -1 : body_index_->at(body);
 }
 
 }  // namespace railfreq::general_vehicle

@@ -34,7 +34,7 @@ using internal::ParseAxis;
 using model::Axis;
 using units::Quantity;
 
-constexpr const char* kGround = "GROUND";
+constexpr const char* kGround = kGroundBody;
 constexpr int kMaxAssemblyDepth = 16;
 
 // The vehicle cards, before the element kinds and the top-level cards.

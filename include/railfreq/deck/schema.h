@@ -38,9 +38,9 @@ class Schema {
   CheckedCard Check(const Card& card) const;
   /// @throws DeckError on the first error listed above.
   ValidatedDeck Validate(const Deck& deck) const;
-  /// The declared card or directive name nearest to `name` by edit distance (a swap of two
-  /// neighbours counts 1): within 1 for names of up to 3 characters, within 2 otherwise,
-  /// and less than the name's length; the first declared wins a tie; "" if none.
+  /// The declared card or directive name nearest to `name` (deck::SuggestName, suggest.h:
+  /// within 1 edit for names of up to 3 characters, within 2 otherwise, and less than the
+  /// name's length; the first declared wins a tie); "" if none.
   std::string Suggest(std::string_view name) const;
 
  private:

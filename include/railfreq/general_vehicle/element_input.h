@@ -20,6 +20,9 @@ namespace railfreq::general_vehicle {
 
 struct VehicleElementInput;
 
+/// The body name of the ground in A= and B=.
+inline constexpr const char* kGroundBody = "GROUND";
+
 /// What an element kind's builder uses: the vehicle being built, attachments by body name,
 /// and the notes on what the linear analyses see of a nonlinear element.
 class ElementBuildContext {
