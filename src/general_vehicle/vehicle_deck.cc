@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -14,10 +13,8 @@
 #include "general_vehicle/internal/vehicle_axes.h"
 #include "railfreq/core/text.h"
 #include "railfreq/deck/deck_error.h"
-#include "railfreq/deck/field_value.h"
 #include "railfreq/deck/reader.h"
 #include "railfreq/deck/schema.h"
-#include "railfreq/units/units.h"
 
 namespace railfreq::general_vehicle {
 namespace {
