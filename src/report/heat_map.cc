@@ -4,11 +4,13 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <map>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "report/internal/plot_axes.h"
 #include "report/internal/svg_text.h"
 
 #include "railfreq/report/axis_scale.h"
@@ -17,40 +19,18 @@
 namespace railfreq::report {
 namespace {
 
-using internal::AppendText;
-using internal::kSubtitleFont;
-using internal::kSubtitleStep;
-using internal::kTitleBaseline;
-using internal::kTitleFont;
+using internal::AxisMark;
+using internal::Frame;
+using internal::kTickFont;
 using internal::Px;
 using internal::TextWidth;
-using internal::ValidId;
 
-// --- Layout (px) ------------------------------------------------------------------
-constexpr double kOuterPad = 16.0;
-constexpr double kFrameTopBelowTitle = 20.0;
-constexpr double kYLabelX = 20.0;
-constexpr double kYLabelToTicks = 16.0;
-constexpr double kMinLeft = 64.0;
-constexpr double kBottom = 58.0;
+// --- Layout (px) beyond the shared one of plot_axes.h ---------------------------------
 constexpr double kTick = 5.0;
 constexpr double kBarGap = 18.0;
 constexpr double kBarWidth = 18.0;
 constexpr double kBarLabelGap = 16.0;
-constexpr double kColumnGap = 24.0;
-constexpr double kMinColumnWidth = 140.0;
-constexpr double kMaxColumnWidth = 480.0;
-constexpr double kLegendRow = 18.0;
 constexpr double kLegendSample = 28.0;
-constexpr double kLegendPad = 8.0;
-constexpr double kNotesGap = 20.0;
-constexpr double kNotesRow = 15.0;
-constexpr double kMaxPlotSize = 1e5;
-
-constexpr double kAxisLabelFont = 13.0;
-constexpr double kTickFont = 11.0;
-constexpr double kLegendFont = 12.0;
-constexpr double kNotesFont = 11.0;
 
 // Viridis (matplotlib) at fractions 0, 0.1, …, 1.
 constexpr std::array<std::array<int, 3>, 11> kViridis = {{{0x44, 0x01, 0x54},
@@ -126,6 +106,191 @@ std::size_t LabelStride(const CellAxis& a, double length_px, double label_size_p
   }
   if (!(smallest > 0.0)) return a.centres.size();
   return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(label_size_px / smallest)));
+}
+
+/// The colour scale's ends: the value range, or the least and greatest finite value (a
+/// constant field widened to v ± max(|v|/10, 1); none: [0, 1]).
+std::pair<double, double> ValueRange(const HeatMapSpec& spec) {
+  double lo = 0.0, hi = 1.0;
+  if (spec.value_range) {
+    lo = spec.value_range->first;
+    hi = spec.value_range->second;
+    if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi)) {
+      throw std::invalid_argument(
+          fmt::format("RenderHeatMap: value range [{}, {}] is invalid", lo, hi));
+    }
+    return {lo, hi};
+  }
+  bool any = false;
+  for (double v : spec.values) {
+    if (!std::isfinite(v)) continue;
+    lo = any ? std::min(lo, v) : v;
+    hi = any ? std::max(hi, v) : v;
+    any = true;
+  }
+  if (!any) return {0.0, 1.0};
+  if (lo == hi) {
+    const double d = std::max(std::abs(lo) / 10.0, 1.0);
+    lo -= d;
+    hi += d;
+  }
+  return {lo, hi};
+}
+
+/// Everything RenderHeatMap checks besides the axes.
+void Validate(const HeatMapSpec& spec) {
+  const std::size_t nx = spec.x.size(), ny = spec.y.size();
+  if (spec.values.size() != nx * ny) {
+    throw std::invalid_argument(
+        fmt::format("RenderHeatMap: {} values for a {} x {} grid", spec.values.size(), nx, ny));
+  }
+  internal::ValidatePlotBox("RenderHeatMap", spec.plot_width_px, spec.plot_height_px, spec.id);
+  if (spec.contour_level && !std::isfinite(*spec.contour_level)) {
+    throw std::invalid_argument("RenderHeatMap: contour level is not finite");
+  }
+}
+
+/// The marks of one axis: a tick at every cell centre, every `stride`-th one labelled.
+std::vector<AxisMark> CentreMarks(const CellAxis& a, const std::vector<double>& values,
+                                  std::size_t stride, const std::function<double(double)>& to_px) {
+  std::vector<AxisMark> marks;
+  for (std::size_t i = 0; i < a.centres.size(); ++i) {
+    marks.push_back(
+        {to_px(a.centres[i]), kTick, true, i % stride == 0 ? TickLabel(values[i]) : ""});
+  }
+  return marks;
+}
+
+using PixelMap = std::function<double(double)>;
+
+/// <defs>: the NaN hatch pattern, the colour-map gradient, the frame's clip path.
+void AppendDefs(std::string& out, const std::string& id, const Frame& frame) {
+  out += "<defs>\n";
+  out += fmt::format(
+      "<pattern id=\"{}-nan\" patternUnits=\"userSpaceOnUse\" width=\"6\" height=\"6\" "
+      "patternTransform=\"rotate(45)\"><rect x=\"0\" y=\"0\" width=\"6\" height=\"6\" "
+      "fill=\"{}\"/><line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"6\" stroke=\"#737373\" "
+      "stroke-width=\"1.5\"/></pattern>\n",
+      id, kHeatMapNanColour);
+  out += fmt::format("<linearGradient id=\"{}-cmap\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">", id);
+  for (std::size_t k = 0; k < kViridis.size(); ++k) {
+    const double f = static_cast<double>(k) / static_cast<double>(kViridis.size() - 1);
+    out += fmt::format("<stop offset=\"{}\" stop-color=\"{}\"/>", Px(f), HeatMapColour(f));
+  }
+  out += "</linearGradient>\n";
+  out += internal::FrameClipPath(id, frame) + "\n";
+  out += "</defs>\n";
+}
+
+/// <g class="cells">: one rect per sample, NaN cells hatched.
+void AppendCells(std::string& out, const HeatMapSpec& spec, const CellAxis& xa, const CellAxis& ya,
+                 const PixelMap& px_x, const PixelMap& px_y,
+                 const std::pair<double, double>& range) {
+  const std::size_t nx = spec.x.size(), ny = spec.y.size();
+  out += "<g class=\"cells\" shape-rendering=\"crispEdges\" stroke=\"none\">\n";
+  for (std::size_t i = 0; i < nx; ++i) {
+    const double x0 = px_x(xa.edges[i]), x1 = px_x(xa.edges[i + 1]);
+    for (std::size_t j = 0; j < ny; ++j) {
+      const double y0 = px_y(ya.edges[j + 1]), y1 = px_y(ya.edges[j]);
+      const double v = spec.values[i * ny + j];
+      const bool finite = std::isfinite(v);
+      out += fmt::format(
+          "<rect class=\"{}\" data-ix=\"{}\" data-iy=\"{}\" data-value=\"{}\" x=\"{}\" y=\"{}\" "
+          "width=\"{}\" height=\"{}\" fill=\"{}\"/>\n",
+          finite ? "cell" : "cell cell-nan", i, j, finite ? fmt::format("{}", v) : "nan", Px(x0),
+          Px(y0), Px(x1 - x0), Px(y1 - y0),
+          finite ? HeatMapColour((v - range.first) / (range.second - range.first))
+                 : fmt::format("url(#{}-nan)", spec.id));
+    }
+  }
+  out += "</g>\n";
+}
+
+/// <g class="contour">: a white halo under each piece, then the black lines.
+void AppendContour(std::string& out, const std::string& id,
+                   const std::vector<std::vector<std::pair<double, double>>>& contour,
+                   const PixelMap& px_x, const PixelMap& px_y) {
+  if (contour.empty()) return;
+  std::vector<std::string> points;
+  for (const auto& line : contour) {
+    std::string p;
+    for (std::size_t k = 0; k < line.size(); ++k) {
+      if (k > 0) p += ' ';
+      p += Px(px_x(line[k].first)) + "," + Px(px_y(line[k].second));
+    }
+    points.push_back(std::move(p));
+  }
+  out += fmt::format(
+      "<g class=\"contour\" clip-path=\"url(#{}-clip)\" fill=\"none\" "
+      "stroke-linejoin=\"round\" stroke-linecap=\"round\">\n",
+      id);
+  for (const std::string& p : points) {
+    out += fmt::format(
+        "<polyline class=\"contour-halo\" stroke=\"#ffffff\" "
+        "stroke-width=\"4\" points=\"{}\"/>\n",
+        p);
+  }
+  for (const std::string& p : points) {
+    out += fmt::format(
+        "<polyline class=\"contour-line\" stroke=\"#000000\" "
+        "stroke-width=\"2\" points=\"{}\"/>\n",
+        p);
+  }
+  out += "</g>\n";
+}
+
+/// <g class="colour-bar">: the gradient at bar_x beside the frame, its ticks and label.
+void AppendColourBar(std::string& out, const HeatMapSpec& spec, const Frame& frame, double bar_x,
+                     double bar_label_x, const AxisScale& bar_scale) {
+  out += "<g class=\"colour-bar\">\n";
+  out += fmt::format(
+      "<rect class=\"colour-bar-fill\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" "
+      "fill=\"url(#{}-cmap)\" stroke=\"#000000\" stroke-width=\"1\"/>\n",
+      Px(bar_x), Px(frame.y), Px(kBarWidth), Px(frame.h), spec.id);
+  for (const AxisTick& t : bar_scale.Ticks()) {
+    if (!t.major) continue;
+    const double ty = frame.y + (1.0 - bar_scale.Fraction(t.value)) * frame.h;
+    out += fmt::format(
+        "<line x1=\"{0}\" y1=\"{2}\" x2=\"{1}\" y2=\"{2}\" stroke=\"#000000\" "
+        "stroke-width=\"1\"/>\n",
+        Px(bar_x + kBarWidth), Px(bar_x + kBarWidth + kTick), Px(ty));
+    if (!t.label.empty()) {
+      internal::AppendText(out, bar_x + kBarWidth + kTick + 3.0, ty + kTickFont * 0.35, kTickFont,
+                           "start", t.label);
+    }
+  }
+  if (!spec.value_label.empty()) {
+    internal::AppendRotatedLabel(out, "colour-bar-label", bar_label_x, frame.y + frame.h / 2.0,
+                                 spec.value_label);
+  }
+  out += "</g>\n";
+}
+
+/// The legend: the NaN swatch, then the contour (if any).
+std::vector<internal::LegendEntry> Legend(const HeatMapSpec& spec, bool contour_crossed) {
+  const std::string id = spec.id;
+  std::vector<internal::LegendEntry> legend;
+  legend.push_back(
+      {[id](double x0, double row_y) {
+         return fmt::format(
+             "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"12\" fill=\"url(#{}-nan)\" "
+             "stroke=\"#808080\" stroke-width=\"0.5\"/>",
+             Px(x0), Px(row_y - 6.0), Px(kLegendSample), id);
+       },
+       spec.nan_label});
+  if (spec.contour_level) {
+    std::string label = spec.contour_label.empty() ? "v = " + fmt::format("{}", *spec.contour_level)
+                                                   : spec.contour_label;
+    if (!contour_crossed) label += " (not crossed)";
+    legend.push_back({[](double x0, double row_y) {
+                        return fmt::format(
+                            "<line x1=\"{0}\" y1=\"{2}\" x2=\"{1}\" y2=\"{2}\" stroke=\"#000000\" "
+                            "stroke-width=\"2\"/>",
+                            Px(x0), Px(x0 + kLegendSample), Px(row_y));
+                      },
+                      label});
+  }
+  return legend;
 }
 
 }  // namespace
@@ -238,276 +403,64 @@ std::vector<std::vector<std::pair<double, double>>> ContourLines(const std::vect
 }
 
 std::string RenderHeatMap(const HeatMapSpec& spec) {
-  // --- Validation ---------------------------------------------------------------------
   const CellAxis xa = MakeAxis(spec.x, spec.log_x, "x");
   const CellAxis ya = MakeAxis(spec.y, spec.log_y, "y");
-  const std::size_t nx = spec.x.size(), ny = spec.y.size();
-  if (spec.values.size() != nx * ny) {
-    throw std::invalid_argument(fmt::format("RenderHeatMap: {} values for a {} x {} grid",
-                                            spec.values.size(), nx, ny));
-  }
-  if (!(spec.plot_width_px > 0.0 && spec.plot_width_px <= kMaxPlotSize &&
-        spec.plot_height_px > 0.0 && spec.plot_height_px <= kMaxPlotSize)) {
-    throw std::invalid_argument(fmt::format("RenderHeatMap: plot size {} x {} px is invalid",
-                                            spec.plot_width_px, spec.plot_height_px));
-  }
-  if (!ValidId(spec.id)) {
-    throw std::invalid_argument(fmt::format("RenderHeatMap: id \"{}\" is invalid", spec.id));
-  }
-  if (spec.contour_level && !std::isfinite(*spec.contour_level)) {
-    throw std::invalid_argument("RenderHeatMap: contour level is not finite");
-  }
-  double lo = 0.0, hi = 1.0;
-  if (spec.value_range) {
-    lo = spec.value_range->first;
-    hi = spec.value_range->second;
-    if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi)) {
-      throw std::invalid_argument(
-          fmt::format("RenderHeatMap: value range [{}, {}] is invalid", lo, hi));
-    }
-  } else {
-    bool any = false;
-    for (double v : spec.values) {
-      if (!std::isfinite(v)) continue;
-      lo = any ? std::min(lo, v) : v;
-      hi = any ? std::max(hi, v) : v;
-      any = true;
-    }
-    if (!any) {
-      lo = 0.0;
-      hi = 1.0;
-    } else if (lo == hi) {
-      const double d = std::max(std::abs(lo) / 10.0, 1.0);
-      lo -= d;
-      hi += d;
-    }
-  }
-  const AxisScale bar_scale(lo, hi, false);
-  const std::vector<AxisTick> bar_ticks = bar_scale.Ticks();
+  Validate(spec);
+  const std::pair<double, double> range = ValueRange(spec);
+  const AxisScale bar_scale(range.first, range.second, false);
 
-  // --- Layout -------------------------------------------------------------------------
+  // --- Layout: frame, colour bar, then the legend-and-notes column ---------------------
   double max_y_label = 0.0;
   for (double v : spec.y) max_y_label = std::max(max_y_label, TextWidth(TickLabel(v), kTickFont));
   double max_x_label = 0.0;
   for (double v : spec.x) max_x_label = std::max(max_x_label, TextWidth(TickLabel(v), kTickFont));
-  const double left = std::max(kMinLeft, kYLabelX + kYLabelToTicks + max_y_label + 8.0);
-  double top = kTitleBaseline + kFrameTopBelowTitle;
-  if (!spec.subtitle.empty()) top += kSubtitleStep;
-  const double fx = left, fy = top, fw = spec.plot_width_px, fh = spec.plot_height_px;
-  const double bar_x = fx + fw + kBarGap;
+  const Frame frame = internal::PlaceFrame(max_y_label, !spec.subtitle.empty(), spec.plot_width_px,
+                                           spec.plot_height_px);
+  const double bar_x = frame.Right() + kBarGap;
   double max_bar_label = 0.0;
-  for (const AxisTick& t : bar_ticks) max_bar_label = std::max(max_bar_label, TextWidth(t.label, kTickFont));
+  for (const AxisTick& t : bar_scale.Ticks()) {
+    max_bar_label = std::max(max_bar_label, TextWidth(t.label, kTickFont));
+  }
   const double bar_label_x = bar_x + kBarWidth + kTick + 4.0 + max_bar_label + kBarLabelGap;
-  const double column_x = bar_label_x + kColumnGap;
-
+  const double column_x = bar_label_x + internal::kColumnGap;
   const std::vector<std::vector<std::pair<double, double>>> contour =
       spec.contour_level
           ? ContourLines(xa.centres, ya.centres, spec.values, *spec.contour_level)
           : std::vector<std::vector<std::pair<double, double>>>{};
-  std::vector<std::string> legend{spec.nan_label};
-  if (spec.contour_level) {
-    std::string label = spec.contour_label.empty()
-                            ? "v = " + fmt::format("{}", *spec.contour_level)
-                            : spec.contour_label;
-    if (contour.empty()) label += " (not crossed)";
-    legend.push_back(label);
-  }
-  double column_width = 0.0;
-  for (const std::string& l : legend) {
-    column_width = std::max(column_width, kLegendPad * 3 + kLegendSample + TextWidth(l, kLegendFont));
-  }
-  for (const std::string& n : spec.notes) column_width = std::max(column_width, TextWidth(n, kNotesFont));
-  column_width = std::clamp(column_width, kMinColumnWidth, kMaxColumnWidth);
-  const double legend_height = static_cast<double>(legend.size()) * kLegendRow + kLegendPad;
-  const double notes_top = fy + legend_height + kNotesGap;
-  const double notes_bottom = notes_top + static_cast<double>(spec.notes.size()) * kNotesRow;
-  double width = column_x + column_width + kOuterPad;
-  width = std::max(width, std::max(TextWidth(spec.title, kTitleFont) * 1.1,
-                                   TextWidth(spec.subtitle, kSubtitleFont)) +
-                              2 * kOuterPad);
-  const double height = std::max(fy + fh + kBottom, notes_bottom + kOuterPad);
-
-  const auto px_x = [&](double axis_x) { return fx + xa.Fraction(axis_x) * fw; };
-  const auto px_y = [&](double axis_y) { return fy + (1.0 - ya.Fraction(axis_y)) * fh; };
-  const auto colour_of = [&](double v) { return HeatMapColour((v - lo) / (hi - lo)); };
+  const std::vector<internal::LegendEntry> legend = Legend(spec, !contour.empty());
+  std::vector<std::string> labels;
+  for (const internal::LegendEntry& e : legend) labels.push_back(e.label);
+  const double column_width = internal::ColumnWidth(labels, kLegendSample, spec.notes);
+  const double notes_top = frame.y + internal::LegendHeight(legend.size()) + internal::kNotesGap;
+  const double notes_bottom =
+      notes_top + static_cast<double>(spec.notes.size()) * internal::kNotesRow;
+  const double width = std::max(column_x + column_width + internal::kOuterPad,
+                                internal::TitlesWidth(spec.title, spec.subtitle));
+  const double height =
+      std::max(frame.Bottom() + internal::kBottom, notes_bottom + internal::kOuterPad);
+  const PixelMap px_x = [&](double axis_x) { return frame.x + xa.Fraction(axis_x) * frame.w; };
+  const PixelMap px_y = [&](double axis_y) {
+    return frame.y + (1.0 - ya.Fraction(axis_y)) * frame.h;
+  };
 
   // --- Document -----------------------------------------------------------------------
   std::string out;
   internal::AppendSvgOpening(out, width, height, spec.title, spec.subtitle);
-  out += "<defs>\n";
-  out += fmt::format(
-      "<pattern id=\"{}-nan\" patternUnits=\"userSpaceOnUse\" width=\"6\" height=\"6\" "
-      "patternTransform=\"rotate(45)\"><rect x=\"0\" y=\"0\" width=\"6\" height=\"6\" "
-      "fill=\"{}\"/><line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"6\" stroke=\"#737373\" "
-      "stroke-width=\"1.5\"/></pattern>\n",
-      spec.id, kHeatMapNanColour);
-  out += fmt::format("<linearGradient id=\"{}-cmap\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">", spec.id);
-  for (std::size_t k = 0; k < kViridis.size(); ++k) {
-    const double f = static_cast<double>(k) / static_cast<double>(kViridis.size() - 1);
-    out += fmt::format("<stop offset=\"{}\" stop-color=\"{}\"/>", Px(f), HeatMapColour(f));
-  }
-  out += "</linearGradient>\n";
-  out += fmt::format("<clipPath id=\"{}-clip\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/>"
-                     "</clipPath>\n",
-                     spec.id, Px(fx), Px(fy), Px(fw), Px(fh));
-  out += "</defs>\n";
-  out += fmt::format(
-      "<rect class=\"background\" x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n",
-      Px(width), Px(height));
-
-  // Title.
-  {
-    const double half = TextWidth(spec.title, kTitleFont) * 0.55;
-    double cx = std::min(fx + fw / 2.0, width - kOuterPad - half);
-    cx = std::max(cx, kOuterPad + half);
-    internal::AppendTitles(out, cx, spec.title, spec.subtitle);
-  }
-
-  // Cells.
-  out += "<g class=\"cells\" shape-rendering=\"crispEdges\" stroke=\"none\">\n";
-  for (std::size_t i = 0; i < nx; ++i) {
-    const double x0 = px_x(xa.edges[i]), x1 = px_x(xa.edges[i + 1]);
-    for (std::size_t j = 0; j < ny; ++j) {
-      const double y0 = px_y(ya.edges[j + 1]), y1 = px_y(ya.edges[j]);
-      const double v = spec.values[i * ny + j];
-      const bool finite = std::isfinite(v);
-      out += fmt::format(
-          "<rect class=\"{}\" data-ix=\"{}\" data-iy=\"{}\" data-value=\"{}\" x=\"{}\" y=\"{}\" "
-          "width=\"{}\" height=\"{}\" fill=\"{}\"/>\n",
-          finite ? "cell" : "cell cell-nan", i, j, finite ? fmt::format("{}", v) : "nan",
-          Px(x0), Px(y0), Px(x1 - x0), Px(y1 - y0),
-          finite ? colour_of(v) : fmt::format("url(#{}-nan)", spec.id));
-    }
-  }
-  out += "</g>\n";
-
-  // Frame and ticks at the cell centres.
-  out += fmt::format(
-      "<rect class=\"plot-frame\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" "
-      "stroke=\"#000000\" stroke-width=\"1\"/>\n",
-      Px(fx), Px(fy), Px(fw), Px(fh));
-  const std::size_t x_stride = LabelStride(xa, fw, max_x_label + 6.0);
-  const std::size_t y_stride = LabelStride(ya, fh, kTickFont + 3.0);
-  out += "<g class=\"ticks\" stroke=\"#000000\" stroke-width=\"1\">\n";
-  for (double c : xa.centres) {
-    out += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\"/>\n", Px(px_x(c)),
-                       Px(fy + fh), Px(fy + fh + kTick));
-  }
-  for (double c : ya.centres) {
-    out += fmt::format("<line x1=\"{1}\" y1=\"{0}\" x2=\"{2}\" y2=\"{0}\"/>\n", Px(px_y(c)),
-                       Px(fx - kTick), Px(fx));
-  }
-  out += "</g>\n";
-  out += "<g class=\"tick-labels\" fill=\"#000000\">\n";
-  for (std::size_t i = 0; i < nx; i += x_stride) {
-    AppendText(out, px_x(xa.centres[i]), fy + fh + kTick + kTickFont + 2.0, kTickFont, "middle",
-               TickLabel(spec.x[i]));
-  }
-  for (std::size_t j = 0; j < ny; j += y_stride) {
-    AppendText(out, fx - kTick - 3.0, px_y(ya.centres[j]) + kTickFont * 0.35, kTickFont, "end",
-               TickLabel(spec.y[j]));
-  }
-  out += "</g>\n";
-  if (!spec.x_label.empty()) {
-    AppendText(out, fx + fw / 2.0, fy + fh + kBottom - 14.0, kAxisLabelFont, "middle",
-               spec.x_label + (spec.log_x ? " (log scale)" : ""), " class=\"x-label\"");
-  }
-  if (!spec.y_label.empty()) {
-    out += fmt::format(
-        "<text class=\"y-label\" x=\"0\" y=\"0\" font-size=\"{}\" text-anchor=\"middle\" "
-        "transform=\"translate({},{}) rotate(-90)\">{}</text>\n",
-        Px(kAxisLabelFont), Px(kYLabelX), Px(fy + fh / 2.0),
-        XmlEscape(spec.y_label + (spec.log_y ? " (log scale)" : "")));
-  }
-
-  // Contour.
-  if (!contour.empty()) {
-    std::vector<std::string> points;
-    for (const auto& line : contour) {
-      std::string p;
-      for (std::size_t k = 0; k < line.size(); ++k) {
-        if (k > 0) p += ' ';
-        p += Px(px_x(line[k].first)) + "," + Px(px_y(line[k].second));
-      }
-      points.push_back(std::move(p));
-    }
-    out += fmt::format("<g class=\"contour\" clip-path=\"url(#{}-clip)\" fill=\"none\" "
-                       "stroke-linejoin=\"round\" stroke-linecap=\"round\">\n",
-                       spec.id);
-    for (const std::string& p : points) {
-      out += fmt::format("<polyline class=\"contour-halo\" stroke=\"#ffffff\" "
-                         "stroke-width=\"4\" points=\"{}\"/>\n",
-                         p);
-    }
-    for (const std::string& p : points) {
-      out += fmt::format("<polyline class=\"contour-line\" stroke=\"#000000\" "
-                         "stroke-width=\"2\" points=\"{}\"/>\n",
-                         p);
-    }
-    out += "</g>\n";
-  }
-
-  // Colour bar.
-  out += "<g class=\"colour-bar\">\n";
-  out += fmt::format(
-      "<rect class=\"colour-bar-fill\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" "
-      "fill=\"url(#{}-cmap)\" stroke=\"#000000\" stroke-width=\"1\"/>\n",
-      Px(bar_x), Px(fy), Px(kBarWidth), Px(fh), spec.id);
-  for (const AxisTick& t : bar_ticks) {
-    if (!t.major) continue;
-    const double ty = fy + (1.0 - bar_scale.Fraction(t.value)) * fh;
-    out += fmt::format("<line x1=\"{0}\" y1=\"{2}\" x2=\"{1}\" y2=\"{2}\" stroke=\"#000000\" "
-                       "stroke-width=\"1\"/>\n",
-                       Px(bar_x + kBarWidth), Px(bar_x + kBarWidth + kTick), Px(ty));
-    if (!t.label.empty()) {
-      AppendText(out, bar_x + kBarWidth + kTick + 3.0, ty + kTickFont * 0.35, kTickFont, "start",
-                 t.label);
-    }
-  }
-  if (!spec.value_label.empty()) {
-    out += fmt::format(
-        "<text class=\"colour-bar-label\" x=\"0\" y=\"0\" font-size=\"{}\" text-anchor=\"middle\" "
-        "transform=\"translate({},{}) rotate(-90)\">{}</text>\n",
-        Px(kAxisLabelFont), Px(bar_label_x), Px(fy + fh / 2.0), XmlEscape(spec.value_label));
-  }
-  out += "</g>\n";
-
-  // Legend.
-  out += "<g class=\"legend\">\n";
-  out += fmt::format(
-      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\" stroke=\"#808080\" "
-      "stroke-width=\"0.8\"/>\n",
-      Px(column_x), Px(fy), Px(column_width), Px(legend_height));
-  for (std::size_t k = 0; k < legend.size(); ++k) {
-    const double row_y = fy + kLegendPad / 2.0 + (static_cast<double>(k) + 0.5) * kLegendRow;
-    const double x0 = column_x + kLegendPad;
-    out += "<g class=\"legend-entry\">";
-    if (k == 0) {
-      out += fmt::format(
-          "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"12\" fill=\"url(#{}-nan)\" "
-          "stroke=\"#808080\" stroke-width=\"0.5\"/>",
-          Px(x0), Px(row_y - 6.0), Px(kLegendSample), spec.id);
-    } else {
-      out += fmt::format(
-          "<line x1=\"{0}\" y1=\"{2}\" x2=\"{1}\" y2=\"{2}\" stroke=\"#000000\" "
-          "stroke-width=\"2\"/>",
-          Px(x0), Px(x0 + kLegendSample), Px(row_y));
-    }
-    out += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\" text-anchor=\"start\">{}</text>",
-                       Px(x0 + kLegendSample + kLegendPad), Px(row_y + kLegendFont * 0.35),
-                       Px(kLegendFont), XmlEscape(legend[k]));
-    out += "</g>\n";
-  }
-  out += "</g>\n";
-
-  if (!spec.notes.empty()) {
-    out += "<g class=\"notes\" fill=\"#000000\">\n";
-    for (std::size_t k = 0; k < spec.notes.size(); ++k) {
-      AppendText(out, column_x, notes_top + (static_cast<double>(k) + 0.8) * kNotesRow, kNotesFont,
-                 "start", spec.notes[k]);
-    }
-    out += "</g>\n";
-  }
+  AppendDefs(out, spec.id, frame);
+  internal::AppendBackground(out, width, height);
+  internal::AppendPlotTitles(out, frame, width, spec.title, spec.subtitle);
+  AppendCells(out, spec, xa, ya, px_x, px_y, range);
+  internal::AppendPlotFrame(out, frame);
+  internal::AppendTicks(
+      out, frame, CentreMarks(xa, spec.x, LabelStride(xa, frame.w, max_x_label + 6.0), px_x),
+      CentreMarks(ya, spec.y, LabelStride(ya, frame.h, kTickFont + 3.0), px_y), kTick);
+  internal::AppendAxisLabels(
+      out, frame, spec.x_label.empty() ? "" : spec.x_label + (spec.log_x ? " (log scale)" : ""),
+      spec.y_label.empty() ? "" : spec.y_label + (spec.log_y ? " (log scale)" : ""));
+  AppendContour(out, spec.id, contour, px_x, px_y);
+  AppendColourBar(out, spec, frame, bar_x, bar_label_x, bar_scale);
+  internal::AppendLegend(out, column_x, frame.y, column_width, kLegendSample, legend);
+  internal::AppendNotes(out, column_x, notes_top, spec.notes);
   out += "</svg>\n";
   return out;
 }

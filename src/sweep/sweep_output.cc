@@ -377,9 +377,9 @@ std::string NoPlotReason(const SweepResults& r) {
                      r.parameters.size());
 }
 
-std::vector<report::OutputFile> RenderSweepOutputs(const SweepResults& r,
+std::vector<core::OutputFile> RenderSweepOutputs(const SweepResults& r,
                                                    std::optional<double> boundary) {
-  std::vector<report::OutputFile> files;
+  std::vector<core::OutputFile> files;
   files.push_back({"results.csv", RenderCsv(r)});
   files.push_back({"results.json", ToJson(r).dump(2, ' ', false,
                                                   nlohmann::json::error_handler_t::replace) +
@@ -396,10 +396,10 @@ std::vector<report::OutputFile> RenderSweepOutputs(const SweepResults& r,
 
 std::vector<std::string> WriteSweepOutputs(const SweepResults& r, const std::filesystem::path& dir,
                                            std::optional<double> boundary) {
-  const std::vector<report::OutputFile> files = RenderSweepOutputs(r, boundary);
-  report::WriteOutputFiles(files, dir);
+  const std::vector<core::OutputFile> files = RenderSweepOutputs(r, boundary);
+  core::WriteOutputFiles(files, dir);
   std::vector<std::string> names;
-  for (const report::OutputFile& f : files) names.push_back(f.name);
+  for (const core::OutputFile& f : files) names.push_back(f.name);
   return names;
 }
 

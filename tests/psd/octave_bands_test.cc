@@ -1,7 +1,7 @@
 #include "railfreq/psd/octave_bands.h"
 
 #include <cmath>
-#include <regex>
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -10,7 +10,6 @@
 
 #include "railfreq/psd/spectral_integrals.h"
 #include "support/compare_matrices.h"
-#include "support/xml_check.h"
 
 namespace railfreq::psd {
 namespace {
@@ -90,7 +89,7 @@ TEST(OctaveBands, EdgeOnTheRangeLimitDoesNotAddAnEmptyBand) {
   EXPECT_EQ(BandFractionLabel(1.5), "2/3");
 }
 
-TEST(OctaveBands, CsvAndBarGraph) {
+TEST(OctaveBands, Csv) {
   std::vector<double> f, g;
   Spectrum(&f, &g);
   const std::vector<OctaveBand> bands = Bands(2.0, 0.5, 20.0);
@@ -99,24 +98,6 @@ TEST(OctaveBands, CsvAndBarGraph) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "band_index,f_lower_Hz,f_centre_Hz,f_upper_Hz,mean_square_(m/s2)2,rms_m/s2");
   EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), bands.size() + 1);
-
-  BandBarGraphSpec spec;
-  spec.title = "Car body <z> & ride";
-  spec.y_label = "Mean square ((m/s²)²)";
-  spec.bands = bands;
-  spec.values = ms;
-  spec.values[1] = std::nan("");
-  spec.notes = {"1/2-octave bands, base 2, f_r = 1000 Hz"};
-  const std::string svg = RenderBandBarGraphSvg(spec);
-  EXPECT_TRUE(railfreq::testing::IsWellFormedXml(svg));
-  EXPECT_NE(svg.find("Car body &lt;z&gt; &amp; ride"), std::string::npos);
-  EXPECT_NE(svg.find("Frequency (Hz)"), std::string::npos);
-  const std::regex bar("<rect class=\"bar\"");
-  const auto n_bars = std::distance(std::sregex_iterator(svg.begin(), svg.end(), bar),
-                                    std::sregex_iterator());
-  EXPECT_EQ(static_cast<std::size_t>(n_bars), bands.size() - 1);  // the NaN has no bar
-  spec.log_y = true;
-  EXPECT_TRUE(railfreq::testing::IsWellFormedXml(RenderBandBarGraphSvg(spec)));
 }
 
 TEST(OctaveBands, InvalidInputsThrowWithMessages) {
@@ -134,12 +115,6 @@ TEST(OctaveBands, InvalidInputsThrowWithMessages) {
   EXPECT_NE(message([] { Bands(4.0, 1e-300, 1e300); }).find("more than"), std::string::npos);
   EXPECT_NE(message([] { BandMeanSquaresCsv(Bands(1.0, 1, 10), {1.0}, "u", "v"); }).find("values"),
             std::string::npos);
-  BandBarGraphSpec spec;
-  EXPECT_NE(message([&] { RenderBandBarGraphSvg(spec); }).find("no bands"), std::string::npos);
-  spec.bands = Bands(1.0, 1, 10);
-  spec.values.assign(spec.bands.size(), 1.0);
-  spec.id = "bad id";
-  EXPECT_NE(message([&] { RenderBandBarGraphSvg(spec); }).find("id"), std::string::npos);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
 /// n-th octave bands (RAILPL, TSC report §3: mean square per band for n = 1, 3/4, 2/3,
-/// 1/2, 1/3, 1/4) and their CSV table and SVG bar graph.
+/// 1/2, 1/3, 1/4) and their CSV table (the bar graph is report/band_bar_graph.h).
 ///
 /// A band of 1/b octave, b ∈ {1, 4/3, 3/2, 2, 3, 4} (n = 1/b), index k ∈ ℤ:
 ///   f_c = f_r · r^(k/b),  f_lower = f_r · r^((2k−1)/(2b)),  f_upper = f_r · r^((2k+1)/(2b)),
@@ -11,9 +11,7 @@
 /// the 1/3-octave centre near 1 Hz at 1000·2^(−10) = 0.9765625 Hz (nominal "1 Hz"), base 10
 /// at exactly 1 Hz; the two differ by 0.24 % per octave away from 1000 Hz. Adjacent bands
 /// share their edge exactly (the same expression), so they tile the frequency axis.
-#include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace railfreq::psd {
@@ -60,31 +58,5 @@ std::vector<double> BandMeanSquares(const std::vector<double>& f_hz, const std::
 std::string BandMeanSquaresCsv(const std::vector<OctaveBand>& bands,
                                const std::vector<double>& mean_squares, const std::string& unit,
                                const std::string& rms_unit);
-
-struct BandBarGraphSpec {
-  std::string title;
-  std::string subtitle;
-  std::string y_label;                ///< with unit, e.g. "Mean square ((m/s²)²)"
-  std::vector<OctaveBand> bands;
-  std::vector<double> values;         ///< one per band (mean square)
-  bool log_y = false;                 ///< linear from 0 by default
-  std::optional<std::pair<double, double>> y_range;
-  std::vector<std::string> notes;     ///< conventions and inputs, one line each
-  double plot_width_px = 560.0;
-  double plot_height_px = 400.0;
-  std::string id = "railfreq-bars";   ///< element-id prefix; letters, digits, '-', '_'
-};
-
-/// Standalone SVG bar graph: log frequency axis "Frequency (Hz)" (decades from
-/// AxisScale::FromData of the band edges), one bar per band from its lower to its upper
-/// edge and from the bottom of the y axis to its value, with the conventions of
-/// svg_plot.h (px formula, two-decimal coordinates, XML-escaped text). Structure:
-///   <rect class="plot-frame"/>, <g class="grid">, <g class="ticks">, <g class="tick-labels">,
-///   <g class="bars"> <rect class="bar" data-index="k" data-centre-hz data-value …/>…
-///   <g class="notes">. A value that cannot be shown (≤ 0 on a log axis, not finite) has
-///   no bar.
-/// @throws std::invalid_argument if bands and values differ in size, there are no bands,
-///         the id or plot size is invalid, or y_range is invalid (see AxisScale).
-std::string RenderBandBarGraphSvg(const BandBarGraphSpec& spec);
 
 }  // namespace railfreq::psd

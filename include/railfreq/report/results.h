@@ -19,7 +19,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "railfreq/report/output_files.h"
+#include "railfreq/core/atomic_output.h"
+#include "railfreq/report/output_files.h"   // transitional: report::OutputFile
+#include "railfreq/report/band_bar_graph.h" // transitional: for psd::RenderBandBarGraphSvg callers
 #include "railfreq/report/svg_plot.h"
 
 namespace railfreq::report {
@@ -56,7 +58,7 @@ struct Results {
   std::vector<std::string> plot_notes;
   /// Further files written beside the others (e.g. octave-band tables and bar graphs):
   /// plain names, not clashing with results.json or the family and figure files.
-  std::vector<OutputFile> extra_files;
+  std::vector<core::OutputFile> extra_files;
 };
 
 /// Checks everything WriteResults relies on:

@@ -14,13 +14,13 @@
 ///   aligned), and so does the header of a column of numbers. A table without rows is a
 ///   <p class="empty"> line.
 ///   Figures: <figure><svg …>…</svg><figcaption>…</figcaption></figure>.
-#include <complex>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "railfreq/report/plan_view.h"
 #include "railfreq/report/svg_plot.h"
 
 namespace railfreq::report {
@@ -29,14 +29,6 @@ struct ReportTable {
   std::string caption;
   std::vector<std::string> header;            ///< column titles with units, e.g. "Frequency (Hz)"
   std::vector<std::vector<std::string>> rows; ///< already formatted cells
-};
-
-/// One body in plan view (x forward, y left) for the mode-shape drawing.
-struct PlanViewBody {
-  std::string name;
-  double x_m = 0.0, y_m = 0.0;          ///< centre in the vehicle frame
-  double length_m = 1.0, width_m = 1.0; ///< outline drawn as a rectangle, each > 0
-  std::complex<double> lateral_m{0.0, 0.0}, yaw_rad{0.0, 0.0};  ///< mode-shape components
 };
 
 struct StabilityReport {
@@ -65,22 +57,6 @@ struct StabilityReport {
   std::string plan_view_id = "onset-shape";  ///< id prefix of the plan-view SVG
 };
 
-/// The plan-view mode-shape drawing (standalone SVG, with a viewBox), x to the right
-/// (forward), y up (left), equal scales. Each body: its outline at rest
-///   <polygon class="rest-outline" data-body="i" …/>   thin grey
-/// and displaced by the real part of the shape,
-///   <polygon class="displaced" data-body="i" …/>
-/// centre moved laterally by s·Re(lateral_m) and the rectangle rotated about its centre
-/// by s·Re(yaw_rad), where the drawing scale s makes the largest displacement of any
-/// corner, |(−Re ψ·r_y, Re y + Re ψ·r_x)| for corner offsets (r_x, r_y), equal to
-/// scale_fraction × the vehicle's width (the y extent of all outlines at rest). Body
-/// names label the outlines; <g class="notes"> states the scale.
-/// @throws std::invalid_argument if id is empty or not letters, digits, '-', '_'; a
-///         length or width is not > 0 and finite, a position or shape component is not
-///         finite, or scale_fraction is not in (0, 10].
-std::string RenderPlanView(const std::vector<PlanViewBody>& bodies, const std::string& id,
-                           double scale_fraction = 0.3);
-
 /// The HTML5 document (UTF-8): <h1> title, a generated-by line, then sections in this
 /// order, each a <section id="..."> with an <h2>: "summary", "model" (bodies + suspension
 /// tables), "contact", "eigenvalues" (eigen table, real roots), "plots" (each inlined SVG
@@ -91,8 +67,9 @@ std::string RenderPlanView(const std::vector<PlanViewBody>& bodies, const std::s
 ///         plots share an id (or one equals plan_view_id), or RenderSvg/RenderPlanView throw.
 std::string RenderStabilityReportHtml(const StabilityReport& report);
 
-/// Writes the document atomically: a temporary file in the same directory, then a rename
-/// over `file` (an existing file is replaced). The directory is not created.
+/// Writes the document atomically (core::WriteFileAtomically: a temporary file in the same
+/// directory, then a rename over `file`; an existing file is replaced). The directory is not
+/// created.
 /// @throws std::invalid_argument as RenderStabilityReportHtml (before any I/O);
 ///         std::runtime_error on I/O failure (e.g. the directory does not exist), leaving
 ///         no partial or temporary file.

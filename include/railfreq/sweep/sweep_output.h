@@ -30,7 +30,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "railfreq/report/output_files.h"
+#include "railfreq/core/atomic_output.h"
 #include "railfreq/sweep/sweep_runner.h"
 
 namespace railfreq::sweep {
@@ -63,10 +63,10 @@ std::string NoPlotReason(const SweepResults& results);
 
 /// results.csv, results.json and the plot (if any), contents ready to write.
 /// @throws std::runtime_error if the plot cannot be rendered.
-std::vector<report::OutputFile> RenderSweepOutputs(const SweepResults& results,
+std::vector<core::OutputFile> RenderSweepOutputs(const SweepResults& results,
                                                    std::optional<double> boundary);
 
-/// Writes RenderSweepOutputs into `dir` atomically (report::WriteOutputFiles: staged in a
+/// Writes RenderSweepOutputs into `dir` atomically (core::WriteOutputFiles: staged in a
 /// sibling directory and moved into place when complete). Returns the file names written.
 /// @throws std::runtime_error on I/O failure.
 std::vector<std::string> WriteSweepOutputs(const SweepResults& results,

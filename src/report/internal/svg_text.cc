@@ -38,12 +38,12 @@ bool ValidId(std::string_view id) {
 }
 
 void AppendSvgOpening(std::string& out, double width, double height, std::string_view title,
-                      std::string_view subtitle) {
+                      std::string_view subtitle, std::string_view id) {
   out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out += fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"{0}\" height=\"{1}\" "
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\"{2} width=\"{0}\" height=\"{1}\" "
       "viewBox=\"0 0 {0} {1}\" font-family=\"DejaVu Sans, Arial, Helvetica, sans-serif\">\n",
-      Px(width), Px(height));
+      Px(width), Px(height), id.empty() ? std::string() : fmt::format(" id=\"{}\"", id));
   if (!title.empty()) out += fmt::format("<title>{}</title>\n", XmlEscape(title));
   if (!subtitle.empty()) out += fmt::format("<desc>{}</desc>\n", XmlEscape(subtitle));
 }
@@ -52,17 +52,6 @@ void AppendText(std::string& out, double x, double y, double font, const char* a
                 std::string_view text, std::string_view extra) {
   out += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"{}\" text-anchor=\"{}\"{}>{}</text>\n",
                      Px(x), Px(y), Px(font), anchor, extra, XmlEscape(text));
-}
-
-void AppendTitles(std::string& out, double cx, std::string_view title, std::string_view subtitle) {
-  if (!title.empty()) {
-    AppendText(out, cx, kTitleBaseline, kTitleFont, "middle", title,
-               " font-weight=\"bold\" class=\"title\"");
-  }
-  if (!subtitle.empty()) {
-    AppendText(out, cx, kTitleBaseline + kSubtitleStep, kSubtitleFont, "middle", subtitle,
-               " class=\"subtitle\"");
-  }
 }
 
 }  // namespace railfreq::report::internal

@@ -1,5 +1,6 @@
 #pragma once
-// Small SVG writing helpers shared by the plot, heat-map and report writers.
+// Small SVG writing helpers shared by every SVG writer of report/ (plot_axes.h builds the
+// shared plot layout on them).
 #include <string>
 #include <string_view>
 
@@ -7,12 +8,6 @@ namespace railfreq::report::internal {
 
 /// Coordinates are clamped to ±this (px) before formatting.
 inline constexpr double kMaxCoordinate = 1e6;
-/// Title block shared by the plot writers (px): baseline of the title, the subtitle's
-/// offset below it, and their font sizes.
-inline constexpr double kTitleBaseline = 30.0;
-inline constexpr double kSubtitleStep = 18.0;
-inline constexpr double kTitleFont = 16.0;
-inline constexpr double kSubtitleFont = 12.0;
 /// Average advance of a glyph relative to the font size (sans-serif), for layout only.
 inline constexpr double kGlyphAdvance = 0.6;
 
@@ -25,13 +20,10 @@ std::size_t CodePoints(std::string_view text);
 double TextWidth(std::string_view text, double font);
 /// Element-id prefix check: non-empty, letters, digits, '-', '_' only.
 bool ValidId(std::string_view id);
-/// Appends the XML declaration, the opening <svg> element (width, height, viewBox, font
-/// family) and, when not empty, <title> and <desc> (escaped).
+/// Appends the XML declaration, the opening <svg> element (id when not empty, width, height,
+/// viewBox, font family) and, when not empty, <title> and <desc> (escaped).
 void AppendSvgOpening(std::string& out, double width, double height, std::string_view title,
-                      std::string_view subtitle);
-/// Appends the title (bold, class "title") and subtitle (class "subtitle") centred at x = cx,
-/// each only when not empty.
-void AppendTitles(std::string& out, double cx, std::string_view title, std::string_view subtitle);
+                      std::string_view subtitle, std::string_view id = {});
 /// Appends <text x y font-size text-anchor extra>escaped text</text>\n.
 void AppendText(std::string& out, double x, double y, double font, const char* anchor,
                 std::string_view text, std::string_view extra = {});
