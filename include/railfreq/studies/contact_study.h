@@ -44,18 +44,19 @@
 #include "railfreq/contact/creep_coefficients.h"
 #include "railfreq/contact/delta_r_function.h"
 #include "railfreq/contact/equivalent_conicity.h"
+#include "railfreq/core/atomic_output.h"
 #include "railfreq/report/results.h"
 
-namespace railfreq::contact {
+namespace railfreq::studies {
 
 struct ContactRunInputs {
   std::string title;
   /// Profiles mode: the wheelset and track, the lateral grid and the search options.
-  std::optional<WheelsetTrackSetup> setup;
+  std::optional<contact::WheelsetTrackSetup> setup;
   std::vector<double> y_m;                 ///< ascending (SymmetricGrid)
-  ContactSearchOptions search;
+  contact::ContactSearchOptions search;
   /// Δr mode: the function itself.
-  std::optional<DeltaRFunction> delta_r;
+  std::optional<contact::DeltaRFunction> delta_r;
   /// Both: amplitudes ŷ (> 0) and e0, r0 for the wavelength (unset: profiles mode uses
   /// ContactGeometry::HalfNominalContactDistance and the mean nominal radius; Δr mode
   /// 0.75 m and 0.46 m).
@@ -65,25 +66,20 @@ struct ContactRunInputs {
   /// Hertz patch and Kalker coefficients at every contact (profiles mode): the normal force
   /// on each contact, N > 0.
   std::optional<double> normal_load_n;
-  KalkerCreepOptions kalker;
+  contact::KalkerCreepOptions kalker;
   /// Echoed in results.json `inputs` (SI, names with units) and printed.
   nlohmann::json inputs = nlohmann::json::object();
   nlohmann::json input_units = nlohmann::json::object();
   std::vector<std::string> notes;          ///< e.g. from the profile readers
 };
 
-struct OutputFile {
-  std::string name;
-  std::string content;
-};
-
 struct ContactRun {
   report::Results results;
-  std::vector<OutputFile> files;           ///< CSV and SVG files besides results.json
-  std::optional<ContactGeometry> geometry;
-  ContactTable table;
-  std::optional<DeltaRFunction> delta_r;
-  std::vector<ConicityPoint> kinematic, regression;
+  std::vector<core::OutputFile> files;     ///< CSV and SVG files besides results.json
+  std::optional<contact::ContactGeometry> geometry;
+  contact::ContactTable table;
+  std::optional<contact::DeltaRFunction> delta_r;
+  std::vector<contact::ConicityPoint> kinematic, regression;
   double e0_m = 0.0, r0_m = 0.0;
   int patches_skipped = 0;                 ///< non-Hertzian (conformal) contacts
 };
@@ -97,12 +93,8 @@ ContactRun RunContact(const ContactRunInputs& inputs);
 /// every two-point contact), conicity table.
 void PrintContactReport(std::ostream& out, const ContactRun& run, int print_every = 5);
 
-/// Writes results.json and the files atomically into `dir` (see the file comment).
+/// Writes results.json and the files atomically into `dir` (core::WriteOutputFiles).
 /// @throws std::runtime_error on I/O failure (nothing is left behind).
 void WriteContactOutputs(const ContactRun& run, const std::filesystem::path& dir);
 
-/// Parses a rail inclination "1/40", "1:40", "0.025" (a slope), "0": returns atan(slope).
-/// @throws std::invalid_argument naming the text otherwise (slope must be in [0, 0.2)).
-double ParseInclination(const std::string& text);
-
-}  // namespace railfreq::contact
+}  // namespace railfreq::studies

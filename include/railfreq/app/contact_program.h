@@ -4,15 +4,16 @@
 ///                    --gauge MM --inclination 1/40 [options] [--out DIR]
 ///   railfreq-contact --delta-r FILE [--y-start MM --y-step MM] [options] [--out DIR]
 /// Every option is described by --help. Lengths on the command line and in the files are in
-/// mm; everything inside and in results.json is SI unless the key says _mm.
+/// mm; everything inside and in results.json is SI unless the key says _mm. The run itself
+/// is studies::RunContact (studies/contact_study.h).
 /// Exit codes (README's program contract): 0 success; 1 usage error (unknown or
 /// inconsistent options, a value out of range: the message names the option) or I/O error
 /// writing the outputs; 2 input file error ("file:line: error: …"); 3 numerical failure
 /// (contact search). Nothing is written unless the whole run succeeded.
 #include <ostream>
 
-namespace railfreq::contact {
+namespace railfreq::app {
 
 int ContactProgramMain(int argc, char** argv, std::ostream& out, std::ostream& err);
 
-}  // namespace railfreq::contact
+}  // namespace railfreq::app
