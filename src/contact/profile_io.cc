@@ -99,6 +99,48 @@ struct SimpackKey {
   bool given = false;
 };
 
+/// Keys with numeric values that the reader applies (see profile_io.h).
+class SimpackKeys {
+ public:
+  SimpackKeys() {
+    for (const char* k :
+         {"version", "type", "approx.smooth", "point.dist.min", "shift.y", "shift.z", "rotate",
+          "bound.y.min", "bound.y.max", "bound.z.min", "bound.z.max", "mirror.y", "mirror.z",
+          "inversion", "units.len.f", "units.ang.f"}) {
+      keys_.push_back({k, SimpackKey{}});
+    }
+  }
+  /// The key of that name, or null if the reader does not apply it.
+  SimpackKey* Find(const std::string& name) {
+    for (auto& kv : keys_) {
+      if (kv.first == name) return &kv.second;
+    }
+    return nullptr;
+  }
+  const SimpackKey& operator[](const std::string& name) const {
+    for (const auto& kv : keys_) {
+      if (kv.first == name) return kv.second;
+    }
+    throw std::logic_error("unknown SIMPACK key " + name);
+  }
+  /// The value if given, else `fallback`.
+  double Or(const std::string& name, double fallback) const {
+    const SimpackKey& k = (*this)[name];
+    return k.given ? k.value : fallback;
+  }
+
+ private:
+  std::vector<std::pair<std::string, SimpackKey>> keys_;
+};
+
+/// What the blocks of a SIMPACK file hold, before the keys are applied.
+struct SimpackBlocks {
+  SimpackKeys keys;
+  std::vector<double> y, z;
+  std::vector<int> lines_of_points;
+  std::string comment;
+};
+
 /// Removes a '!' comment (outside quotes).
 std::string_view StripComment(std::string_view line) {
   bool quoted = false;
@@ -109,231 +151,262 @@ std::string_view StripComment(std::string_view line) {
   return line;
 }
 
-}  // namespace
+std::string Lower(std::string_view text) {
+  std::string lower(text);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return lower;
+}
 
-ProfilePoints ParseSimpackProfile(std::string_view text, const std::string& file_name) {
-  ProfilePoints out;
-  out.file = file_name;
-  Section section = Section::kNone;
-  bool seen_header = false, seen_spline = false, seen_points = false, points_closed = false;
-  int section_line = 0;
-  // Keys with numeric values that the reader applies (see profile_io.h).
-  const char* const kNumericKeys[] = {"version",     "type",        "approx.smooth",
-                                      "point.dist.min", "shift.y",  "shift.z",
-                                      "rotate",      "bound.y.min", "bound.y.max",
-                                      "bound.z.min", "bound.z.max", "mirror.y",
-                                      "mirror.z",    "inversion",   "units.len.f",
-                                      "units.ang.f"};
-  std::vector<std::pair<std::string, SimpackKey>> keys;
-  for (const char* k : kNumericKeys) keys.push_back({k, SimpackKey{}});
-  auto key = [&](const std::string& name) -> SimpackKey& {
-    for (auto& kv : keys) {
-      if (kv.first == name) return kv.second;
+const char* BeginName(Section s) {
+  return s == Section::kPoint    ? "point.begin"
+         : s == Section::kHeader ? "header.begin"
+                                 : "spline.begin";
+}
+
+/// The nesting of the header.begin/end, spline.begin/end, point.begin/end lines.
+class SectionTracker {
+ public:
+  explicit SectionTracker(const std::string& file_name) : file_name_(file_name) {}
+  Section section() const { return section_; }
+
+  /// Moves from `inside` to `next` at the line `name`; throws if `inside` is not open.
+  void Open(Section inside, Section next, const char* name, int line_no) {
+    if (section_ != inside) {
+      if (section_ == Section::kPoint || (section_ == Section::kHeader && inside != section_) ||
+          (section_ == Section::kSpline && inside == Section::kNone)) {
+        throw ProfileError(file_name_, section_line_,
+                           fmt::format("'{}' is not closed before '{}' (line {})",
+                                       BeginName(section_), name, line_no));
+      }
+      throw ProfileError(file_name_, line_no,
+                         fmt::format("'{}' outside its enclosing block", name));
     }
-    throw std::logic_error("unknown SIMPACK key " + name);
-  };
-  std::vector<double> y, z;
-  std::vector<int> lines_of_points;
+    section_ = next;
+    section_line_ = line_no;
+  }
 
+  /// Handles a block line ("header.begin", …): true if `lower` is one.
+  bool Handle(const std::string& lower, int line_no, bool* seen_spline, bool* seen_points,
+              bool* points_closed) {
+    if (lower == "header.begin") {
+      Open(Section::kNone, Section::kHeader, "header.begin", line_no);
+    } else if (lower == "header.end") {
+      Open(Section::kHeader, Section::kNone, "header.end", line_no);
+    } else if (lower == "spline.begin") {
+      Open(Section::kNone, Section::kSpline, "spline.begin", line_no);
+      *seen_spline = true;
+    } else if (lower == "spline.end") {
+      Open(Section::kSpline, Section::kNone, "spline.end", line_no);
+    } else if (lower == "point.begin") {
+      Open(Section::kSpline, Section::kPoint, "point.begin", line_no);
+      if (*seen_points) throw ProfileError(file_name_, line_no, "a second 'point.begin' block");
+      *seen_points = true;
+    } else if (lower == "point.end") {
+      Open(Section::kPoint, Section::kSpline, "point.end", line_no);
+      *points_closed = true;
+    } else {
+      return false;
+    }
+    return true;
+  }
+
+  /// At the end of the file: every block is closed.
+  void CheckClosed() const {
+    if (section_ == Section::kNone) return;
+    throw ProfileError(
+        file_name_, section_line_,
+        fmt::format("'{}' is not closed before the end of the file", BeginName(section_)));
+  }
+
+ private:
+  const std::string& file_name_;
+  Section section_ = Section::kNone;
+  int section_line_ = 0;
+};
+
+/// A "y z [weight]" line of the point block.
+void ReadPointLine(std::string_view line, int line_no, const std::string& file_name,
+                   SimpackBlocks* blocks) {
+  const std::vector<std::string_view> fields = SplitFields(line);
+  if (fields.size() < 2 || fields.size() > 3) {
+    throw ProfileError(
+        file_name, line_no,
+        fmt::format("expected a point \"y z [weight]\", found {} fields", fields.size()));
+  }
+  double v[3] = {0.0, 0.0, 1.0};
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    if (!ParseNumber(fields[k], &v[k])) {
+      throw ProfileError(file_name, line_no,
+                         fmt::format("{} value \"{}\" is not a finite number",
+                                     k == 0   ? "y"
+                                     : k == 1 ? "z"
+                                              : "weight",
+                                     fields[k]));
+    }
+  }
+  blocks->y.push_back(v[0]);
+  blocks->z.push_back(v[1]);
+  blocks->lines_of_points.push_back(line_no);
+}
+
+/// A "key = value" line of the header or spline block.
+void ReadKeyLine(std::string_view line, int line_no, Section section, const std::string& file_name,
+                 SimpackBlocks* blocks) {
+  const std::size_t eq = line.find('=');
+  if (eq == std::string_view::npos) {
+    throw ProfileError(file_name, line_no,
+                       fmt::format("expected \"key = value\", found \"{}\"", line));
+  }
+  const std::string name = Lower(Trim(line.substr(0, eq)));
+  const std::string_view value = Trim(line.substr(eq + 1));
+  if (name == "comment") {
+    std::string_view v = value;
+    if (v.size() >= 2 && (v.front() == '\'' || v.front() == '"')) v = v.substr(1, v.size() - 2);
+    blocks->comment = std::string(Trim(v));
+    return;
+  }
+  // `type` and `version` belong to the header; the spline block has its own `type`
+  // (of the original data file), which is ignored.
+  const bool header_key = name == "type" || name == "version";
+  if (header_key != (section == Section::kHeader)) return;
+  SimpackKey* key = blocks->keys.Find(name);
+  if (key == nullptr) return;  // other keys (file, file.mtime, …) are ignored
+  double v = 0.0;
+  if (!ParseNumber(value, &v)) {
+    throw ProfileError(file_name, line_no,
+                       fmt::format("{}: value \"{}\" is not a finite number", name, value));
+  }
+  *key = SimpackKey{v, line_no, true};
+}
+
+SimpackBlocks ReadSimpackBlocks(std::string_view text, const std::string& file_name) {
+  SimpackBlocks blocks;
+  SectionTracker sections(file_name);
+  bool seen_spline = false, seen_points = false, points_closed = false;
   const std::vector<std::string_view> lines = SplitLines(text);
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const int line_no = static_cast<int>(i) + 1;
     const std::string_view line = Trim(StripComment(lines[i]));
     if (line.empty()) continue;
-    std::string lower(line);
-    std::transform(lower.begin(), lower.end(), lower.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    auto open_section = [&](Section inside, Section next, const char* name) {
-      if (section != inside) {
-        if (section == Section::kPoint || (section == Section::kHeader && inside != section) ||
-            (section == Section::kSpline && inside == Section::kNone)) {
-          const char* open = section == Section::kPoint    ? "point.begin"
-                             : section == Section::kHeader ? "header.begin"
-                                                           : "spline.begin";
-          throw ProfileError(file_name, section_line,
-                             fmt::format("'{}' is not closed before '{}' (line {})", open, name,
-                                         line_no));
-        }
-        throw ProfileError(file_name, line_no,
-                           fmt::format("'{}' outside its enclosing block", name));
-      }
-      section = next;
-      section_line = line_no;
-    };
-    if (lower == "header.begin") {
-      open_section(Section::kNone, Section::kHeader, "header.begin");
-      seen_header = true;
-      continue;
-    }
-    if (lower == "header.end") {
-      open_section(Section::kHeader, Section::kNone, "header.end");
-      continue;
-    }
-    if (lower == "spline.begin") {
-      open_section(Section::kNone, Section::kSpline, "spline.begin");
-      seen_spline = true;
-      continue;
-    }
-    if (lower == "spline.end") {
-      open_section(Section::kSpline, Section::kNone, "spline.end");
-      continue;
-    }
-    if (lower == "point.begin") {
-      open_section(Section::kSpline, Section::kPoint, "point.begin");
-      if (seen_points) throw ProfileError(file_name, line_no, "a second 'point.begin' block");
-      seen_points = true;
-      continue;
-    }
-    if (lower == "point.end") {
-      open_section(Section::kPoint, Section::kSpline, "point.end");
-      points_closed = true;
-      continue;
-    }
+    if (sections.Handle(Lower(line), line_no, &seen_spline, &seen_points, &points_closed)) continue;
+    const Section section = sections.section();
     if (section == Section::kPoint) {
-      const std::vector<std::string_view> fields = SplitFields(line);
-      if (fields.size() < 2 || fields.size() > 3) {
-        throw ProfileError(file_name, line_no,
-                           fmt::format("expected a point \"y z [weight]\", found {} fields",
-                                       fields.size()));
-      }
-      double v[3] = {0.0, 0.0, 1.0};
-      for (std::size_t k = 0; k < fields.size(); ++k) {
-        if (!ParseNumber(fields[k], &v[k])) {
-          throw ProfileError(file_name, line_no,
-                             fmt::format("{} value \"{}\" is not a finite number",
-                                         k == 0 ? "y" : k == 1 ? "z" : "weight", fields[k]));
-        }
-      }
-      y.push_back(v[0]);
-      z.push_back(v[1]);
-      lines_of_points.push_back(line_no);
-      continue;
+      ReadPointLine(line, line_no, file_name, &blocks);
+    } else if (section == Section::kHeader || section == Section::kSpline) {
+      ReadKeyLine(line, line_no, section, file_name, &blocks);
+    } else {
+      throw ProfileError(
+          file_name, line_no,
+          fmt::format("unexpected text outside the header and spline blocks: \"{}\"", line));
     }
-    if (section == Section::kHeader || section == Section::kSpline) {
-      const std::size_t eq = line.find('=');
-      if (eq == std::string_view::npos) {
-        throw ProfileError(file_name, line_no,
-                           fmt::format("expected \"key = value\", found \"{}\"", line));
-      }
-      std::string name(Trim(line.substr(0, eq)));
-      std::transform(name.begin(), name.end(), name.begin(),
-                     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-      const std::string_view value = Trim(line.substr(eq + 1));
-      if (name == "comment") {
-        std::string_view v = value;
-        if (v.size() >= 2 && (v.front() == '\'' || v.front() == '"')) v = v.substr(1, v.size() - 2);
-        out.comment = std::string(Trim(v));
-        continue;
-      }
-      // `type` and `version` belong to the header; the spline block has its own `type`
-      // (of the original data file), which is ignored.
-      const bool header_key = name == "type" || name == "version";
-      if (header_key != (section == Section::kHeader)) continue;
-      bool known = false;
-      for (auto& kv : keys) {
-        if (kv.first != name) continue;
-        known = true;
-        double v = 0.0;
-        if (!ParseNumber(value, &v)) {
-          throw ProfileError(file_name, line_no,
-                             fmt::format("{}: value \"{}\" is not a finite number", name, value));
-        }
-        kv.second = SimpackKey{v, line_no, true};
-      }
-      (void)known;  // other keys (file, file.mtime, type of the data file, …) are ignored
-      continue;
-    }
-    throw ProfileError(file_name, line_no,
-                       fmt::format("unexpected text outside the header and spline blocks: \"{}\"",
-                                   line));
   }
-  if (section != Section::kNone) {
-    const char* what = section == Section::kHeader ? "header.begin"
-                       : section == Section::kSpline ? "spline.begin"
-                                                     : "point.begin";
-    throw ProfileError(file_name, section_line,
-                       fmt::format("'{}' is not closed before the end of the file", what));
-  }
+  sections.CheckClosed();
   if (!seen_spline || !seen_points || !points_closed) {
     throw ProfileError(file_name, 0, "no 'spline.begin' … 'point.begin' … 'point.end' block");
   }
-  (void)seen_header;
+  return blocks;
+}
 
-  // Header values.
-  const SimpackKey& type = key("type");
+/// A 0/1 flag key (false if not given).
+bool Flag(const SimpackKeys& keys, const char* name, const std::string& file_name) {
+  const SimpackKey& k = keys[name];
+  if (!k.given) return false;
+  if (k.value != 0.0 && k.value != 1.0) {
+    throw ProfileError(file_name, k.line, fmt::format("{} must be 0 or 1, got {}", name, k.value));
+  }
+  return k.value == 1.0;
+}
+
+/// The keys that say how to read the points rather than move them.
+struct SimpackFrame {
+  bool mirror_y = false, mirror_z = false;
+  double len_f = 1000.0;  ///< units.len.f; SIMPACK's default length unit for profiles is mm
+};
+
+/// The header's `type`, the mirror flags, the units and the checks of the keys that are read
+/// but not applied (notes for those that are ignored).
+SimpackFrame ReadFrameKeys(const SimpackKeys& keys, const std::string& file_name,
+                           ProfilePoints* out) {
+  const SimpackKey& type = keys["type"];
   if (type.given) {
     if (type.value == 0.0) {
-      out.kind = ProfileKind::kRail;
+      out->kind = ProfileKind::kRail;
     } else if (type.value == 1.0) {
-      out.kind = ProfileKind::kWheel;
+      out->kind = ProfileKind::kWheel;
     } else {
       throw ProfileError(file_name, type.line,
                          fmt::format("type must be 0 (rail) or 1 (wheel), got {}", type.value));
     }
   }
-  auto flag = [&](const char* name) {
-    const SimpackKey& k = key(name);
-    if (!k.given) return false;
-    if (k.value != 0.0 && k.value != 1.0) {
-      throw ProfileError(file_name, k.line,
-                         fmt::format("{} must be 0 or 1, got {}", name, k.value));
-    }
-    return k.value == 1.0;
-  };
-  const bool mirror_y = flag("mirror.y");
-  const bool mirror_z = flag("mirror.z");
-  flag("inversion");
-  double len_f = 1000.0;  // SIMPACK's default length unit for profiles is mm
-  if (key("units.len.f").given) {
-    len_f = key("units.len.f").value;
-    if (!(len_f > 0.0)) {
-      throw ProfileError(file_name, key("units.len.f").line,
-                         fmt::format("units.len.f must be positive, got {}", len_f));
+  SimpackFrame frame;
+  frame.mirror_y = Flag(keys, "mirror.y", file_name);
+  frame.mirror_z = Flag(keys, "mirror.z", file_name);
+  Flag(keys, "inversion", file_name);
+  if (keys["units.len.f"].given) {
+    frame.len_f = keys["units.len.f"].value;
+    if (!(frame.len_f > 0.0)) {
+      throw ProfileError(file_name, keys["units.len.f"].line,
+                         fmt::format("units.len.f must be positive, got {}", frame.len_f));
     }
   } else {
-    out.notes.push_back(fmt::format("{}: no units.len.f, assuming mm", file_name));
+    out->notes.push_back(fmt::format("{}: no units.len.f, assuming mm", file_name));
   }
-  if (key("units.ang.f").given && !(key("units.ang.f").value > 0.0)) {
-    throw ProfileError(file_name, key("units.ang.f").line,
-                       fmt::format("units.ang.f must be positive, got {}",
-                                   key("units.ang.f").value));
+  if (keys["units.ang.f"].given && !(keys["units.ang.f"].value > 0.0)) {
+    throw ProfileError(
+        file_name, keys["units.ang.f"].line,
+        fmt::format("units.ang.f must be positive, got {}", keys["units.ang.f"].value));
   }
-  if (key("rotate").given && key("rotate").value != 0.0) {
-    throw ProfileError(file_name, key("rotate").line,
+  if (keys["rotate"].given && keys["rotate"].value != 0.0) {
+    throw ProfileError(file_name, keys["rotate"].line,
                        "rotate != 0 is not supported (give the rail inclination instead)");
   }
-  if (key("approx.smooth").given && key("approx.smooth").value != 0.0) {
-    out.notes.push_back(fmt::format("{}: approx.smooth = {} is not applied (points are "
-                                    "interpolated, not smoothed)",
-                                    file_name, key("approx.smooth").value));
+  if (keys["approx.smooth"].given && keys["approx.smooth"].value != 0.0) {
+    out->notes.push_back(
+        fmt::format("{}: approx.smooth = {} is not applied (points are "
+                    "interpolated, not smoothed)",
+                    file_name, keys["approx.smooth"].value));
   }
+  return frame;
+}
 
-  // 1. point.dist.min
-  const double dist_min = key("point.dist.min").given ? key("point.dist.min").value : 0.0;
+}  // namespace
+
+ProfilePoints ParseSimpackProfile(std::string_view text, const std::string& file_name) {
+  ProfilePoints out;
+  out.file = file_name;
+  const SimpackBlocks b = ReadSimpackBlocks(text, file_name);
+  out.comment = b.comment;
+  const SimpackKeys& keys = b.keys;
+  const SimpackFrame frame = ReadFrameKeys(keys, file_name, &out);
+
+  // The keys in SIMPACK's numbered order (profile_io.h). 1: point.dist.min.
+  const double dist_min = keys.Or("point.dist.min", 0.0);
   std::vector<std::size_t> kept;
-  for (std::size_t i = 0; i < y.size(); ++i) {
+  for (std::size_t i = 0; i < b.y.size(); ++i) {
     if (dist_min > 0.0 && !kept.empty()) {
       const std::size_t j = kept.back();
-      if (std::hypot(y[i] - y[j], z[i] - z[j]) < dist_min) continue;
+      if (std::hypot(b.y[i] - b.y[j], b.z[i] - b.z[j]) < dist_min) continue;
     }
     kept.push_back(i);
   }
-  const double shift_y = key("shift.y").given ? key("shift.y").value : 0.0;
-  const double shift_z = key("shift.z").given ? key("shift.z").value : 0.0;
-  const bool bound_y = key("bound.y.min").given && key("bound.y.max").given &&
-                       key("bound.y.min").value < key("bound.y.max").value;
-  const bool bound_z = key("bound.z.min").given && key("bound.z.max").given &&
-                       key("bound.z.min").value < key("bound.z.max").value;
+  const double shift_y = keys.Or("shift.y", 0.0);
+  const double shift_z = keys.Or("shift.z", 0.0);
+  const bool bound_y = keys["bound.y.min"].given && keys["bound.y.max"].given &&
+                       keys["bound.y.min"].value < keys["bound.y.max"].value;
+  const bool bound_z = keys["bound.z.min"].given && keys["bound.z.max"].given &&
+                       keys["bound.z.min"].value < keys["bound.z.max"].value;
   for (std::size_t i : kept) {
-    double yy = y[i] + shift_y;   // 2
-    double zz = z[i] + shift_z;
-    if (bound_y && (yy < key("bound.y.min").value || yy > key("bound.y.max").value)) continue;  // 4
-    if (bound_z) zz = std::clamp(zz, key("bound.z.min").value, key("bound.z.max").value);
-    if (mirror_y) yy = -yy;  // 5
-    if (mirror_z) zz = -zz;
-    out.y_m.push_back(yy / len_f);    // 7, m
-    out.z_m.push_back(-zz / len_f);   // SIMPACK z down -> railfreq z up
-    out.line.push_back(lines_of_points[i]);
+    double yy = b.y[i] + shift_y;  // 2
+    double zz = b.z[i] + shift_z;
+    if (bound_y && (yy < keys["bound.y.min"].value || yy > keys["bound.y.max"].value))
+      continue;  // 4
+    if (bound_z) zz = std::clamp(zz, keys["bound.z.min"].value, keys["bound.z.max"].value);
+    if (frame.mirror_y) yy = -yy;  // 5
+    if (frame.mirror_z) zz = -zz;
+    out.y_m.push_back(yy / frame.len_f);   // 7, m
+    out.z_m.push_back(-zz / frame.len_f);  // SIMPACK z down -> railfreq z up
+    out.line.push_back(b.lines_of_points[i]);
   }
   if (out.y_m.size() < 2) {
     throw ProfileError(file_name, 0,
