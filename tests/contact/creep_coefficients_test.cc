@@ -45,11 +45,12 @@ TEST(CreepCoefficientsTest, KalkerFactorScalesAllFour) {
   EXPECT_TRUE(CompareRelative(f2.f33_nm2, 0.5 * f1.f33_nm2, kRoundoffTol));
 }
 
-// Why not seed 003 (Marmara thesis, ADAMS/Rail, κ = 0.5: f33 = 10.23e6 N longitudinal,
-// f11 = 9.430e6 N lateral, f12 = 23730 N·m, f22 = 66.11 N·m²)? It gives no contact geometry,
-// and its four numbers fit no single ellipse of Kalker's table with steel (G = 80.8 GPa,
-// ν = 0.3) and κ = 0.5: C11/C22 = 10.23/9.430 needs a/b = 1.57; then √(ab) = 7.2 mm from the
-// lateral value but 5.2 mm from f12/f11, and the spin value would be 50.8, not 66.11 N·m².
+// Why not the ADAMS/Rail values quoted in a Marmara University thesis (κ = 0.5: f33 =
+// 10.23e6 N longitudinal, f11 = 9.430e6 N lateral, f12 = 23730 N·m, f22 = 66.11 N·m²)? It
+// gives no contact geometry, and its four numbers fit no single ellipse of Kalker's table with
+// steel (G = 80.8 GPa, ν = 0.3) and κ = 0.5: C11/C22 = 10.23/9.430 needs a/b = 1.57; then
+// √(ab) = 7.2 mm from the lateral value but 5.2 mm from f12/f11, and the spin value would be
+// 50.8, not 66.11 N·m².
 // A published exact-theory result with its full input is used instead.
 TEST(CreepCoefficientsTest, HertzToKalkerChainMatchesContactPublishedForce) {
   // eve70a/CONTACT examples/tractcurv.inp / .ref_out, case 1: curvatures A1 = 0.8e-3 /mm,

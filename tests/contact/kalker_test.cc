@@ -40,8 +40,8 @@ TEST(KalkerTest, ReproducesEveryTableNodeExactly) {
 }
 
 TEST(KalkerTest, ReproducesThePartialTableOfContactMd) {
-  // /work/shared/data/contact.md (Kalker 1990 table E.3 as quoted there; a transcription
-  // independent of the one in kalker.cc). Values for ν = 0 / 0.25 / 0.5.
+  // Kalker, Three-dimensional elastic bodies in rolling contact (Kluwer 1990), table E.3:
+  // a second transcription, independent of the one in kalker.cc. Values for ν = 0 / 0.25 / 0.5.
   struct Row {
     double a_over_b;
     double c11[3], c22[3], c23[3];
