@@ -59,11 +59,8 @@ std::string RenderBandBarGraphSvg(const BandBarGraphSpec& spec) {
   const std::vector<AxisTick> y_ticks = ys.Ticks();
 
   // --- Layout: the frame, the notes below it ---------------------------------------------
-  double max_y_tick = 0.0;
-  for (const AxisTick& t : y_ticks)
-    max_y_tick = std::max(max_y_tick, TextWidth(t.label, internal::kTickFont));
-  const Frame frame = internal::PlaceFrame(max_y_tick, !spec.subtitle.empty(), spec.plot_width_px,
-                                           spec.plot_height_px);
+  const Frame frame = internal::PlaceFrameForTicks(y_ticks, !spec.subtitle.empty(),
+                                                   spec.plot_width_px, spec.plot_height_px);
   double width = std::max(frame.Right() + 2 * internal::kOuterPad,
                           internal::TitlesWidth(spec.title, spec.subtitle));
   for (const std::string& n : spec.notes)
@@ -71,8 +68,8 @@ std::string RenderBandBarGraphSvg(const BandBarGraphSpec& spec) {
   const double notes_top = frame.Bottom() + internal::kBottom;
   const double height = notes_top + static_cast<double>(spec.notes.size()) * internal::kNotesRow +
                         internal::kOuterPad;
-  const auto map_x = [&](double v) { return frame.x + xs.Fraction(v) * frame.w; };
-  const auto map_y = [&](double v) { return frame.y + (1.0 - ys.Fraction(v)) * frame.h; };
+  const std::function<double(double)> map_x = internal::XPixels(frame, xs);
+  const std::function<double(double)> map_y = internal::YPixels(frame, ys);
   const std::vector<AxisMark> x_marks = internal::TickMarks(xs.Ticks(), map_x);
   const std::vector<AxisMark> y_marks = internal::TickMarks(y_ticks, map_y);
 

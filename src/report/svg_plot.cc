@@ -23,7 +23,6 @@ using internal::AxisMark;
 using internal::Frame;
 using internal::kPalette;
 using internal::Px;
-using internal::TextWidth;
 
 constexpr double kLegendSample = 32.0;
 // Dash patterns keep the curves apart in greyscale.
@@ -208,11 +207,8 @@ std::string RenderSvg(const PlotSpec& spec) {
   const std::vector<AxisTick> y_ticks = ys.Ticks();
 
   // --- Layout: the frame, then the legend-and-notes column right of it -----------------
-  double max_y_tick = 0.0;
-  for (const AxisTick& t : y_ticks)
-    max_y_tick = std::max(max_y_tick, TextWidth(t.label, internal::kTickFont));
-  const Frame frame = internal::PlaceFrame(max_y_tick, !spec.subtitle.empty(), spec.plot_width_px,
-                                           spec.plot_height_px);
+  const Frame frame = internal::PlaceFrameForTicks(y_ticks, !spec.subtitle.empty(),
+                                                   spec.plot_width_px, spec.plot_height_px);
   const bool has_column = !spec.curves.empty() || !spec.notes.empty();
   std::vector<std::string> labels;
   for (const PlotCurve& c : spec.curves) labels.push_back(c.label);
@@ -230,12 +226,8 @@ std::string RenderSvg(const PlotSpec& spec) {
       notes_top + static_cast<double>(spec.notes.size()) * internal::kNotesRow;
   const double height =
       std::max(frame.Bottom() + internal::kBottom, notes_bottom + internal::kOuterPad);
-  const std::function<double(double)> map_x = [&](double v) {
-    return frame.x + xs.Fraction(v) * frame.w;
-  };
-  const std::function<double(double)> map_y = [&](double v) {
-    return frame.y + (1.0 - ys.Fraction(v)) * frame.h;
-  };
+  const std::function<double(double)> map_x = internal::XPixels(frame, xs);
+  const std::function<double(double)> map_y = internal::YPixels(frame, ys);
   const std::vector<AxisMark> x_marks = internal::TickMarks(xs.Ticks(), map_x);
   const std::vector<AxisMark> y_marks = internal::TickMarks(y_ticks, map_y);
 

@@ -33,6 +33,21 @@ Frame PlaceFrame(double widest_y_tick_label_px, bool has_subtitle, double width_
   return Frame{left, top, width_px, height_px};
 }
 
+Frame PlaceFrameForTicks(const std::vector<AxisTick>& y_ticks, bool has_subtitle,
+                         double width_px, double height_px) {
+  double widest = 0.0;
+  for (const AxisTick& t : y_ticks) widest = std::max(widest, TextWidth(t.label, kTickFont));
+  return PlaceFrame(widest, has_subtitle, width_px, height_px);
+}
+
+std::function<double(double)> XPixels(const Frame& frame, const AxisScale& scale) {
+  return [frame, scale](double v) { return frame.x + scale.Fraction(v) * frame.w; };
+}
+
+std::function<double(double)> YPixels(const Frame& frame, const AxisScale& scale) {
+  return [frame, scale](double v) { return frame.y + (1.0 - scale.Fraction(v)) * frame.h; };
+}
+
 double TitlesWidth(std::string_view title, std::string_view subtitle) {
   return std::max(TextWidth(title, kTitleFont) * 1.1, TextWidth(subtitle, kSubtitleFont)) +
          2 * kOuterPad;

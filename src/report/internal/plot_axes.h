@@ -69,6 +69,15 @@ void ValidatePlotBox(const char* who, double width_px, double height_px, std::st
 Frame PlaceFrame(double widest_y_tick_label_px, bool has_subtitle, double width_px,
                  double height_px);
 
+/// The frame left of which the labels of `y_ticks` fit (PlaceFrame of their widest).
+Frame PlaceFrameForTicks(const std::vector<AxisTick>& y_ticks, bool has_subtitle,
+                         double width_px, double height_px);
+
+/// The px position of a data value along the frame: x_px = frame.x + Fraction(x)·frame.w,
+/// y_px = frame.y + (1 − Fraction(y))·frame.h.
+std::function<double(double)> XPixels(const Frame& frame, const AxisScale& scale);
+std::function<double(double)> YPixels(const Frame& frame, const AxisScale& scale);
+
 /// The least document width that shows the title and subtitle (px).
 double TitlesWidth(std::string_view title, std::string_view subtitle);
 
