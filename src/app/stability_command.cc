@@ -15,7 +15,7 @@
 #include "railfreq/app/program_main.h"
 #include "railfreq/app/stability_default_deck.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
-#include "railfreq/report/output_files.h"
+#include "railfreq/core/atomic_output.h"
 #include "railfreq/report/stability_report.h"
 #include "railfreq/studies/stability_report_builder.h"
 #include "railfreq/studies/stability_study.h"
@@ -78,10 +78,10 @@ int Run(const StabilityArgs& a) {
       fmt::print(std::cout, "  {:<92} {:>8} {:>12} {:>10}\n", row[0], row[1], row[2], row[3]);
     }
   }
-  std::vector<report::OutputFile> files = studies::StabilityOutputFiles(run);
+  std::vector<core::OutputFile> files = studies::StabilityOutputFiles(run);
   std::string report_path = a.report;
   if (report_path.empty() && (embedded || !a.time_domain.empty())) report_path = (dir / "stability_report.html").string();
-  report::WriteOutputFiles(files, dir);
+  core::WriteOutputFiles(files, dir);
   if (!report_path.empty()) report::WriteStabilityReport(html, report_path);
   fmt::print(std::cout, "\nSUMMARY: {} modes, {} real roots at {:.4g} m/s; {} speeds swept; "
                         "outputs in {}/{}\n",

@@ -16,7 +16,7 @@
 #include "railfreq/app/cli_parsers.h"
 #include "railfreq/app/program_main.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
-#include "railfreq/report/output_files.h"
+#include "railfreq/core/atomic_output.h"
 #include "railfreq/studies/timesim_study.h"
 
 namespace railfreq::app {
@@ -144,7 +144,7 @@ int Run(const TimesimArgs& a) {
   const std::filesystem::path dir =
       a.out_dir.empty() ? std::filesystem::path(std::filesystem::path(a.deck).stem().string() + ".out")
                         : std::filesystem::path(a.out_dir);
-  report::WriteOutputFiles(studies::TimesimOutputFiles(run), dir);
+  core::WriteOutputFiles(studies::TimesimOutputFiles(run), dir);
   if (run.critical_ramp) {
     fmt::print(std::cout, "\nSUMMARY: critical ramp, {} steps, wall time {:.1f} s; outputs in {}/\n",
                run.stats.steps, run.wall_time_s, dir.string());

@@ -12,6 +12,8 @@
 namespace railfreq::report {
 namespace {
 
+using core::OutputFile;
+
 std::vector<OutputFile> RenderAll(const Results& results) {
   ValidateResults(results);
   std::vector<OutputFile> files;

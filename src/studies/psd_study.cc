@@ -14,6 +14,7 @@
 #include "railfreq/analysis/random_response.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/psd/octave_bands.h"
+#include "railfreq/report/band_bar_graph.h"
 #include "railfreq/psd/spectral_integrals.h"
 #include "railfreq/general_vehicle/vehicle_system.h"
 #include "railfreq/psd/track_spectrum_spec.h"
@@ -486,7 +487,7 @@ report::Results PsdResults(const PsdRun& run) {
       const std::vector<double> ms = psd::BandMeanSquares(f, g, bands);
       const std::string stem = fmt::format("{}_{}_octaves", p.tag, dname);
       res.extra_files.push_back({stem + ".csv", psd::BandMeanSquaresCsv(bands, ms, "(m/s2)2", "m/s2")});
-      psd::BandBarGraphSpec bar;
+      report::BandBarGraphSpec bar;
       bar.title = fmt::format("Mean square per {} octave band, {} acceleration, {}", fraction, dname, p.name);
       bar.subtitle = fmt::format("{}: track {}", run.title, run.spec_text);
       bar.y_label = "Mean square ((m/s^2)^2)";
@@ -496,7 +497,7 @@ report::Results PsdResults(const PsdRun& run) {
                    fmt::format("one-sided; {} octave bands, base 2; sum = {:.4g} (m/s^2)^2",
                                fraction, psd::MeanSquare(f, g, 0.0, INFINITY))};
       bar.id = "railfreq-" + stem;
-      res.extra_files.push_back({stem + ".svg", psd::RenderBandBarGraphSvg(bar)});
+      res.extra_files.push_back({stem + ".svg", report::RenderBandBarGraphSvg(bar)});
     }
   }
   return res;

@@ -17,16 +17,6 @@ namespace {
 
 constexpr double kKmhPerMps = 3.6;
 
-const char* RoleText(general_vehicle::VehicleBodyRole r) {
-  switch (r) {
-    case general_vehicle::VehicleBodyRole::kCarBody: return "car body";
-    case general_vehicle::VehicleBodyRole::kBogie: return "bogie";
-    case general_vehicle::VehicleBodyRole::kWheelset: return "wheelset";
-    case general_vehicle::VehicleBodyRole::kOther: return "other";
-  }
-  return "other";
-}
-
 std::string Axes(const std::vector<model::Axis>& axes) {
   if (axes.size() == 6) return "all six";
   std::string s;
@@ -107,7 +97,7 @@ report::StabilityReport MakeStabilityReport(const StabilityRun& run) {
   for (size_t i = 0; i < in.bodies.size(); ++i) {
     const general_vehicle::VehicleBodyInput& b = in.bodies[i];
     const Eigen::Vector3d& p = run.model.vehicle.bodies()[run.model.body_index[i]].position_m;
-    r.bodies.rows.push_back({b.name, RoleText(b.role), fmt::format("{:.1f}", b.mass_kg),
+    r.bodies.rows.push_back({b.name, general_vehicle::ToString(b.role), fmt::format("{:.1f}", b.mass_kg),
                              G(b.inertia_kg_m2.x()), G(b.inertia_kg_m2.y()), G(b.inertia_kg_m2.z()),
                              fmt::format("{:.3f}", p.x()), fmt::format("{:.3f}", p.y()),
                              fmt::format("{:.3f}", p.z()), Axes(b.dofs)});

@@ -66,16 +66,6 @@ SpeedModes Classify(const std::vector<analysis::Mode>& modes, const std::vector<
 
 std::string Kmh(double v) { return fmt::format("{:.1f} km/h", v * kKmhPerMps); }
 
-const char* RoleName(general_vehicle::VehicleBodyRole r) {
-  switch (r) {
-    case general_vehicle::VehicleBodyRole::kCarBody: return "car body";
-    case general_vehicle::VehicleBodyRole::kBogie: return "bogie";
-    case general_vehicle::VehicleBodyRole::kWheelset: return "wheelset";
-    case general_vehicle::VehicleBodyRole::kOther: return "body";
-  }
-  return "body";
-}
-
 std::string DofList(const std::vector<model::Axis>& axes) {
   if (axes.size() == 6) return "all";
   std::string s;
@@ -258,7 +248,7 @@ void PrintStabilityReport(std::ostream& out, const StabilityRun& run) {
     const Eigen::Vector3d& p = run.model.vehicle.bodies()[run.model.body_index[i]].position_m;
     fmt::print(out, "  {:<22} {:<9} {:>10.1f} {:>11.1f} {:>11.1f} {:>11.1f} {:>8.3f} {:>8.3f} "
                     "{:>8.3f}  {}\n",
-               b.name, RoleName(b.role), b.mass_kg, b.inertia_kg_m2.x(), b.inertia_kg_m2.y(),
+               b.name, general_vehicle::ToString(b.role), b.mass_kg, b.inertia_kg_m2.x(), b.inertia_kg_m2.y(),
                b.inertia_kg_m2.z(), p.x(), p.y(), p.z(), DofList(b.dofs));
   }
   for (const general_vehicle::GeneralContact& c : run.model.contacts) {
@@ -329,8 +319,8 @@ void PrintStabilityReport(std::ostream& out, const StabilityRun& run) {
   }
 }
 
-std::vector<report::OutputFile> StabilityOutputFiles(const StabilityRun& run) {
-  std::vector<report::OutputFile> files;
+std::vector<core::OutputFile> StabilityOutputFiles(const StabilityRun& run) {
+  std::vector<core::OutputFile> files;
   json j;
   j["program"] = "STABILITY";
   j["title"] = run.inputs.title;

@@ -153,8 +153,8 @@ void PrintTimesimReport(std::ostream& out, const TimesimRun& run) {
 
 namespace {
 
-void AddTimeHistoryFiles(const TimesimRun& run, std::vector<report::OutputFile>* out) {
-  std::vector<report::OutputFile>& files = *out;
+void AddTimeHistoryFiles(const TimesimRun& run, std::vector<core::OutputFile>* out) {
+  std::vector<core::OutputFile>& files = *out;
   auto csv = [&](const std::vector<std::string>& names, const Eigen::MatrixXd& m, const std::string& unit) {
     std::string s = "time_s";
     for (const std::string& n : names) s += "," + n + " [" + unit + "]";
@@ -224,7 +224,7 @@ void AddTimeHistoryFiles(const TimesimRun& run, std::vector<report::OutputFile>*
   files.push_back({"y_over_q.svg", report::RenderSvg(yq)});
 }
 
-void AddCriticalRampFiles(const CriticalRampComparison& c, std::vector<report::OutputFile>* files) {
+void AddCriticalRampFiles(const CriticalRampComparison& c, std::vector<core::OutputFile>* files) {
   std::string cycles = "ramp,time_s,speed_mps,amplitude_m,frequency_hz\n";
   report::PlotSpec plot;
   plot.title = "Hunting amplitude against speed (ramp method)";
@@ -319,8 +319,8 @@ nlohmann::json CriticalRampJson(const CriticalRampComparison& c) {
 
 }  // namespace
 
-std::vector<report::OutputFile> TimesimOutputFiles(const TimesimRun& run) {
-  std::vector<report::OutputFile> files;
+std::vector<core::OutputFile> TimesimOutputFiles(const TimesimRun& run) {
+  std::vector<core::OutputFile> files;
   if (!run.times_s.empty()) AddTimeHistoryFiles(run, &files);
   if (run.critical_ramp) AddCriticalRampFiles(*run.critical_ramp, &files);
   nlohmann::json j;

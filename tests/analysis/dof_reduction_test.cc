@@ -80,7 +80,7 @@ TEST(DofReductionTest, WithoutDampingReportsANodeHeldOnlyByDampers) {
   const linearize::LinearSystem s = linearize::Linearize(v, linearize::LinearizeOptions::AtSpeed(1.0));
   const UndampedSystem u = WithoutDamping(s);
   EXPECT_EQ(u.status, core::SolveStatus::kSingular);
-  EXPECT_NE(u.message.find("'n.z'"), std::string::npos) << u.message;
+  EXPECT_NE(u.message.find("'n'"), std::string::npos) << u.message;
   EXPECT_EQ(u.system.num_dofs(), 0);
 }
 

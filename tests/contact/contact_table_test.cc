@@ -186,5 +186,36 @@ TEST(ContactTableOptionsTest, RejectsBadOptions) {
                std::invalid_argument);
 }
 
+// The error rule (core/solve_status.h): a table whose contact search fails is returned with
+// a status naming y, not thrown; evaluating it is a logic error. A cone 70 mm wide (from its
+// flange back to its profile origin) on a crowned rail head 70 mm wide: shifted 50 mm to
+// one side the two profiles no longer overlap laterally, so the ±50 mm grid cannot be solved.
+TEST(ContactTableStatusTest, FailedSearchIsAReturnedStatus) {
+  constexpr double kCrown = 0.3;
+  std::vector<double> wy, wz, ry, rz;
+  for (double y = -0.07; y <= 0.0000001; y += 0.001) {
+    wy.push_back(y);
+    wz.push_back(0.05 * y);
+  }
+  const double z30 = std::sqrt(kCrown * kCrown - 0.03 * 0.03) - kCrown;
+  for (double y = -0.04; y <= 0.0300001; y += 0.0005) {
+    ry.push_back(y);
+    rz.push_back(y < -0.03 ? z30 - 2.0 * (-0.03 - y) : std::sqrt(kCrown * kCrown - y * y) - kCrown);
+  }
+  WheelsetTrackSetup s;
+  s.wheel_left = s.wheel_right = Profile(wy, wz);
+  s.rail_left = s.rail_right = Profile(ry, rz);
+  s.back_to_back_m = 1.36;
+  s.track_gauge_m = 2 * (0.75 - 0.03 - (0.014 + z30) / 2.0);
+  ContactTableOptions o;
+  o.half_range_m = 0.05;
+  o.step_m = 1e-3;
+  ContactLookupTable t;
+  ASSERT_NO_THROW(t = ContactLookupTable::Compute(ContactGeometry(s), o));
+  EXPECT_NE(t.status(), core::SolveStatus::kSuccess);
+  EXPECT_NE(t.message().find("y = "), std::string::npos) << t.message();
+  EXPECT_THROW(t.Evaluate(0.0), std::logic_error);
+}
+
 }  // namespace
 }  // namespace railfreq::contact

@@ -119,5 +119,23 @@ TEST(QuasiLinearContactTest, RejectsBadOptions) {
   EXPECT_THROW(QuasiLineariseContact(g, o), std::invalid_argument);
 }
 
+// The error rule (core/solve_status.h): a contact that cannot be linearised is a returned
+// status with a message, not an exception. At ŷ = 45 mm the table must reach ±115 mm, far
+// beyond the cone (−70…+60 mm) and the crown (±40 mm): the contact search fails there.
+TEST(QuasiLinearContactTest, ContactBeyondTheProfilesIsAReturnedStatus) {
+  const contact::ContactGeometry g(ConeOnCrown());
+  QuasiLinearContactOptions o;
+  o.method = ContactLinearisation::kKinematicConicity;
+  o.amplitude_m = 45e-3;
+  o.vertical_wheel_load_n = kLoad;
+  QuasiLinearContact q;
+  ASSERT_NO_THROW(q = QuasiLineariseContact(g, o));
+  EXPECT_NE(q.status, core::SolveStatus::kSuccess);
+  EXPECT_FALSE(q.message.empty());
+  // The same options at ŷ = 4 mm succeed (the status is not stuck at failure).
+  o.amplitude_m = 4e-3;
+  EXPECT_EQ(QuasiLineariseContact(g, o).status, core::SolveStatus::kSuccess);
+}
+
 }  // namespace
 }  // namespace railfreq::linearize

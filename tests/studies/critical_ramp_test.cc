@@ -18,7 +18,7 @@
 #include "railfreq/studies/stability_report_builder.h"
 #include "railfreq/studies/timesim_study.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
-#include "railfreq/report/output_files.h"
+#include "railfreq/core/atomic_output.h"
 #include "railfreq/report/stability_report.h"
 #include "railfreq/timesim/integrator.h"
 #include "railfreq/timesim/vehicle_ode.h"
@@ -189,7 +189,7 @@ TEST(CriticalRampTest, StabilityReportGainsTheTimeDomainSection) {
   ASSERT_TRUE(t.critical_ramp.has_value());
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "railfreq_critical_ramp_report";
   std::filesystem::remove_all(dir);
-  report::WriteOutputFiles(TimesimOutputFiles(t), dir);
+  core::WriteOutputFiles(TimesimOutputFiles(t), dir);
   ASSERT_TRUE(std::filesystem::exists(dir / "ramp_cycles.csv"));
   const StabilityRun run = RunStability(in, {});
   report::StabilityReport r = MakeStabilityReport(run);

@@ -12,6 +12,7 @@
 #include "railfreq/analysis/complex_modes.h"
 #include "railfreq/general_vehicle/general_vehicle.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
+#include "railfreq/general_vehicle/vehicle_system.h"
 #include "railfreq/linearize/linearize.h"
 #include "railfreq/studies/stability_study.h"
 #include "railfreq/studies/timesim_study.h"
@@ -57,7 +58,7 @@ std::string YawDamperDeck(const std::string& replacement) {
 
 double MaxRealPart(const std::string& deck, double speed_mps) {
   const GeneralVehicle g = BuildGeneralVehicle(ParseVehicleDeck(deck, "y.deck"));
-  const analysis::ModesResult modes = analysis::ComputeModes(StabilitySystem(g, speed_mps, {}));
+  const analysis::ModesResult modes = analysis::ComputeModes(general_vehicle::LinearSystemAt(g, speed_mps));
   EXPECT_TRUE(modes.ok());
   double worst = -1e300;
   for (const analysis::Mode& m : modes.modes) worst = std::max(worst, m.eigenvalue.real());

@@ -162,7 +162,7 @@ TEST(TimesimPresetTest, WheelRailForcesAtRestAndAfterTheShift) {
     EXPECT_NEAR(run.prudhomme_limit_n[a], 1e4 + 2 * q0 / 3, 1e-6);
   }
   bool csv = false;
-  for (const report::OutputFile& f : TimesimOutputFiles(run)) {
+  for (const core::OutputFile& f : TimesimOutputFiles(run)) {
     if (f.name == "wheel_rail.csv") {
       csv = true;
       EXPECT_NE(f.content.find("BOGIE1.WS1.left.Y/Q [-]"), std::string::npos);

@@ -2,7 +2,7 @@
 /// Readers for wheel and rail profile files. Files hold millimetres; everything returned
 /// is in metres, in railfreq's profile frame (profile.h: y towards the field side, z up).
 ///
-/// Two-column files (EN 15302 Annex D style, e.g. shared/data/en15302/RUIC519A.dat):
+/// Two-column files (EN 15302 Annex D style, e.g. inputs/contact/RUIC519A.dat):
 ///   one point "y z" per line (mm), separated by blanks, tabs, ',' or ';'; blank lines and
 ///   lines starting with '#', '%' or '!' are skipped; anything else is an error. The file
 ///   is taken to be in the profile frame already: y towards the field side (a wheel's flange
@@ -10,7 +10,7 @@
 ///   z), origin at the profile's reference point (EN wheels: the tape circle, 70 mm from
 ///   the flange back, z = 0 there). `mirror_y` / `mirror_z` flip files that are not.
 ///
-/// SIMPACK files (.prw wheel, .prr rail; e.g. shared/data/profiles/MBench_S1002_v3.prw):
+/// SIMPACK files (.prw wheel, .prr rail; e.g. inputs/contact/MBench_S1002_v3.prw):
 ///   'header.begin' … 'header.end' with `type` (0 rail, 1 wheel) and `version`;
 ///   'spline.begin' … 'spline.end' with processing keys and a 'point.begin' … 'point.end'
 ///   block of "y z [weight]" lines in the file's length unit. '!' starts a comment (so a

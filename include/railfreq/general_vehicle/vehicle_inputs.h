@@ -20,6 +20,10 @@ namespace railfreq::general_vehicle {
 /// What a body is, for mode labels and the report (BODY ROLE=, WHEELSET).
 enum class VehicleBodyRole { kCarBody, kBogie, kWheelset, kOther };
 
+/// "car body", "bogie", "wheelset", "other" (the deck's ROLE= keywords in words), for the
+/// printed model summary and the HTML report alike.
+const char* ToString(VehicleBodyRole role);
+
 /// A rigid body (BODY card) or a wheelset (WHEELSET card).
 struct VehicleBodyInput {
   std::string name;

@@ -37,10 +37,3 @@ struct BandBarGraphSpec {
 std::string RenderBandBarGraphSvg(const BandBarGraphSpec& spec);
 
 }  // namespace railfreq::report
-
-// Transitional, until the callers (tsc/internal/random_track.cc, studies/psd_study.cc) say
-// report::: the bar graph used to be psd::RenderBandBarGraphSvg.
-namespace railfreq::psd {
-using report::BandBarGraphSpec;
-using report::RenderBandBarGraphSvg;
-}  // namespace railfreq::psd

@@ -20,8 +20,6 @@
 #include <nlohmann/json.hpp>
 
 #include "railfreq/core/atomic_output.h"
-#include "railfreq/report/output_files.h"   // transitional: report::OutputFile
-#include "railfreq/report/band_bar_graph.h" // transitional: for psd::RenderBandBarGraphSvg callers
 #include "railfreq/report/svg_plot.h"
 
 namespace railfreq::report {

@@ -23,7 +23,7 @@
 #include "railfreq/general_vehicle/general_vehicle.h"
 #include "railfreq/general_vehicle/vehicle_inputs.h"
 #include "railfreq/general_vehicle/vehicle_system.h"
-#include "railfreq/report/output_files.h"
+#include "railfreq/core/atomic_output.h"
 #include "railfreq/report/svg_plot.h"
 #include "railfreq/studies/speed_range.h"
 
@@ -78,13 +78,6 @@ struct StabilityRun {
   std::vector<std::string> warnings;
 };
 
-/// general_vehicle::LinearSystemAt(model, V, options.Reduction()). Kept only for
-/// tests/general_vehicle/general_vehicle_test.cc: new code calls LinearSystemAt.
-inline linearize::LinearSystem StabilitySystem(const general_vehicle::GeneralVehicle& model,
-                                               double speed_mps, const StabilityOptions& options) {
-  return general_vehicle::LinearSystemAt(model, speed_mps, options.Reduction());
-}
-
 /// @throws deck::DeckError when no speed is given anywhere or a range is invalid (at the
 ///         deck end); core::NumericalError when the eigenvalues cannot be computed.
 StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const StabilityOptions& options);
@@ -94,7 +87,7 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
 void PrintStabilityReport(std::ostream& out, const StabilityRun& run);
 
 /// results.json, modes.csv, sweep.csv and the SVG plots (root_locus, damping_vs_speed,
-/// frequency_vs_speed, onset_shape), for report::WriteOutputFiles.
+/// frequency_vs_speed, onset_shape), for core::WriteOutputFiles.
 /// results.json: {program:"STABILITY", title, deck, design_speed_mps, threshold, options,
 ///  modes:[{label, eigenvalue_re, eigenvalue_im, frequency_hz, undamped_frequency_hz,
 ///  damping_ratio}] (design speed), real_roots:[…], speeds_mps:[…], modes_by_speed:[[…]…],
@@ -102,7 +95,7 @@ void PrintStabilityReport(std::ostream& out, const StabilityRun& run);
 ///  values are in sweep.csv), each modes_by_speed entry carrying its "track",
 ///  critical_speed_mps (null if none), critical_mode, hunting_frequency_hz, crossings:[…],
 ///  contacts:[…], notes, warnings}.
-std::vector<report::OutputFile> StabilityOutputFiles(const StabilityRun& run);
+std::vector<core::OutputFile> StabilityOutputFiles(const StabilityRun& run);
 
 /// The sweep plots (root locus, damping ratio vs speed, damped frequency vs speed), ids
 /// "railfreq-root_locus", …; the tracks below 20 Hz somewhere in the sweep, least damped

@@ -30,7 +30,7 @@
 
 #include "railfreq/studies/critical_ramp.h"
 #include "railfreq/general_vehicle/vehicle_inputs.h"
-#include "railfreq/report/output_files.h"
+#include "railfreq/core/atomic_output.h"
 #include "railfreq/timesim/integrator.h"
 
 namespace railfreq::studies {
@@ -142,7 +142,7 @@ void PrintTimesimReport(std::ostream& out, const TimesimRun& run);
 /// wheel_rail.csv (Y, Q, Y/Q, ξ, η, ϕ per wheel, ΣY per wheelset) and y_over_q.svg; with the critical ramp
 /// ramp_down.csv, ramp_up.csv (t, V, signal), ramp_cycles.csv (per cycle: t, V, amplitude,
 /// frequency) and critical_ramp.svg (amplitude against speed, both ramps).
-std::vector<report::OutputFile> TimesimOutputFiles(const TimesimRun& run);
+std::vector<core::OutputFile> TimesimOutputFiles(const TimesimRun& run);
 
 /// Frequency (Hz) and damping ratio of a decaying oscillation y(t) (uniform samples) from
 /// its successive maxima (parabolic refinement): f = 1/mean period, logarithmic decrement

@@ -9,6 +9,7 @@
 
 #include "railfreq/psd/comfort_filters.h"
 #include "railfreq/psd/octave_bands.h"
+#include "railfreq/report/band_bar_graph.h"
 #include "railfreq/psd/ride_indices.h"
 #include "railfreq/psd/spectral_integrals.h"
 #include "railfreq/psd/sperling.h"
@@ -62,7 +63,7 @@ void AddVerticalRandomResponse(const psd::TrackSpectrum& spectrum, double speed_
       const std::string stem = file_tag + "_octaves";
       res->extra_files.push_back(
           {stem + ".csv", psd::BandMeanSquaresCsv(bands, ms, "(m/s2)2", "m/s2")});
-      psd::BandBarGraphSpec bar;
+      report::BandBarGraphSpec bar;
       bar.title = "Mean square per 1/3 octave band, vertical acceleration, " + pt.name;
       bar.subtitle = spectrum.description();
       bar.y_label = "Mean square ((m/s^2)^2)";
@@ -76,7 +77,7 @@ void AddVerticalRandomResponse(const psd::TrackSpectrum& spectrum, double speed_
         if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
       }
       bar.id = id;
-      res->extra_files.push_back({stem + ".svg", psd::RenderBandBarGraphSvg(bar)});
+      res->extra_files.push_back({stem + ".svg", report::RenderBandBarGraphSvg(bar)});
     }
   }
   entry["ride"] = table;
@@ -180,7 +181,7 @@ void AddRandomResponse(const RandomRun& run, const std::vector<RandomQuantity>& 
     const std::string stem = q.tag + "_octaves";
     res->extra_files.push_back({stem + ".csv", OctaveCsv(f, q.psd, q.unit)});
     const std::vector<psd::OctaveBand> bands = psd::Bands(3.0, f.front(), f.back());
-    psd::BandBarGraphSpec bar;
+    report::BandBarGraphSpec bar;
     bar.title = "Mean square per 1/3 octave band, " + q.name;
     // One spectrum: its description. Several ("NAME, component: formula…"): the first's
     // "NAME, component" and the others' components, e.g. "ERRI high disturbance, alignment
@@ -203,7 +204,7 @@ void AddRandomResponse(const RandomRun& run, const std::vector<RandomQuantity>& 
                              run.spectra.size()),
                  "one-sided; 1/3 octave bands, base 2; other fractions in " + stem + ".csv"};
     bar.id = SvgId(stem);
-    res->extra_files.push_back({stem + ".svg", psd::RenderBandBarGraphSvg(bar)});
+    res->extra_files.push_back({stem + ".svg", report::RenderBandBarGraphSvg(bar)});
   }
   entry["responses"] = table;
   entry["ride"] = ride;

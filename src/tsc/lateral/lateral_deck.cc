@@ -455,7 +455,7 @@ void RejectProfileCards(const deck::ValidatedDeck& v) {
 
 // With profiles: no derived card (a blank FORMAT FIXED field is none), WPROF and RPROF both,
 // then general_vehicle::ReadProfileContact. `rolling_radius_m`: RO.
-LateralProfileContact ReadLateralProfileContact(const deck::ValidatedDeck& v,
+linearize::ProfileContactSettings ReadLateralProfileContact(const deck::ValidatedDeck& v,
                                                 const fs::path& top_dir, bool fixed, double g,
                                                 double rolling_radius_m,
                                                 std::map<std::string, deck::InputValue>* text_echo,

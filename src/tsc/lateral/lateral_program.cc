@@ -82,7 +82,7 @@ LateralModel BuildLateralModel(const LateralInputs& in, LateralTrackInputs track
       in.gravity_mps2 * (in.body_mass_kg / 8 + in.truck_mass_kg / 4 + in.wheelset_mass_kg / 2);
   model::WheelsetContactParameters& contact = lm.contact;
   if (in.profile_contact) {
-    const LateralProfileContact& pc = *in.profile_contact;
+    const linearize::ProfileContactSettings& pc = *in.profile_contact;
     linearize::QuasiLinearContactOptions o;
     o.method = pc.method;
     o.amplitude_m = pc.amplitude_m;

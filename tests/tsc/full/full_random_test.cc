@@ -57,7 +57,7 @@ TEST(FullRandomTest, OctaveBandMeanSquaresSumToTheTotal) {
   const FullRun run = RunFull(in);
   const auto& ride = run.results.extra["random_response"][0]["ride"][0];
   const double total = std::pow(ride["rms_m_s2"].get<double>(), 2);
-  const report::OutputFile* csv = nullptr;
+  const core::OutputFile* csv = nullptr;
   for (const auto& f : run.results.extra_files) {
     if (f.name == "beta0.05_octaves.csv") csv = &f;
   }

@@ -530,7 +530,7 @@ TEST(LateralDeckTest, ProfileCardsFillTheProfileContact) {
   const LateralInputs in = ParseProfileDeck(ProfileDeck(
       "GAUGE 56.5\nCANT 20\nB2B 53.5\nLINEARISE regression\nYHAT 0.2\nKALKER 0.8\n"));
   ASSERT_TRUE(in.profile_contact.has_value());
-  const LateralProfileContact& pc = *in.profile_contact;
+  const linearize::ProfileContactSettings& pc = *in.profile_contact;
   // Right and left: the same files (no WPROFL / RPROFL).
   EXPECT_TRUE(SameProfile(pc.setup.wheel_right, "lateral_cone20_wheel.txt",
                           contact::ProfileKind::kWheel));
@@ -627,7 +627,7 @@ TEST(LateralDeckTest, ProfileCardsEcho) {
 TEST(LateralDeckTest, ProfileContactDefaults) {
   const LateralInputs in = ParseProfileDeck(ProfileDeck());
   ASSERT_TRUE(in.profile_contact.has_value());
-  const LateralProfileContact& pc = *in.profile_contact;
+  const linearize::ProfileContactSettings& pc = *in.profile_contact;
   EXPECT_EQ(pc.setup.track_gauge_m, 1.435);      // exactly, not 56.5 in
   EXPECT_EQ(pc.setup.back_to_back_m, 1.360);
   EXPECT_EQ(pc.setup.rail_inclination_rad, std::atan(1.0 / 40));
@@ -663,7 +663,7 @@ TEST(LateralDeckTest, ProfileLengthsInSiDecks) {
       "WPROF lateral_cone20_wheel.txt\nRPROF lateral_crown_rail.txt\n";
   const LateralInputs in =
       ParseProfileDeck(si_deck + "GAUGE 1.4351\nB2B 1.3605\nYHAT 0.004\n");
-  const LateralProfileContact& pc = in.profile_contact.value();
+  const linearize::ProfileContactSettings& pc = in.profile_contact.value();
   EXPECT_EQ(pc.setup.track_gauge_m, 1.4351);
   EXPECT_EQ(pc.setup.back_to_back_m, 1.3605);
   EXPECT_EQ(pc.amplitude_m, 0.004);
@@ -688,7 +688,7 @@ TEST(LateralDeckTest, ProfileLengthsInSiDecks) {
 TEST(LateralDeckTest, LeftProfilesMayDiffer) {
   const LateralInputs in = ParseProfileDeck(ProfileDeck(
       "WPROFL lateral_cone40_wheel.txt\nRPROFL lateral_crown_rail.txt\n"));
-  const LateralProfileContact& pc = in.profile_contact.value();
+  const linearize::ProfileContactSettings& pc = in.profile_contact.value();
   EXPECT_TRUE(SameProfile(pc.setup.wheel_right, "lateral_cone20_wheel.txt",
                           contact::ProfileKind::kWheel));
   EXPECT_TRUE(SameProfile(pc.setup.wheel_left, "lateral_cone40_wheel.txt",
@@ -886,7 +886,7 @@ TEST(LateralDeckTest, S1002Uic60ExampleDeck) {
   const LateralInputs given = ReadLateralDeck(dir / "tsc_sample_iopt1.deck");
   ASSERT_TRUE(profiles.profile_contact.has_value());
   EXPECT_FALSE(given.profile_contact.has_value());
-  const LateralProfileContact& pc = *profiles.profile_contact;
+  const linearize::ProfileContactSettings& pc = *profiles.profile_contact;
   // The benchmark set-up, written in inches: 1435 and 1360 mm within 1 µm, ŷ = 3 mm.
   EXPECT_NEAR(pc.setup.track_gauge_m, 1.435, 1e-6);
   EXPECT_NEAR(pc.setup.back_to_back_m, 1.360, 1e-6);

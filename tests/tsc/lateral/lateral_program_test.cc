@@ -175,7 +175,7 @@ TEST(LateralPresetTest, ProfileContactReplacesTheGivenCoefficients) {
     ry.push_back(y);
     rz.push_back(y < -0.03 ? z30 - 2.0 * (-0.03 - y) : std::sqrt(0.09 - y * y) - 0.3);
   }
-  LateralProfileContact pc;
+  linearize::ProfileContactSettings pc;
   pc.setup.wheel_left = pc.setup.wheel_right = contact::Profile(wy, wz);
   pc.setup.rail_left = pc.setup.rail_right = contact::Profile(ry, rz);
   pc.setup.track_gauge_m = 2 * (0.75 - 0.03 - (0.014 + z30) / 2.0);

@@ -14,12 +14,6 @@
 
 namespace railfreq::tsc {
 
-/// railfreq extension of LATERAL: the wheel–rail coefficients (ALPHA, KG, FSUBL, FT, 2L)
-/// derived from wheel and rail profiles by linearize::QuasiLineariseContact instead of
-/// being given. Cards (see src/tsc/lateral/lateral_deck.cc): WPROF RPROF [WPROFL RPROFL]
-/// GAUGE CANT B2B [LINEARISE YHAT KALKER].
-using LateralProfileContact = linearize::ProfileContactSettings;
-
 struct LateralInputs {
   std::string title;
   std::string deck_file;
@@ -65,8 +59,10 @@ struct LateralInputs {
   double rolling_radius_m = 0.0;              ///< RO (ft), > 0
   double spin_inertia = 0.0;                  ///< IZERO (in·lb·s²), >= 0; > 0 enables the gyroscopic torque
 
-  /// Set when the deck gives profiles (then ALPHA, KG, FSUBL, FT, 2L are derived, not read).
-  std::optional<LateralProfileContact> profile_contact;
+  /// Set when the deck gives profiles (railfreq extension): then the wheel–rail coefficients
+  /// ALPHA, KG, FSUBL, FT, 2L are derived by linearize::QuasiLineariseContact, not read. Cards WPROF RPROF [WPROFL RPROFL] GAUGE CANT B2B [LINEARISE YHAT KALKER],
+  /// read by general_vehicle::ReadProfileContact.
+  std::optional<linearize::ProfileContactSettings> profile_contact;
 
   std::vector<double> frequencies_hz;         ///< strictly increasing, > 0
   std::array<int, 15> dtag{};                 ///< DTAG(1..15): 0 none, 1 print, 2 print and plot (default 2 for all)
