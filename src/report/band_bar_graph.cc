@@ -68,18 +68,15 @@ std::string RenderBandBarGraphSvg(const BandBarGraphSpec& spec) {
   const double notes_top = frame.Bottom() + internal::kBottom;
   const double height = notes_top + static_cast<double>(spec.notes.size()) * internal::kNotesRow +
                         internal::kOuterPad;
-  const std::function<double(double)> map_x = internal::XPixels(frame, xs);
-  const std::function<double(double)> map_y = internal::YPixels(frame, ys);
-  const std::vector<AxisMark> x_marks = internal::TickMarks(xs.Ticks(), map_x);
-  const std::vector<AxisMark> y_marks = internal::TickMarks(y_ticks, map_y);
+  const internal::FrameAxes axes = internal::MapFrame(frame, xs, ys, y_ticks);
+  const std::function<double(double)>& map_x = axes.map_x;
+  const std::function<double(double)>& map_y = axes.map_y;
 
   // --- Document ---------------------------------------------------------------------------
   std::string out;
-  internal::AppendSvgOpening(out, width, height, spec.title, spec.subtitle);
-  out += "<defs>" + internal::FrameClipPath(spec.id, frame) + "</defs>\n";
-  internal::AppendBackground(out, width, height);
+  internal::AppendFramedPlotStart(out, spec.id, frame, width, height, spec.title, spec.subtitle);
   internal::AppendTitles(out, frame.x + frame.w / 2.0, spec.title, spec.subtitle);
-  internal::AppendGrid(out, frame, x_marks, y_marks, false);
+  internal::AppendGrid(out, frame, axes.x_marks, axes.y_marks, false);
 
   // Bars (under the frame and ticks).
   out += fmt::format(
@@ -102,7 +99,7 @@ std::string RenderBandBarGraphSvg(const BandBarGraphSpec& spec) {
   out += "</g>\n";
 
   internal::AppendPlotFrame(out, frame);
-  internal::AppendTicks(out, frame, x_marks, y_marks, internal::kMajorTick);
+  internal::AppendTicks(out, frame, axes.x_marks, axes.y_marks, internal::kMajorTick);
   internal::AppendAxisLabels(out, frame, "Frequency (Hz)", spec.y_label);
   internal::AppendNotes(out, internal::kOuterPad, notes_top, spec.notes);
   out += "</svg>\n";

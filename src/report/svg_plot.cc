@@ -226,20 +226,17 @@ std::string RenderSvg(const PlotSpec& spec) {
       notes_top + static_cast<double>(spec.notes.size()) * internal::kNotesRow;
   const double height =
       std::max(frame.Bottom() + internal::kBottom, notes_bottom + internal::kOuterPad);
-  const std::function<double(double)> map_x = internal::XPixels(frame, xs);
-  const std::function<double(double)> map_y = internal::YPixels(frame, ys);
-  const std::vector<AxisMark> x_marks = internal::TickMarks(xs.Ticks(), map_x);
-  const std::vector<AxisMark> y_marks = internal::TickMarks(y_ticks, map_y);
+  const internal::FrameAxes axes = internal::MapFrame(frame, xs, ys, y_ticks);
+  const std::function<double(double)>& map_x = axes.map_x;
+  const std::function<double(double)>& map_y = axes.map_y;
 
   // --- Document -------------------------------------------------------------------------
   std::string out;
-  internal::AppendSvgOpening(out, width, height, spec.title, spec.subtitle);
-  out += "<defs>" + internal::FrameClipPath(spec.id, frame) + "</defs>\n";
-  internal::AppendBackground(out, width, height);
+  internal::AppendFramedPlotStart(out, spec.id, frame, width, height, spec.title, spec.subtitle);
   internal::AppendPlotTitles(out, frame, width, spec.title, spec.subtitle);
-  internal::AppendGrid(out, frame, x_marks, y_marks, true);
+  internal::AppendGrid(out, frame, axes.x_marks, axes.y_marks, true);
   internal::AppendPlotFrame(out, frame);
-  internal::AppendTicks(out, frame, x_marks, y_marks, internal::kMajorTick);
+  internal::AppendTicks(out, frame, axes.x_marks, axes.y_marks, internal::kMajorTick);
   internal::AppendAxisLabels(out, frame, spec.x_label, spec.y_label);
   out += fmt::format("<g class=\"curves\" clip-path=\"url(#{}-clip)\" fill=\"none\" "
                      "stroke-linejoin=\"round\">\n",

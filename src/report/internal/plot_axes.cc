@@ -209,4 +209,22 @@ void AppendNotes(std::string& out, double x, double top, const std::vector<std::
   out += "</g>\n";
 }
 
+FrameAxes MapFrame(const Frame& frame, const AxisScale& xs, const AxisScale& ys,
+                   const std::vector<AxisTick>& y_ticks) {
+  FrameAxes a;
+  a.map_x = XPixels(frame, xs);
+  a.map_y = YPixels(frame, ys);
+  a.x_marks = TickMarks(xs.Ticks(), a.map_x);
+  a.y_marks = TickMarks(y_ticks, a.map_y);
+  return a;
+}
+
+void AppendFramedPlotStart(std::string& out, std::string_view id, const Frame& frame,
+                           double width, double height, std::string_view title,
+                           std::string_view subtitle) {
+  AppendSvgOpening(out, width, height, title, subtitle);
+  out += "<defs>" + FrameClipPath(id, frame) + "</defs>\n";
+  AppendBackground(out, width, height);
+}
+
 }  // namespace railfreq::report::internal

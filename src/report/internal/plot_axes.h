@@ -119,6 +119,21 @@ struct AxisMark {
 std::vector<AxisMark> TickMarks(const std::vector<AxisTick>& ticks,
                                 const std::function<double(double)>& to_px);
 
+/// The pixel maps of a frame and the tick marks of its axes (x ticks from the x scale, the
+/// y ticks given: the caller may have chosen them to place the frame).
+struct FrameAxes {
+  std::function<double(double)> map_x, map_y;
+  std::vector<AxisMark> x_marks, y_marks;
+};
+FrameAxes MapFrame(const Frame& frame, const AxisScale& xs, const AxisScale& ys,
+                   const std::vector<AxisTick>& y_ticks);
+
+/// The start of a framed plot: the <svg> opening, the frame's clip path in <defs> and the
+/// background.
+void AppendFramedPlotStart(std::string& out, std::string_view id, const Frame& frame,
+                           double width, double height, std::string_view title,
+                           std::string_view subtitle);
+
 /// <g class="grid">: grid lines at the marks, the minor ones (if `minor_lines`) first, the
 /// major ones over them.
 void AppendGrid(std::string& out, const Frame& frame, const std::vector<AxisMark>& x,
