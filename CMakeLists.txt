@@ -60,6 +60,8 @@ foreach(program_source ${RAILFREQ_PROGRAMS})
   get_filename_component(program_name ${program_source} NAME_WE)
   add_executable(railfreq-${program_name} ${program_source})
   target_link_libraries(railfreq-${program_name} PRIVATE railfreq::railfreq CLI11::CLI11)
+  # The program layer's own headers (src/app/): not part of the public include/ tree.
+  target_include_directories(railfreq-${program_name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_options(railfreq-${program_name} PRIVATE ${RAILFREQ_WARNINGS})
   set_target_properties(railfreq-${program_name} PROPERTIES
                         RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -4,7 +4,7 @@
 // railfreq::contact (contact_geometry.h, equivalent_conicity.h).
 #include <iostream>
 
-#include "railfreq/app/contact_program.h"
+#include "app/contact_program.h"
 
 int main(int argc, char** argv) {
   return railfreq::app::ContactProgramMain(argc, argv, std::cout, std::cerr);

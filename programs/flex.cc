@@ -2,7 +2,7 @@
 // railfreq::tsc::RunFlex, the contract in railfreq::app::ProgramMain.
 #include "railfreq/tsc/flex/flex_deck.h"
 #include "railfreq/tsc/flex/flex_program.h"
-#include "railfreq/app/program_main.h"
+#include "app/program_main.h"
 
 int main(int argc, char** argv) {
   using namespace railfreq::app;

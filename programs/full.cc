@@ -1,9 +1,9 @@
 // railfreq-full: program FULL (TSC report §4). Thin front-end: the physics is in
 // railfreq::tsc::RunFull, the contract in railfreq::app::ProgramMain.
-#include "railfreq/app/default_decks.h"
+#include "app/default_decks.h"
 #include "railfreq/tsc/full/full_deck.h"
 #include "railfreq/tsc/full/full_program.h"
-#include "railfreq/app/program_main.h"
+#include "app/program_main.h"
 
 int main(int argc, char** argv) {
   using namespace railfreq::app;

@@ -1,5 +1,5 @@
 // railfreq-psd: response of a general vehicle deck to random track (README "railfreq-psd").
 // Thin front-end: the command line is railfreq::app::PsdCommand, the run studies::RunPsd.
-#include "railfreq/app/psd_command.h"
+#include "app/psd_command.h"
 
 int main(int argc, char** argv) { return railfreq::app::PsdCommand(argc, argv); }

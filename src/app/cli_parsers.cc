@@ -1,4 +1,4 @@
-#include "railfreq/app/cli_parsers.h"
+#include "app/cli_parsers.h"
 
 #include <cctype>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "railfreq/app/contact_program.h"
+#include "app/contact_program.h"
 
 #include <cmath>
 #include <cstdlib>

@@ -1,7 +1,7 @@
 // The embedded default deck of railfreq-full: inputs/full/intercity_1970s.deck
 // with its INCLUDE of amfleet_car.inc inlined. tests/app/full_default_deck_test.cc
 // checks that it reads to the same inputs as the deck in inputs/.
-#include "railfreq/app/default_decks.h"
+#include "app/default_decks.h"
 
 namespace railfreq::app {
 

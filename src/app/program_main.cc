@@ -1,4 +1,4 @@
-#include "railfreq/app/program_main.h"
+#include "app/program_main.h"
 
 #include <iostream>
 #include <set>

@@ -1,4 +1,4 @@
-#include "railfreq/app/psd_command.h"
+#include "app/psd_command.h"
 
 #include <filesystem>
 #include <iostream>
@@ -8,8 +8,8 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "railfreq/app/cli_parsers.h"
-#include "railfreq/app/program_main.h"
+#include "app/cli_parsers.h"
+#include "app/program_main.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/report/results.h"
 #include "railfreq/studies/psd_study.h"

@@ -1,4 +1,4 @@
-#include "railfreq/app/stability_command.h"
+#include "app/stability_command.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -11,9 +11,9 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "railfreq/app/cli_parsers.h"
-#include "railfreq/app/program_main.h"
-#include "railfreq/app/stability_default_deck.h"
+#include "app/cli_parsers.h"
+#include "app/program_main.h"
+#include "app/stability_default_deck.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/core/atomic_output.h"
 #include "railfreq/report/stability_report.h"

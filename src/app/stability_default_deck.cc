@@ -1,4 +1,4 @@
-#include "railfreq/app/stability_default_deck.h"
+#include "app/stability_default_deck.h"
 
 #include <filesystem>
 #include <fstream>

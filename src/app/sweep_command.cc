@@ -1,4 +1,4 @@
-#include "railfreq/app/sweep_command.h"
+#include "app/sweep_command.h"
 
 #include <filesystem>
 #include <fstream>

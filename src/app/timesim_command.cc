@@ -1,4 +1,4 @@
-#include "railfreq/app/timesim_command.h"
+#include "app/timesim_command.h"
 
 #include <unistd.h>
 
@@ -13,8 +13,8 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include "railfreq/app/cli_parsers.h"
-#include "railfreq/app/program_main.h"
+#include "app/cli_parsers.h"
+#include "app/program_main.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/core/atomic_output.h"
 #include "railfreq/studies/timesim_study.h"

@@ -1,7 +1,7 @@
 // The command-line parsers of the study programs (moved here with the parsers from the
 // studies' tests: stability --speeds/--critical, psd --speed, timesim --initial,
 // --speed-ramp and --ramp-speeds).
-#include "railfreq/app/cli_parsers.h"
+#include "app/cli_parsers.h"
 
 #include <optional>
 #include <stdexcept>

@@ -1,7 +1,7 @@
 // The deck compiled into railfreq-full must stay the one shipped in inputs/.
 #include <gtest/gtest.h>
 
-#include "railfreq/app/default_decks.h"
+#include "app/default_decks.h"
 #include "railfreq/tsc/full/full_deck.h"
 
 namespace railfreq::app {

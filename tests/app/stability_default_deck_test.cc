@@ -1,5 +1,5 @@
 // The deck compiled into railfreq-stability must stay the one shipped in inputs/.
-#include "railfreq/app/stability_default_deck.h"
+#include "app/stability_default_deck.h"
 
 #include <fstream>
 #include <sstream>

@@ -2,7 +2,8 @@
 """Layout rules of railfreq (ARCHITECTURE.md), run by ctest as LayoutTest.*:
 
   includes   an #include never runs upward against the layer order below, and a module's
-             private headers (src/<module>/internal/) are included only by that module.
+             private headers (src/<module>/…) are included only by that module (and the
+             application's headers in src/app/ by programs/ too).
              Tests of a module may also include the numerical layers up to `timesim` (the
              linearizer and the integrator are independent routes for checking an element),
              never general_vehicle, tsc, studies or app: standard vehicles come from the
@@ -110,7 +111,8 @@ def check_includes(root):
                 tmod, private = target
                 if tmod not in LEVEL:
                     problems.append(f"{rel}:{number}: includes '{m.group(1)}' of unknown module '{tmod}'")
-                elif private and tmod != mod and not rel.startswith("tests/" + tmod + "/"):
+                elif (private and tmod != mod and not rel.startswith("tests/" + tmod + "/") and
+                      not (tmod == "app" and mod == "programs")):
                     problems.append(f"{rel}:{number}: includes '{m.group(1)}', a private header of '{tmod}'")
                 elif tmod != mod and (LEVEL[tmod] > allowed_level(rel, mod) or
                                       (LEVEL[tmod] == LEVEL[mod] and not rel.startswith("tests/"))):

@@ -55,6 +55,15 @@ class IncludesTest(unittest.TestCase):
             self.assertEqual(code, 1)
             self.assertIn("a private header of 'report'", out)
 
+    def test_application_headers_are_for_programs_only(self):
+        with tempfile.TemporaryDirectory() as root:
+            write(root, "programs/p.cc", '#include "app/program_main.h"\n')
+            self.assertEqual(run(root, "includes")[0], 0)
+            write(root, "src/studies/a.cc", '#include "app/program_main.h"\n')
+            code, out = run(root, "includes")
+            self.assertEqual(code, 1)
+            self.assertIn("src/studies/a.cc:1:", out)
+
     def test_lower_layer_test_may_not_reach_studies(self):
         with tempfile.TemporaryDirectory() as root:
             write(root, "tests/analysis/a_test.cc", '#include "railfreq/studies/stability_study.h"\n')
