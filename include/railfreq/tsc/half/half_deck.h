@@ -32,7 +32,7 @@
 ///   PSD    railfreq extension (optional): track spectrum spec, text (e.g. FRA:4, ERRI:high);
 ///          its vertical component (half-sum, the same on both rails) under the wheelsets
 ///          with their delays; needs V. PSDBAND f_lo f_hi: the band of the band rms, Hz
-///          (optional, default 0.4 10; only with PSD). presets/random_track_card.h.
+///          (optional, default 0.4 10; only with PSD). tsc/random_track_card.h.
 /// Every user error is a deck::DeckError "file:line:column: error: CARD field: message".
 #include <filesystem>
 #include <string>
