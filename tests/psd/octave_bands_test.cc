@@ -10,6 +10,7 @@
 
 #include "railfreq/psd/spectral_integrals.h"
 #include "support/compare_matrices.h"
+#include "support/resonance_spectrum.h"
 
 namespace railfreq::psd {
 namespace {
@@ -20,15 +21,7 @@ using railfreq::testing::kRoundoffTol;
 constexpr double kAllB[] = {1.0, 4.0 / 3.0, 1.5, 2.0, 3.0, 4.0};
 
 // A response-like spectrum: log-spaced, a resonance and a zero tail sample.
-void Spectrum(std::vector<double>* f, std::vector<double>* g) {
-  const int n = 400;
-  for (int i = 0; i < n; ++i) {
-    const double x = 0.05 * std::pow(200.0 / 0.05, static_cast<double>(i) / (n - 1));
-    const double r = x / 1.3;
-    f->push_back(x);
-    g->push_back(i == n - 1 ? 0.0 : 1e-3 / ((1 - r * r) * (1 - r * r) + 0.04 * r * r));
-  }
-}
+void Spectrum(std::vector<double>* f, std::vector<double>* g) { testing::ResonanceSpectrum(f, g); }
 
 TEST(OctaveBands, ThirdOctaveCentresAndEdgesBase2) {
   // Base 2: f_c = 1000·2^(k/3), edges f_c·2^(±1/6); k = −30 is the nominal 1 Hz band.

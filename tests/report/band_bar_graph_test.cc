@@ -12,6 +12,7 @@
 
 #include "railfreq/psd/octave_bands.h"
 #include "support/xml_check.h"
+#include "support/resonance_spectrum.h"
 
 namespace railfreq::report {
 namespace {
@@ -21,15 +22,7 @@ using psd::Bands;
 using psd::OctaveBand;
 
 // A response-like spectrum: log-spaced, a resonance and a zero tail sample.
-void Spectrum(std::vector<double>* f, std::vector<double>* g) {
-  const int n = 400;
-  for (int i = 0; i < n; ++i) {
-    const double x = 0.05 * std::pow(200.0 / 0.05, static_cast<double>(i) / (n - 1));
-    const double r = x / 1.3;
-    f->push_back(x);
-    g->push_back(i == n - 1 ? 0.0 : 1e-3 / ((1 - r * r) * (1 - r * r) + 0.04 * r * r));
-  }
-}
+void Spectrum(std::vector<double>* f, std::vector<double>* g) { testing::ResonanceSpectrum(f, g); }
 
 TEST(BandBarGraph, OneBarPerShownBandTextEscaped) {
   std::vector<double> f, g;
