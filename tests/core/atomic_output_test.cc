@@ -1,5 +1,6 @@
 // core::WriteOutputFiles and core::WriteFileAtomically: everything or nothing.
 #include "railfreq/core/atomic_output.h"
+#include "support/scratch_files.h"
 
 #include <unistd.h>
 
@@ -18,29 +19,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+std::string ReadFile(const fs::path& path) { return testing::ReadFileBytes(path); }
 
-std::set<std::string> Listing(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename());
-  return names;
-}
+std::set<std::string> Listing(const fs::path& dir) { return testing::DirectoryListing(dir); }
 
 class AtomicOutputTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::path(::testing::TempDir()) /
-            ("railfreq_core_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-  fs::path root_;
+  testing::ScratchDirectory scratch_{"core"};
+  const fs::path& root_ = scratch_.path();
 };
 
 const std::vector<OutputFile> kFiles = {{"a.csv", "x,y\n1,2\n"}, {"b.svg", "<svg/>\n"}};

@@ -15,28 +15,21 @@
 
 #include "railfreq/report/results.h"
 #include "railfreq/report/svg_plot.h"
+#include "support/scratch_files.h"
 
 namespace railfreq::report {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+std::string ReadFile(const fs::path& path) { return testing::ReadFileBytes(path); }
 
 void WriteFile(const fs::path& path, const std::string& content) {
   std::ofstream out(path, std::ios::binary);
   out << content;
 }
 
-std::set<std::string> Listing(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.insert(entry.path().filename());
-  return names;
-}
+std::set<std::string> Listing(const fs::path& dir) { return testing::DirectoryListing(dir); }
 
 ResponseCurve Curve(std::string family, std::string figure, double beta, std::size_t n) {
   ResponseCurve c;
@@ -71,18 +64,8 @@ Results Sample() {
 
 class ResultsWriteTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    root_ = fs::path(::testing::TempDir()) /
-            ("railfreq_report_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
-  fs::path root_;
+  testing::ScratchDirectory scratch_{"report"};
+  const fs::path& root_ = scratch_.path();
 };
 
 TEST_F(ResultsWriteTest, WritesEveryFileIntoANewDirectory) {
