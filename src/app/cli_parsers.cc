@@ -2,6 +2,8 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,6 +13,48 @@
 #include "railfreq/deck/field_value.h"
 
 namespace railfreq::app {
+
+int ParseErrorExit(const CLI::App& app, const CLI::ParseError& error) {
+  if (error.get_exit_code() == 0) return app.exit(error);  // --help, --help-all, --version
+  fmt::print(stderr, "{}: error: {}\nRun with --help for the options.\n", app.get_name(),
+             error.what());
+  return 1;
+}
+
+namespace {
+
+CLI::Validator NumberCheck(std::string description, std::function<std::string(double)> check) {
+  return CLI::Validator(
+      [check](std::string& text) -> std::string {
+        const auto x = deck::ParseReal(text);
+        if (!x) return fmt::format("'{}' is not a number", text);
+        return check(*x);
+      },
+      std::move(description));
+}
+
+}  // namespace
+
+CLI::Validator PositiveFinite() {
+  return NumberCheck("POSITIVE", [](double x) -> std::string {
+    if (std::isfinite(x) && x > 0.0) return {};
+    return fmt::format("must be a finite number > 0, got {:g}", x);
+  });
+}
+
+CLI::Validator NonNegativeFinite() {
+  return NumberCheck("NONNEGATIVE", [](double x) -> std::string {
+    if (std::isfinite(x) && x >= 0.0) return {};
+    return fmt::format("must be a finite number >= 0, got {:g}", x);
+  });
+}
+
+CLI::Validator FiniteRange(double lo, double hi) {
+  return NumberCheck(fmt::format("[{:g} - {:g}]", lo, hi), [lo, hi](double x) -> std::string {
+    if (x >= lo && x <= hi) return {};
+    return fmt::format("must be in [{:g}, {:g}], got {:g}", lo, hi, x);
+  });
+}
 
 double ParseSpeedWithUnit(const std::string& text, const std::string& what) {
   size_t pos = 0;

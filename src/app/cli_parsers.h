@@ -7,10 +7,24 @@
 #include <string>
 #include <utility>
 
+#include <CLI/CLI.hpp>
+
 #include "railfreq/studies/critical_ramp.h"
 #include "railfreq/studies/speed_range.h"
 
 namespace railfreq::app {
+
+/// The usage-error exit of every program (README: exit 1 for usage errors): --help and
+/// --version print and return 0; any other CLI11 parse error prints
+/// "railfreq-<name>: error: <message>" and "Run with --help for the options." on stderr and
+/// returns 1 (not CLI11's own codes 104-114).
+int ParseErrorExit(const CLI::App& app, const CLI::ParseError& error);
+
+/// Validators with short messages: a finite number > 0 (or >= 0), or one in [lo, hi] printed
+/// with %g (CLI11's own print the bound of a double with 300 digits or 1e-12 as 0.000000).
+CLI::Validator PositiveFinite();
+CLI::Validator NonNegativeFinite();
+CLI::Validator FiniteRange(double lo, double hi);
 
 /// "55", "55m/s", "198km/h", "125mph" → m/s. @throws std::invalid_argument naming `what`.
 double ParseSpeedWithUnit(const std::string& text, const std::string& what);

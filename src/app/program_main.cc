@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "app/cli_parsers.h"
 #include "railfreq/core/numerical_error.h"
 #include "railfreq/deck/deck_error.h"
 
@@ -29,7 +30,7 @@ int ProgramMain(int argc, char** argv, const ProgramSpec& spec) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return ParseErrorExit(app, e);
   }
   const std::optional<std::filesystem::path> deck_path =
       deck.empty() ? std::nullopt : std::optional<std::filesystem::path>(deck);

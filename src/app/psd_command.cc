@@ -36,7 +36,7 @@ int PsdCommand(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return ParseErrorExit(app, e);
   }
   return RunReportingErrors("psd", [&]() -> int {
     studies::PsdOptions options;

@@ -32,11 +32,11 @@ struct StabilityArgs {
 void AddOptions(CLI::App& app, StabilityArgs* a) {
   app.add_option("deck", a->deck, "general vehicle deck (README: the general vehicle deck)");
   app.add_option("--speed", a->speed, "design speed V (m/s) of the eigenvalue table")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveFinite());
   app.add_option("--speeds", a->speeds, "speed sweep V1:V2:dV (m/s), with MAC mode tracking");
   app.add_option("--critical", a->critical, "critical-speed range V1:V2[:dV] (m/s)");
   app.add_option("--threshold", a->threshold, "damping-ratio threshold of the critical speed (default 0)")
-      ->check(CLI::Range(-0.99, 0.99));
+      ->check(FiniteRange(-0.99, 0.99));
   app.add_flag("--undamped", a->undamped, "remove every damper: natural frequencies");
   app.add_flag("--block-wheelsets", a->block, "fix the wheelset DOFs: car body and bogie modes only");
   app.add_flag("--no-gravity", a->no_gravity,
@@ -109,7 +109,7 @@ int StabilityCommand(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return ParseErrorExit(app, e);
   }
   return RunReportingErrors("stability", [&]() -> int { return Run(args); });
 }

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "app/cli_parsers.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/studies/stability_quantity.h"
@@ -176,7 +177,7 @@ int SweepCommand(int argc, char** argv) {
   app.add_flag("--no-gravity", a.no_gravity, "no gravity and no preload at every point (as EQUILIBRIUM OFF)");
   auto* threads_option =
       app.add_option("--threads,-j", a.threads, "worker threads (default: hardware concurrency)")
-          ->check(CLI::PositiveNumber);
+          ->check(PositiveFinite());
   auto* shard_option = app.add_option("--shard", a.shard_text, "i/N: run only shard i of N");
   auto* boundary_option = app.add_option(
       "--boundary", a.boundary_value,
@@ -186,8 +187,7 @@ int SweepCommand(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 1;
+    return ParseErrorExit(app, e);
   }
   a.params_given = param_option->count() > 0;
   a.quantity_given = quantity_option->count() > 0;

@@ -42,40 +42,40 @@ void AddOptions(CLI::App& app, TimesimArgs* a) {
   app.add_flag("--no-gravity", a->no_gravity,
                "no gravity and no preload (as EQUILIBRIUM OFF): start from the deck's geometry");
   app.add_option("--speed-ramp", a->ramp, "linear speed ramp V0:V1 over the duration, or V0:V1:T over T s (sets the duration unless --duration)");
-  app.add_option("--duration", a->duration, "simulated time (s)")->check(CLI::PositiveNumber);
+  app.add_option("--duration", a->duration, "simulated time (s)")->check(PositiveFinite());
   app.add_option("--track", a->track, "random track spectrum spec (as railfreq-psd), realised with SEED");
   app.add_option("--initial", a->initial, "initial displacement NAME=VALUE (m or rad), repeatable");
   app.add_option("--tolerance", a->tolerance, "CVODE relative tolerance (default 1e-6)")
-      ->check(CLI::Range(1e-12, 0.1));
+      ->check(FiniteRange(1e-12, 0.1));
   app.add_option("--atol", a->atol, "CVODE absolute tolerance of positions, m or rad (default 1e-7; rates: atol/0.01 s)")
-      ->check(CLI::Range(1e-15, 1e-2));
+      ->check(FiniteRange(1e-15, 1e-2));
   app.add_option("--method", a->method, "bdf (default; stiff contact) or adams (non-stiff models)")
       ->check(CLI::IsMember({"bdf", "adams"}));
   app.add_flag("--compare-decay", a->compare_decay,
                "free decay of the least-damped mode: frequency and damping against the eigenvalue");
   app.add_option("--decay-amplitude", a->decay_amplitude,
                  "--compare-decay: largest component of the initial mode shape (m or rad, default 1e-3)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveFinite());
   app.add_option("--mode", a->mode, "--compare-decay: the least-damped mode whose label contains this text (e.g. hunting)");
   app.add_option("--compare-frf", a->frf, "sinusoidal track input at these frequencies (Hz, comma-separated): "
                  "steady-state harmonic of the car body against the transfer function")->delimiter(',');
   app.add_flag("--compare-psd", a->compare_psd, "random track: car body rms and Welch PSD against the frequency-domain PSD");
   app.add_option("--frf-component", a->frf_component, "alignment (default), vertical or cross-level");
   app.add_option("--frf-amplitude", a->frf_amplitude, "amplitude of the sinusoid (m or rad, default 1e-3)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveFinite());
   app.add_flag("--linear-contact", a->linear_contact,
                "use the quasi-linear contact of the linear analyses instead of the nonlinear profile contact");
   app.add_option("--mu", a->mu, "wheel-rail friction coefficient of the nonlinear contact (default 0.4)")
-      ->check(CLI::Range(0.01, 1.5));
+      ->check(FiniteRange(0.01, 1.5));
   app.add_flag("--critical-ramp", a->critical_ramp,
                "nonlinear critical speed by ramping speed down from a hunting limit cycle and up from a "
                "perturbed state, against the linear critical speed (also run by a RAMP card)");
   app.add_option("--ramp-speeds", a->ramp_speeds, "VMIN:VUP:VMAX (m/s or with a unit): ramp down VMAX->VMIN, up VUP->VMAX "
                  "(default 0.5, 0.85, 1.15 x the linear critical speed)");
   app.add_option("--ramp-rate", a->ramp_rate, "speed change per second of the ramps (m/s per s, default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveFinite());
   app.add_option("--ramp-hold", a->ramp_hold, "time at VMAX before the ramp down (s, default 5)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegativeFinite());
   app.add_option("--ramp-signal", a->ramp_signal, "DOF whose cycles are measured (default: leading wheelset y)");
   app.add_option("--critical", a->critical_range,
                  "range of the linear critical-speed search V1:V2[:dV] (m/s; default the deck's CRITICAL)");
@@ -176,7 +176,7 @@ int TimesimCommand(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return ParseErrorExit(app, e);
   }
   return RunReportingErrors("timesim", [&]() -> int { return Run(args); });
 }

@@ -108,6 +108,32 @@ TEST(ProgramContractTest, HelpDocumentsOptions) {
   fs::remove_all(work);
 }
 
+// README contract: usage errors exit 1 in every program (CLI11's own codes were 104-114,
+// robustness reproducer 16), the message names the program and option, and a numeric bound
+// is printed as a short number (CLI11 printed the largest double with 300 digits).
+TEST(ProgramContractTest, UsageErrorsExitOneInEveryProgram) {
+  const fs::path work = TempDir("usage");
+  for (const char* program :
+       {"full", "flex", "lateral", "half", "stability", "psd", "timesim", "sweep", "contact"}) {
+    const ProgramRun r = Execute(program, "some.deck --bogus-option", work);
+    EXPECT_EQ(r.exit_code, 1) << program << ": " << r.err;
+    EXPECT_NE(r.err.find(std::string("railfreq-") + program), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--bogus-option"), std::string::npos) << r.err;
+  }
+  const std::string deck = (fs::path(RAILFREQ_SOURCE_DIR) / "inputs/timesim/bogie_yaw_dampers.deck").string();
+  for (const char* args : {" --duration 0", " --out", " --tolerance 1", " --duration nan"}) {
+    const ProgramRun r = Execute("timesim", deck + args, work);
+    EXPECT_EQ(r.exit_code, 1) << args << ": " << r.err;
+    EXPECT_LT(r.err.size(), 300u) << r.err;
+  }
+  const ProgramRun zero = Execute("stability", deck + " --speed 0 --out result", work);
+  EXPECT_EQ(zero.exit_code, 1);
+  EXPECT_NE(zero.err.find("--speed: must be a finite number > 0, got 0"), std::string::npos)
+      << zero.err;
+  EXPECT_FALSE(fs::exists(work / "result"));
+  fs::remove_all(work);
+}
+
 TEST(ProgramContractTest, DeckErrorIsLocatedExitsNonZeroAndWritesNothing) {
   const fs::path work = TempDir("bad");
   std::ofstream(work / "bad.deck") << "UNITS US\nV 80\nL 8.5\nA2 59.5\nW1 7000\nW2 82000\n"
