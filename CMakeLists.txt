@@ -96,6 +96,15 @@ if(RAILFREQ_BUILD_TESTS)
   endforeach()
   add_test(NAME LayoutTest.CheckerCatchesViolations
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/layout/check_layout_test.py)
+  # Issue 15: every reproducer of ../shared/robustness ends quickly with its documented exit
+  # code and a located message (skipped, code 77, when that folder is not beside the clone).
+  add_test(NAME RobustnessTest.SharedReproducers
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/robustness/run_reproducers.py
+                   --bin ${PROJECT_BINARY_DIR}/bin
+                   --shared ${PROJECT_SOURCE_DIR}/../shared/robustness
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(RobustnessTest.SharedReproducers PROPERTIES SKIP_RETURN_CODE 77
+                       TIMEOUT 600)
 endif()
 
 # --- Benchmarks (outside the test suite; bench/run.sh reports ratios) --------------
