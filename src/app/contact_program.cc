@@ -1,5 +1,6 @@
 #include "app/contact_program.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include "app/cli_parsers.h"
 #include "railfreq/contact/delta_r_io.h"
 #include "railfreq/contact/profile_io.h"
 #include "railfreq/core/numerical_error.h"
@@ -19,6 +21,10 @@ namespace railfreq::app {
 namespace {
 
 using studies::ContactRunInputs;
+
+/// |--y-start| limit, mm: a one-column Δr table starts at −y_max, and no table is wider
+/// than contact::kMaxDeltaRExtentM (0.2 m), so ±100 mm is its half.
+constexpr double kMaxYStartMm = 100.0;
 
 /// A usage error: a bad or inconsistent option (exit 1).
 struct UsageError : std::runtime_error {
@@ -109,32 +115,42 @@ void AddOptions(CLI::App& app, Options& o) {
   app.add_option("--rail-left", o.rail_left, "left rail profile FILE, if it differs");
   app.add_option("--gauge", o.gauge,
                  "track gauge MM, measured horizontally between the gauge faces at "
-                 "--gauge-depth below --gauge-reference (required with profiles)");
+                 "--gauge-depth below --gauge-reference (required with profiles)")
+      ->check(PositiveFinite());
   app.add_option("--gauge-reference", o.gauge_reference,
                  "where the gauge depth is counted from: 'top' (the rail top, EN 13848-1) or "
                  "'origin' (the rail profile's z = 0, EN 15302's benchmark)")
       ->capture_default_str();
-  app.add_option("--gauge-depth", o.gauge_depth, "gauge measuring depth MM")->capture_default_str();
+  app.add_option("--gauge-depth", o.gauge_depth, "gauge measuring depth MM")
+      ->check(PositiveFinite())
+      ->capture_default_str();
   app.add_option("--inclination", o.inclination,
                  "rail cant towards the track centre applied to the rail profiles: 1/N, 1:N, a "
                  "slope such as 0.025, or 0 for profiles drawn canted (required with profiles)");
   app.add_option("--back-to-back", o.back_to_back, "wheel back-to-back distance MM")
+      ->check(PositiveFinite())
       ->capture_default_str();
   app.add_option("--flange-back", o.flange_back,
                  "profile y (MM) of the flange back of the (right) wheel profile; default: the "
-                 "profile's smallest y");
+                 "profile's smallest y")
+      ->check(FiniteRange(-300.0, 300.0));
   app.add_option("--flange-back-left", o.flange_back_left,
-                 "same for the left wheel profile (default: --flange-back, or its smallest y)");
+                 "same for the left wheel profile (default: --flange-back, or its smallest y)")
+      ->check(FiniteRange(-300.0, 300.0));
   app.add_option("--radius-right", o.radius_right,
                  "nominal rolling radius MM of the right wheel at its wheel profile's origin")
+      ->check(PositiveFinite())
       ->capture_default_str();
   app.add_option("--radius-left", o.radius_left, "nominal rolling radius MM of the left wheel")
+      ->check(PositiveFinite())
       ->capture_default_str();
   app.add_option("--y-max", o.y_max, "lateral displacements from −y_max to +y_max MM")
+      ->check(PositiveFinite())
       ->capture_default_str();
   app.add_option("--y-step", o.y_step,
                  "lateral step MM (profiles; default 0.1), or the grid step of a one-column "
-                 "--delta-r file");
+                 "--delta-r file")
+      ->check(PositiveFinite());
   app.add_option("--roll", o.roll,
                  "'solve': roll the wheelset so both wheels touch; 'ignore': lower each wheel "
                  "separately (as EN 15302's reference Δr)")
@@ -147,29 +163,36 @@ void AddOptions(CLI::App& app, Options& o) {
                  "profile interpolation: 'cubic' (monotone-limited cubic Hermite) or 'linear'")
       ->capture_default_str();
   app.add_option("--sample-step", o.sample_step,
-                 "wheel profile sampling step MM of the contact search (refined after)")
+                 "wheel profile sampling step MM of the contact search (refined after; at most "
+                 "1e5 samples per wheel)")
+      ->check(PositiveFinite())
       ->capture_default_str();
   app.add_option("--two-point-tol", o.two_point_tol,
                  "gap MM below which a second local minimum counts as a two-point contact")
+      ->check(NonNegativeFinite())
       ->capture_default_str();
   app.add_option("--normal-load", o.normal_load,
                  "normal force N on each contact: Hertz patch (a, b, p0) and Kalker's C11, C22, "
-                 "C23, C33 at every contact (steel, E = 210 GPa, ν = 0.3)");
+                 "C23, C33 at every contact (steel, E = 210 GPa, ν = 0.3)")
+      ->check(PositiveFinite());
   // Δr mode.
   app.add_option("--delta-r", o.delta_r,
                  "start from a Δr FILE (mm): one value per line (give --y-start, --y-step) or "
                  "two columns 'y Δr'");
-  app.add_option("--y-start", o.y_start, "y MM of the first value of a one-column --delta-r file");
+  app.add_option("--y-start", o.y_start, "y MM of the first value of a one-column --delta-r file")
+      ->check(FiniteRange(-kMaxYStartMm, kMaxYStartMm));
   // Both.
   app.add_option("--amplitudes", o.amplitudes,
                  "amplitudes ŷ MM, comma-separated (default 0.1, 0.2, … 10)")
       ->delimiter(',');
   app.add_option("--e0", o.e0,
                  "half the lateral distance of the contact points MM, for the wavelength only "
-                 "(tan γe does not depend on it; default: from the wheel placement, or 750)");
+                 "(tan γe does not depend on it; default: from the wheel placement, or 750)")
+      ->check(PositiveFinite());
   app.add_option("--r0", o.r0,
                  "nominal rolling radius MM for the wavelength only (default: mean of the wheel "
-                 "radii, or 460)");
+                 "radii, or 460)")
+      ->check(PositiveFinite());
   app.add_option("--title", o.title, "title written on the report and the plots");
   app.add_option("--out,-o", o.out, "output directory (default ./<wheel or Δr file stem>.out)");
 }
@@ -379,6 +402,17 @@ std::string SetProfileInputs(const CLI::App& app, const Options& o, ContactRunIn
     throw UsageError(fmt::format("--y-max {} / --y-step {}: {}", o.y_max, o.y_step, e.what()));
   }
   contact::WheelsetTrackSetup s = ProfileSetup(app, o, inclination, in);
+  const double samples = contact::WheelSampleCount(s, o.sample_step * 1e-3);
+  if (!(samples <= contact::kMaxWheelSamples)) {
+    const double span_mm = 1e3 * std::max(s.wheel_right.y_max() - s.wheel_right.y_min(),
+                                          s.wheel_left.y_max() - s.wheel_left.y_min());
+    throw UsageError(fmt::format(
+        "--sample-step {:g} mm: the contact search would sample the {:.4g} mm wide wheel "
+        "profile at {:.3g} points per wheel and lateral position, more than the limit {:g} "
+        "(use a step of at least {:.3g} mm)",
+        o.sample_step, span_mm, samples, contact::kMaxWheelSamples,
+        span_mm / (contact::kMaxWheelSamples - 1.0)));
+  }
   in->search.roll =
       o.roll == "solve" ? contact::RollTreatment::kSolve : contact::RollTreatment::kIgnore;
   in->search.lateral_reference = o.lateral_reference == "rail"

@@ -302,10 +302,23 @@ std::optional<std::pair<double, double>> SecondaryMinimum(const ContactGeometry&
 
 }  // namespace
 
+double WheelSampleCount(const WheelsetTrackSetup& setup, double sample_step_m) {
+  const double span = std::max(setup.wheel_left.y_max() - setup.wheel_left.y_min(),
+                               setup.wheel_right.y_max() - setup.wheel_right.y_min());
+  return std::max(2.0, std::ceil(span / sample_step_m)) + 1.0;
+}
+
 ContactState ContactGeometry::Solve(double y_m, const ContactSearchOptions& options) const {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("contact search: " + why);
   if (!std::isfinite(y_m)) throw std::invalid_argument("contact search: y is not finite");
+  if (const double samples = WheelSampleCount(setup_, options.sample_step_m);
+      !(samples <= kMaxWheelSamples)) {
+    throw std::invalid_argument(fmt::format(
+        "contact search: sampling the wheel profile every {:g} mm needs {:.3g} samples per "
+        "wheel, more than the limit {:g}",
+        options.sample_step_m * 1e3, samples, kMaxWheelSamples));
+  }
   ContactState state;
   state.y_m = y_m;
   auto fail = [&](core::SolveStatus status, std::string message) {

@@ -40,10 +40,17 @@ DeltaRFunction ParseDeltaRTable(std::string_view text, const std::string& file_n
     double v[2];
     for (std::size_t k = 0; k < f.size(); ++k) {
       if (!ParseNumber(f[k], &v[k])) {
-        throw ProfileError(file_name, line_no,
+        throw ProfileError(file_name, line_no, ColumnOf(all[i], f[k]),
                            fmt::format("{} value \"{}\" is not a finite number",
                                        f.size() == 2 && k == 0 ? "y" : "Δr", f[k]));
       }
+    }
+    const double dr_mm = v[columns - 1];
+    if (!(std::abs(dr_mm) * 1e-3 <= kMaxDeltaRM)) {
+      throw ProfileError(file_name, line_no, ColumnOf(all[i], f[columns - 1]),
+                         fmt::format("|Δr| = {:g} mm is more than the limit {:g} mm: is the file "
+                                     "in mm?",
+                                     std::abs(dr_mm), kMaxDeltaRM * 1e3));
     }
     if (columns == 2) {
       if (!y.empty() && !(v[0] * 1e-3 > y.back())) {
@@ -68,17 +75,39 @@ DeltaRFunction ParseDeltaRTable(std::string_view text, const std::string& file_n
                          "the file gives y in its first column; a y start and step are not used "
                          "with it");
     }
+    if (y.back() - y.front() > kMaxDeltaRExtentM) {
+      const bool last = std::abs(y.back()) >= std::abs(y.front());
+      throw ProfileError(
+          file_name, last ? lines.back() : lines.front(),
+          fmt::format("the Δr function spans {:g} mm in y ({:g} … {:g} mm), more than the limit "
+                      "{:g} mm: is the file in mm?",
+                      (y.back() - y.front()) * 1e3, y.front() * 1e3, y.back() * 1e3,
+                      kMaxDeltaRExtentM * 1e3));
+    }
     return DeltaRFunction(std::move(y), std::move(dr));
   }
   if (!grid.y_start_m || !grid.y_step_m) {
     throw ProfileError(file_name, 0,
                        "one Δr value per line: the grid (y start and y step) must be given");
   }
-  if (!(*grid.y_step_m > 0.0) || !std::isfinite(*grid.y_step_m) ||
-      !std::isfinite(*grid.y_start_m)) {
+  if (!std::isfinite(*grid.y_start_m)) {
+    throw ProfileError(file_name, 0,
+                       fmt::format("the y start must be finite, got {} mm", *grid.y_start_m * 1e3));
+  }
+  if (!(*grid.y_step_m > 0.0) || !std::isfinite(*grid.y_step_m)) {
     throw ProfileError(file_name, 0,
                        fmt::format("the y step must be positive and finite, got {} mm",
                                    *grid.y_step_m * 1e3));
+  }
+  const double y_end = *grid.y_start_m + *grid.y_step_m * static_cast<double>(dr.size() - 1);
+  if (!(std::abs(*grid.y_start_m) <= kMaxDeltaRExtentM &&
+        y_end - *grid.y_start_m <= kMaxDeltaRExtentM)) {
+    throw ProfileError(
+        file_name, 0,
+        fmt::format("the grid (y start {:g} mm, y step {:g} mm, {} values) reaches y = {:g} mm; "
+                    "|y start| and the span must be at most {:g} mm: is the step in mm?",
+                    *grid.y_start_m * 1e3, *grid.y_step_m * 1e3, dr.size(), y_end * 1e3,
+                    kMaxDeltaRExtentM * 1e3));
   }
   return DeltaRFunction::FromGrid(*grid.y_start_m, *grid.y_step_m, std::move(dr));
 }

@@ -16,6 +16,12 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kZeroDeltaR = 1e-12;  // m
 /// Round-off allowance at the ends of the Δr table, m.
 constexpr double kEdgeTol = 1e-12;
+/// At an amplitude of the table's half-range the only admissible lower turning point is
+/// the table's start; the turning point the energy balance S(y1 + 2ŷ) = S(y1) asks for may
+/// lie at most this far beyond the table's end (|S(y2) − S(y1)| ≤ kEdgeShift·|Δr(y2) − Δr(y1)|)
+/// to count as the table's end, m: 1 nm, a thousandth of the 1 µm to which Δr tables give
+/// y, so tan γe changes by less than 1e-6 relative. Beyond it: kOutOfRange (no value).
+constexpr double kEdgeShift = 1e-9;
 
 /// 4-point Gauss–Legendre nodes and weights on [−1, 1].
 constexpr std::array<double, 4> kGaussX{-0.8611363115940526, -0.3399810435848563,
@@ -53,10 +59,17 @@ ConicityPoint Kinematic(const DeltaRFunction& dr, double amp, double y_eq, bool 
   auto upper = [&](double y1) { return std::min(y1 + w, dr.y_max()); };
   auto f = [&](double y1) { return dr.Integral(y1, upper(y1)); };
   double f_lo = f(lo), f_hi = f(hi);
-  if (hi - lo <= kEdgeTol) {
-    // The only admissible y1 is at the table's edge (ŷ = its half-range): the root lies
-    // there up to round-off.
+  const bool at_edge = hi - lo <= kEdgeTol;
+  if (at_edge) {
+    // The only admissible y1 is at the table's edge (ŷ = its half-range): the root must lie
+    // there up to round-off (kEdgeShift), else the oscillation needs Δr beyond the table.
     lo = hi = 0.5 * (lo + hi);
+    const double f_edge = f(lo);
+    const double df_dy1 = std::abs(dr.Value(upper(lo)) - dr.Value(lo));
+    if (!(std::abs(f_edge) <= kEdgeShift * df_dy1)) {
+      p.status = ConicityStatus::kOutOfRange;
+      return p;
+    }
   } else if (f_lo > 0.0 || f_hi < 0.0) {
     p.status = ConicityStatus::kOutOfRange;
     return p;
@@ -79,8 +92,11 @@ ConicityPoint Kinematic(const DeltaRFunction& dr, double amp, double y_eq, bool 
     p.tan_gamma_e = 0.0;
     return p;
   }
-  // C = (S(y1) + S(y2))/2; C − S(y) from the nearer turning point.
-  const double half_residual = 0.5 * dr.Integral(y1, y2);  // (S2 − S1)/2 ≈ 0
+  // C = (S(y1) + S(y2))/2; C − S(y) from the nearer turning point. At the table's edge the
+  // residual S2 − S1 may be up to kEdgeShift·|Δr2 − Δr1| rather than round-off: there each
+  // half is measured from its own turning point (C = S1 below the middle, S2 above), which
+  // keeps C − S > 0 next to both turning points.
+  const double half_residual = at_edge ? 0.0 : 0.5 * dr.Integral(y1, y2);  // (S2 − S1)/2 ≈ 0
   auto D = [&](double y, bool near_lower) {
     return near_lower ? -dr.Integral(y1, y) + half_residual
                       : dr.Integral(y, y2) - half_residual;

@@ -17,6 +17,7 @@
 namespace railfreq::contact {
 namespace {
 
+using internal::ColumnOf;
 using internal::ParseNumber;
 using internal::SplitFields;
 using internal::SplitLines;
@@ -24,10 +25,22 @@ using internal::Trim;
 
 }  // namespace
 
+namespace {
+
+std::string Located(const std::string& file, int line, int column, const std::string& message) {
+  if (line <= 0) return fmt::format("{}: error: {}", file, message);
+  if (column <= 0) return fmt::format("{}:{}: error: {}", file, line, message);
+  return fmt::format("{}:{}:{}: error: {}", file, line, column, message);
+}
+
+}  // namespace
+
 ProfileError::ProfileError(std::string file, int line, std::string message)
-    : std::runtime_error(line > 0 ? fmt::format("{}:{}: error: {}", file, line, message)
-                                  : fmt::format("{}: error: {}", file, message)),
-      file_(std::move(file)), line_(line), message_(std::move(message)) {}
+    : ProfileError(std::move(file), line, 0, std::move(message)) {}
+
+ProfileError::ProfileError(std::string file, int line, int column, std::string message)
+    : std::runtime_error(Located(file, line, column, message)), file_(std::move(file)),
+      line_(line), column_(column), message_(std::move(message)) {}
 
 const char* ToString(ProfileKind kind) {
   return kind == ProfileKind::kWheel ? "wheel" : "rail";
@@ -49,6 +62,57 @@ std::string ReadTextFile(const std::filesystem::path& path) {
   return s.str();
 }
 
+namespace {
+
+/// The lower median of `v` (not empty).
+double LowerMedian(std::vector<double> v) {
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>((v.size() - 1) / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
+}  // namespace
+
+void CheckProfilePoints(const ProfilePoints& points, const std::string& unit_question) {
+  const std::vector<double>& y = points.y_m;
+  const std::vector<double>& z = points.z_m;
+  const std::size_t n = std::min(y.size(), z.size());
+  if (n < 2) return;
+  auto line_of = [&](std::size_t i) { return i < points.line.size() ? points.line[i] : 0; };
+  // Distance of a point from the bulk of the profile (its median point).
+  const double y_mid = LowerMedian(y), z_mid = LowerMedian(z);
+  auto off_centre = [&](std::size_t i) { return std::hypot(y[i] - y_mid, z[i] - z_mid); };
+  std::vector<double> gaps(n - 1);
+  for (std::size_t i = 1; i < n; ++i) gaps[i - 1] = std::hypot(y[i] - y[i - 1], z[i] - z[i - 1]);
+  const double spacing = LowerMedian(gaps);
+  for (std::size_t i = 1; i < n; ++i) {
+    const double gap = gaps[i - 1];
+    if (!(gap > kMaxProfilePointGapM && gap > kProfileOutlierRatio * spacing)) continue;
+    const std::size_t k = off_centre(i) >= off_centre(i - 1) ? i : i - 1;
+    const std::size_t other = k == i ? i - 1 : i;
+    throw ProfileError(
+        points.file, line_of(k),
+        fmt::format("the point y = {:g} mm, z = {:g} mm lies {:g} mm from the point on line {}, "
+                    "more than {:g} mm and {:g} times the median point spacing ({:g} mm): an "
+                    "outlier (a typo?); {}",
+                    y[k] * 1e3, z[k] * 1e3, gap * 1e3, line_of(other), kMaxProfilePointGapM * 1e3,
+                    kProfileOutlierRatio, spacing * 1e3, unit_question));
+  }
+  for (const auto& [v, name] : {std::pair{&y, "y"}, std::pair{&z, "z"}}) {
+    const auto [lo, hi] = std::minmax_element(v->begin(), v->end());
+    if (!(*hi - *lo > kMaxProfileExtentM)) continue;
+    const std::size_t k_lo = static_cast<std::size_t>(lo - v->begin());
+    const std::size_t k_hi = static_cast<std::size_t>(hi - v->begin());
+    const std::size_t k = off_centre(k_hi) >= off_centre(k_lo) ? k_hi : k_lo;
+    throw ProfileError(
+        points.file, line_of(k),
+        fmt::format("the profile spans {:g} mm in {} ({:g} … {:g} mm; this point: {:g} mm), more "
+                    "than the limit {:g} mm (wheel and rail profiles span about 150 mm): {}",
+                    (*hi - *lo) * 1e3, name, *lo * 1e3, *hi * 1e3, (*v)[k] * 1e3,
+                    kMaxProfileExtentM * 1e3, unit_question));
+  }
+}
+
 ProfilePoints ParseTwoColumnProfile(std::string_view text, const std::string& file_name,
                                     const TwoColumnOptions& options) {
   ProfilePoints out;
@@ -67,7 +131,7 @@ ProfilePoints ParseTwoColumnProfile(std::string_view text, const std::string& fi
     double v[2];
     for (int k = 0; k < 2; ++k) {
       if (!ParseNumber(fields[k], &v[k])) {
-        throw ProfileError(file_name, line_no,
+        throw ProfileError(file_name, line_no, ColumnOf(lines[i], fields[k]),
                            fmt::format("{} value \"{}\" is not a finite number",
                                        k == 0 ? "y" : "z", fields[k]));
       }
@@ -81,6 +145,7 @@ ProfilePoints ParseTwoColumnProfile(std::string_view text, const std::string& fi
                        fmt::format("a profile needs at least 2 points \"y z\", found {}",
                                    out.y_m.size()));
   }
+  CheckProfilePoints(out, "is the file in mm?");
   return out;
 }
 
@@ -226,8 +291,8 @@ class SectionTracker {
 };
 
 /// A "y z [weight]" line of the point block.
-void ReadPointLine(std::string_view line, int line_no, const std::string& file_name,
-                   SimpackBlocks* blocks) {
+void ReadPointLine(std::string_view raw_line, std::string_view line, int line_no,
+                   const std::string& file_name, SimpackBlocks* blocks) {
   const std::vector<std::string_view> fields = SplitFields(line);
   if (fields.size() < 2 || fields.size() > 3) {
     throw ProfileError(
@@ -237,7 +302,7 @@ void ReadPointLine(std::string_view line, int line_no, const std::string& file_n
   double v[3] = {0.0, 0.0, 1.0};
   for (std::size_t k = 0; k < fields.size(); ++k) {
     if (!ParseNumber(fields[k], &v[k])) {
-      throw ProfileError(file_name, line_no,
+      throw ProfileError(file_name, line_no, ColumnOf(raw_line, fields[k]),
                          fmt::format("{} value \"{}\" is not a finite number",
                                      k == 0   ? "y"
                                      : k == 1 ? "z"
@@ -251,8 +316,8 @@ void ReadPointLine(std::string_view line, int line_no, const std::string& file_n
 }
 
 /// A "key = value" line of the header or spline block.
-void ReadKeyLine(std::string_view line, int line_no, Section section, const std::string& file_name,
-                 SimpackBlocks* blocks) {
+void ReadKeyLine(std::string_view raw_line, std::string_view line, int line_no, Section section,
+                 const std::string& file_name, SimpackBlocks* blocks) {
   const std::size_t eq = line.find('=');
   if (eq == std::string_view::npos) {
     throw ProfileError(file_name, line_no,
@@ -274,7 +339,7 @@ void ReadKeyLine(std::string_view line, int line_no, Section section, const std:
   if (key == nullptr) return;  // other keys (file, file.mtime, …) are ignored
   double v = 0.0;
   if (!ParseNumber(value, &v)) {
-    throw ProfileError(file_name, line_no,
+    throw ProfileError(file_name, line_no, ColumnOf(raw_line, value),
                        fmt::format("{}: value \"{}\" is not a finite number", name, value));
   }
   *key = SimpackKey{v, line_no, true};
@@ -292,9 +357,9 @@ SimpackBlocks ReadSimpackBlocks(std::string_view text, const std::string& file_n
     if (sections.Handle(Lower(line), line_no, &seen_spline, &seen_points, &points_closed)) continue;
     const Section section = sections.section();
     if (section == Section::kPoint) {
-      ReadPointLine(line, line_no, file_name, &blocks);
+      ReadPointLine(lines[i], line, line_no, file_name, &blocks);
     } else if (section == Section::kHeader || section == Section::kSpline) {
-      ReadKeyLine(line, line_no, section, file_name, &blocks);
+      ReadKeyLine(lines[i], line, line_no, section, file_name, &blocks);
     } else {
       throw ProfileError(
           file_name, line_no,
@@ -414,6 +479,8 @@ ProfilePoints ParseSimpackProfile(std::string_view text, const std::string& file
                                    "header's point.dist.min and bounds",
                                    out.y_m.size()));
   }
+  CheckProfilePoints(out, fmt::format("is units.len.f = {:g} right (1000 for a file in mm)?",
+                                      frame.len_f));
   return out;
 }
 

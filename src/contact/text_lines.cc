@@ -1,6 +1,7 @@
 #include "contact/internal/text_lines.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <string>
 
@@ -39,6 +40,13 @@ std::vector<std::string_view> SplitFields(std::string_view line) {
     if (i > b) fields.push_back(line.substr(b, i - b));
   }
   return fields;
+}
+
+int ColumnOf(std::string_view line, std::string_view field) {
+  const auto begin = reinterpret_cast<std::uintptr_t>(line.data());
+  const auto at = reinterpret_cast<std::uintptr_t>(field.data());
+  if (at < begin || at > begin + line.size()) return 0;
+  return static_cast<int>(at - begin) + 1;
 }
 
 bool ParseNumber(std::string_view field, double* value) {

@@ -119,6 +119,13 @@ enum class LateralReference {
   kAxleCentre,
 };
 
+/// Most samples of one wheel profile in one contact search (its y span / sample_step_m):
+/// 1e5 is 35 times the default (a 140 mm profile every 0.05 mm: 2,800 samples), a step of
+/// 1.4 µm whose sampling error (h/2)²·g''/2 ≈ 3e-11 m is below anything the results
+/// resolve. Every lateral position samples both wheels once per roll iteration, so more
+/// would only take minutes (and a profile in µm read as mm would need 2.8e6).
+inline constexpr double kMaxWheelSamples = 1e5;
+
 struct ContactSearchOptions {
   RollTreatment roll = RollTreatment::kSolve;
   LateralReference lateral_reference = LateralReference::kRailLevel;
@@ -128,6 +135,11 @@ struct ContactSearchOptions {
   int max_roll_iterations = 200;
   bool IsValid(std::string* why) const;
 };
+
+/// Samples the contact search takes on the wider wheel profile of `setup`:
+/// ⌈y span / sample_step⌉ + 1, as a double (a tiny step must not overflow an integer).
+/// Compare with kMaxWheelSamples; the wheel profiles must not be empty.
+double WheelSampleCount(const WheelsetTrackSetup& setup, double sample_step_m);
 
 /// One contact point (see the file comment for frames and signs).
 struct ContactPoint {
@@ -198,8 +210,11 @@ class ContactGeometry {
   /// The contact state at lateral displacement y (axle centre, + left). Numerical
   /// trouble (no overlap of wheel and rail, roll not bracketed or not converged) is a
   /// non-success status with a message, never an exception.
-  /// @throws std::invalid_argument if !options.IsValid() or y is not finite.
+  /// @throws std::invalid_argument if !options.IsValid(), y is not finite, or a wheel
+  ///         profile would need more than kMaxWheelSamples samples (WheelSampleCount).
+  ///         Callers with a user's step check WheelSampleCount first and name their option.
   ContactState Solve(double y_m, const ContactSearchOptions& options = {}) const;
+
 
   /// Wheel point s of side σ in the track frame for the pose (y_a = y_m of the axle centre,
   /// z, φ), and the rail height

@@ -6,9 +6,16 @@
 /// Fields are separated by blanks, tabs, ',' or ';'; blank lines and lines starting with
 /// '#', '%' or '!' are skipped. Sign convention: Δr = r_left − r_right with y to the left
 /// (delta_r_function.h).
-/// @throws ProfileError "file:line: error: …" for a malformed line, a line with a different
-///         number of values than the first, a non-increasing y, a missing or superfluous grid,
-///         fewer than 2 values, or an unreadable file.
+/// Limits (a Δr table in µm read as mm, or an outlier, is an error, not a silent result):
+///   kMaxDeltaRExtentM  the y span (and |y start| of a one-column grid): 0.2 m; EN 15302's
+///                      tables span ±7.1…±15 mm and the flanges stop a wheelset at about
+///                      ±10 mm, so 0.2 m is more than 6× the widest table;
+///   kMaxDeltaRM        |Δr|: 0.1 m; Δr cannot exceed the flange height (about 30 mm).
+/// @throws ProfileError "file:line[:column]: error: …" for a malformed line, a value that
+///         is not a finite decimal number (with its column), a line with a different number
+///         of values than the first, a non-increasing y, a value beyond the limits, a
+///         missing, superfluous or non-finite grid, fewer than 2 values, or an unreadable
+///         file. ParseDeltaRTable reads a file's text (no I/O; for tests and fuzzing).
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -18,6 +25,9 @@
 #include "railfreq/contact/profile_error.h"
 
 namespace railfreq::contact {
+
+inline constexpr double kMaxDeltaRExtentM = 0.2;
+inline constexpr double kMaxDeltaRM = 0.1;
 
 struct DeltaRGrid {
   std::optional<double> y_start_m;  ///< first y for one-column files, m

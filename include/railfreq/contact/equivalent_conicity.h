@@ -24,6 +24,9 @@
 ///     If Δr vanishes at a turning point (a flat Δr = 0 zone, EN 15302 case E4 for
 ///     ŷ ≤ 1.7 mm) the wheelset does not return in finite distance: λ = ∞, tan γe = 0
 ///     (status kInfiniteWavelength).
+///     Table ends are inclusive: at ŷ equal to the table's half-range the turning points are
+///     its ends if S(y_max) = S(y_min) up to 1 nm of turning-point shift (an odd Δr on a
+///     symmetric table); otherwise the oscillation needs Δr beyond the table: kOutOfRange.
 /// (b) EN 15302 Annex C: linear regression of Δr over y ∈ [−ŷ, ŷ],
 ///       Δr ≈ a + 2 tan γe · y,
 ///     least squares over the interval for the linearly interpolated Δr (exact integrals,

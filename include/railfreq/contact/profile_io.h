@@ -33,10 +33,15 @@
 ///   CONTACT reads these files the same way). The reader returns z_up = −z_SIMPACK.
 ///   Other keys (file, file.mtime, type of the original data, …) are ignored.
 ///
-/// Errors are ProfileError "file:line: error: message": unreadable file, a line that is
-/// not a point, a non-numeric or out-of-range key value, a missing or unterminated block,
-/// an unsupported key value, fewer than 2 points, a curve that is not a function z(y)
-/// where it can be touched (see VisibleProfilePart), naming the line of the point.
+/// Errors are ProfileError "file:line[:column]: error: message": unreadable file, a line
+/// that is not a point, a value that is not a finite decimal number (nan, inf, 1e999: with
+/// its column), a non-numeric or out-of-range key value, a missing or unterminated block,
+/// an unsupported key value, fewer than 2 points, an implausible extent or an outlier
+/// (CheckProfilePoints), a curve that is not a function z(y) where it can be touched (see
+/// VisibleProfilePart), naming the line of the point.
+///
+/// Strings and buffers: ParseTwoColumnProfile / ParseSimpackProfile read a file's text
+/// (no I/O; `file_name` only names it in messages), and MakeProfile builds the Profile.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -60,6 +65,26 @@ struct ProfilePoints {
   std::string comment;              ///< SIMPACK `comment`
   std::vector<std::string> notes;   ///< e.g. "approx.smooth = 0.1 is not applied"
 };
+
+/// Plausibility limits of the points as read (metres, after the unit conversion). Real
+/// profiles span about 150 mm (S1002 wheel −60…70 mm, R-UIC519-A −70…65 mm, a whole UIC 60
+/// rail section 150 mm wide and 172 mm high), so a span of more than 0.5 m (3× that) in y
+/// or in z is a unit error (a file in µm read as mm spans 140 m) or an outlier, and the
+/// contact search would sample it for minutes.
+inline constexpr double kMaxProfileExtentM = 0.5;
+/// A point farther than this from its predecessor in the file, and more than
+/// kProfileOutlierRatio times the median point spacing, is an outlier (a typo such as
+/// y = 123456789): a third of a wheel's width; measured profiles have points every
+/// 0.1–2 mm (the shipped files: at most 1.7 mm apart).
+inline constexpr double kMaxProfilePointGapM = 0.05;
+inline constexpr double kProfileOutlierRatio = 100.0;
+
+/// Checks the outlier rule (kMaxProfilePointGapM and kProfileOutlierRatio, consecutive
+/// points in file order) and the extents (kMaxProfileExtentM in y and in z). The parsers
+/// call it; `unit_question` ends the message ("is the file in mm?").
+/// @throws ProfileError at the line of the offending point (the outlier; the extreme
+///         point farther from the profile's median point), with its value in mm.
+void CheckProfilePoints(const ProfilePoints& points, const std::string& unit_question);
 
 struct TwoColumnOptions {
   bool mirror_y = false;  ///< negate y (files with the flange at positive y)

@@ -15,6 +15,9 @@ std::string_view Trim(std::string_view s);
 /// Fields separated by blanks, tabs, ',' or ';' (empty fields are skipped).
 std::vector<std::string_view> SplitFields(std::string_view line);
 
+/// 1-based column of `field` (a view into `line`) on `line`; 0 if it is not inside it.
+int ColumnOf(std::string_view line, std::string_view field);
+
 /// Parses the whole of `field` as a finite decimal number (C locale, Fortran 'D'/'d'
 /// exponents accepted). Returns false otherwise.
 bool ParseNumber(std::string_view field, double* value);
