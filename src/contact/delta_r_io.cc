@@ -109,7 +109,13 @@ DeltaRFunction ParseDeltaRTable(std::string_view text, const std::string& file_n
                     *grid.y_start_m * 1e3, *grid.y_step_m * 1e3, dr.size(), y_end * 1e3,
                     kMaxDeltaRExtentM * 1e3));
   }
-  return DeltaRFunction::FromGrid(*grid.y_start_m, *grid.y_step_m, std::move(dr));
+  try {
+    return DeltaRFunction::FromGrid(*grid.y_start_m, *grid.y_step_m, std::move(dr));
+  } catch (const std::invalid_argument& e) {  // a step below the start's round-off
+    throw ProfileError(file_name, 0,
+                       fmt::format("the grid (y start {:g} mm, y step {:g} mm): {}",
+                                   *grid.y_start_m * 1e3, *grid.y_step_m * 1e3, e.what()));
+  }
 }
 
 DeltaRFunction ReadDeltaRFile(const std::filesystem::path& path, const DeltaRGrid& grid) {

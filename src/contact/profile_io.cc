@@ -104,12 +104,17 @@ void CheckProfilePoints(const ProfilePoints& points, const std::string& unit_que
     const std::size_t k_lo = static_cast<std::size_t>(lo - v->begin());
     const std::size_t k_hi = static_cast<std::size_t>(hi - v->begin());
     const std::size_t k = off_centre(k_hi) >= off_centre(k_lo) ? k_hi : k_lo;
+    const double span = *hi - *lo;
+    const std::string micrometres =
+        span * 1e-3 <= kMaxProfileExtentM
+            ? fmt::format(" (read as micrometres it would span {:g} mm)", span)
+            : std::string();
     throw ProfileError(
         points.file, line_of(k),
         fmt::format("the profile spans {:g} mm in {} ({:g} … {:g} mm; this point: {:g} mm), more "
-                    "than the limit {:g} mm (wheel and rail profiles span about 150 mm): {}",
-                    (*hi - *lo) * 1e3, name, *lo * 1e3, *hi * 1e3, (*v)[k] * 1e3,
-                    kMaxProfileExtentM * 1e3, unit_question));
+                    "than the limit {:g} mm (wheel and rail profiles span about 150 mm): {}{}",
+                    span * 1e3, name, *lo * 1e3, *hi * 1e3, (*v)[k] * 1e3,
+                    kMaxProfileExtentM * 1e3, unit_question, micrometres));
   }
 }
 

@@ -379,6 +379,18 @@ TEST(ContactGeometryTest, ErrorsAndFailures) {
   ContactSearchOptions bad;
   bad.sample_step_m = 0.0;
   EXPECT_THROW(g.Solve(0.0, bad), std::invalid_argument);
+  // The cone spans 130 mm: 2601 samples every 0.05 mm; a step of 1e-10 m would need 1.3e9
+  // (std::bad_alloc before the limit).
+  EXPECT_EQ(WheelSampleCount(s, 5e-5), 2601.0);
+  bad.sample_step_m = 1e-10;
+  EXPECT_GT(WheelSampleCount(s, bad.sample_step_m), kMaxWheelSamples);
+  try {
+    g.Solve(0.0, bad);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("more than the limit 100000"), std::string::npos)
+        << e.what();
+  }
   EXPECT_THROW(SymmetricGrid(0.01, 0.003), std::invalid_argument);
   EXPECT_EQ(SymmetricGrid(0.01, 0.001).size(), 21u);
   const ContactTable t = ComputeContactTable(g, {0.0, 0.2}, {});

@@ -172,6 +172,34 @@ TEST(EquivalentConicityTest, StatusesAndErrors) {
   EXPECT_STREQ(ToString(ConicityStatus::kInfiniteWavelength), "infinite_wavelength");
 }
 
+TEST(EquivalentConicityTest, AmplitudeAtTheTableEndIsComputedOrAbsent) {
+  // Δr = 2λ(y − y_eq) on the grid −6.8 … 6.8 mm: tan γe = λ for every amplitude (a cone),
+  // also ŷ = 6.8 mm whose turning points are the table's ends. An equilibrium 0.25 nm off
+  // centre (Δr offset by 1e-10 m) made S(6.8) ≠ S(−6.8) by 1e-12 m², and the edge case
+  // returned tan γe = 0, "infinite_wavelength".
+  constexpr double kLambda = 0.2;
+  constexpr double kQuadratureTol = 1e-9;
+  for (double offset : {0.0, 1e-10, -1e-10}) {
+    const DeltaRFunction dr =
+        Tabulate(0.0068, 1e-4, [&](double y) { return 2.0 * kLambda * y + offset; });
+    const std::vector<ConicityPoint> k = KinematicEquivalentConicity(dr, {0.0067, 0.0068});
+    for (const ConicityPoint& p : k) {
+      EXPECT_EQ(p.status, ConicityStatus::kOk) << offset << " " << p.amplitude_m;
+      EXPECT_TRUE(CompareRelative(p.tan_gamma_e, kLambda, kQuadratureTol))
+          << offset << " " << p.amplitude_m;
+    }
+    EXPECT_NEAR(k[1].y_lower_m, -0.0068, 1e-15);
+    EXPECT_NEAR(k[1].y_upper_m, 0.0068, 1e-15);
+  }
+  // An asymmetric Δr (2λy + κy², κ = 10 1/m): the oscillation of amplitude 6.8 mm about
+  // y = 0 needs a lower turning point 0.39 mm below the table (S(y) = λy² + κy³/3 and
+  // S(y1) = S(y1 + 2ŷ) give y1 ≈ −ŷ − κŷ²/(6λ)): no value.
+  const DeltaRFunction asym =
+      Tabulate(0.0068, 1e-4, [&](double y) { return 2.0 * kLambda * y + 10.0 * y * y; });
+  const ConicityPoint edge = KinematicEquivalentConicity(asym, {0.0068})[0];
+  EXPECT_EQ(edge.status, ConicityStatus::kOutOfRange);
+}
+
 TEST(EquivalentConicityTest, DeltaRFileFormats) {
   const DeltaRFunction one =
       ParseDeltaRTable("-0.2\n\n  -0.1 \n0\n0.1\n0.2\n", "d.dat", {-0.2e-3, 0.1e-3});
@@ -192,7 +220,7 @@ TEST(EquivalentConicityTest, DeltaRFileFormats) {
             "d.dat: error: one Δr value per line: the grid (y start and y step) must be given");
   EXPECT_EQ(message("1 1\n2\n", {}), "d.dat:2: error: 1 value(s) here but 2 on line 1");
   EXPECT_EQ(message("1 1\n0 2\n", {}), "d.dat:2: error: y = 0 mm does not increase (previous line: 1 mm)");
-  EXPECT_EQ(message("1\nx\n", {0.0, 1e-4}), "d.dat:2: error: Δr value \"x\" is not a finite number");
+  EXPECT_EQ(message("1\nx\n", {0.0, 1e-4}), "d.dat:2:1: error: Δr value \"x\" is not a finite number");
   EXPECT_EQ(message("1 1\n2 2\n", {0.0, 1e-4}),
             "d.dat:1: error: the file gives y in its first column; a y start and step are not "
             "used with it");

@@ -163,10 +163,10 @@ TEST(ProfileTest, TwoColumnParserAndLocatedErrors) {
     }
     return std::string("no error");
   };
-  EXPECT_EQ(message("1 2\n3 x4\n"), "w.dat:2: error: z value \"x4\" is not a finite number");
+  EXPECT_EQ(message("1 2\n3 x4\n"), "w.dat:2:3: error: z value \"x4\" is not a finite number");
   EXPECT_EQ(message("1 2\n3 4 5\n"), "w.dat:2: error: expected 2 numbers \"y z\" (mm), found 3 fields");
   EXPECT_EQ(message("1 2\n"), "w.dat: error: a profile needs at least 2 points \"y z\", found 1");
-  EXPECT_EQ(message("1 2\n3 inf\n"), "w.dat:2: error: z value \"inf\" is not a finite number");
+  EXPECT_EQ(message("1 2\n3 inf\n"), "w.dat:2:3: error: z value \"inf\" is not a finite number");
   // Mirroring options.
   const ProfilePoints m = ParseTwoColumnProfile("1 2\n3 4\n", "m.dat", {true, true});
   EXPECT_DOUBLE_EQ(m.y_m[0], -1e-3);
@@ -237,7 +237,7 @@ TEST(ProfileTest, SimpackParserErrorsAreLocated) {
   EXPECT_EQ(message(std::string(t).replace(t.find("shift.z     = -2.0"), 18, "rotate = 0.01")),
             "x.prw:9: error: rotate != 0 is not supported (give the rail inclination instead)");
   EXPECT_EQ(message(std::string(t).replace(t.find("   10.0   3.0"), 13, "   10.0  3.0.1")),
-            "x.prw:19: error: z value \"3.0.1\" is not a finite number");
+            "x.prw:19:10: error: z value \"3.0.1\" is not a finite number");
   EXPECT_EQ(message(std::string(t).replace(t.find("  point.end"), 11, "")),
             "x.prw:14: error: 'point.begin' is not closed before 'spline.end' (line 21)");
   EXPECT_EQ(message(std::string(t).substr(0, t.find("  point.end"))),

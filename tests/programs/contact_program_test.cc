@@ -212,11 +212,18 @@ TEST(ContactProgramTest, BadInputIsReportedAndNothingIsWritten) {
     std::string message;
   };
   std::ofstream(scratch / "bad.dat") << "-70 -9.5\n-69.9 oops\n";
+  {
+    // R-UIC519-A in µm (38 s before, then exit 0 with nonsense; > 60 s in LATERAL's WPROF).
+    std::ifstream in(kSource / "inputs" / "contact" / "RUIC519A.dat");
+    std::ofstream um(scratch / "um.dat");
+    double y = 0.0, z = 0.0;
+    while (in >> y >> z) um << y * 1e3 << ' ' << z * 1e3 << '\n';
+  }
   const std::vector<Bad> bad = {
       {"--wheel no_such_wheel.dat" + rail + " --gauge 1435 --inclination 0", 2,
        "no_such_wheel.dat: error: cannot open"},
       {"--wheel '" + (scratch / "bad.dat").string() + "'" + rail + " --gauge 1435 --inclination 0",
-       2, "bad.dat:2: error: z value \"oops\" is not a finite number"},
+       2, "bad.dat:2:7: error: z value \"oops\" is not a finite number"},
       {"--wheel inputs/contact/RUIC519A.dat" + rail + " --gauge 3000 --inclination 0", 1,
        "--gauge must be in (1000, 2000) mm, got 3000"},
       {"--wheel inputs/contact/RUIC519A.dat" + rail + " --gauge 1435", 1,
@@ -234,6 +241,19 @@ TEST(ContactProgramTest, BadInputIsReportedAndNothingIsWritten) {
       {"--rail inputs/contact/SUIC519A.dat --gauge 1435 --inclination 0", 1,
        "--wheel is required"},
       {"--bogus", 1, "--bogus"},
+      // Robustness (issue 15 #4, #8, #12, #25): refused before any search.
+      {"--wheel '" + (scratch / "um.dat").string() + "'" + rail + " --gauge 1435 --inclination 0",
+       2, "um.dat:1: error: the profile spans 135000 mm in y"},
+      {"--wheel inputs/contact/RUIC519A.dat" + rail +
+           " --gauge 1435 --inclination 0 --sample-step 1e-7",
+       1, "railfreq-contact: error: --sample-step 1e-07 mm: the contact search would sample the "
+          "135 mm wide wheel profile at 1.35e+09 points"},
+      {"--delta-r inputs/contact/dr_ce_E4.dat --y-start nan --y-step 0.1", 1,
+       "railfreq-contact: error: --y-start: 'nan' is not a number"},
+      {"--delta-r inputs/contact/dr_ce_E4.dat --y-start -7.1 --y-step inf", 1,
+       "railfreq-contact: error: --y-step: 'inf' is not a number"},
+      {"--wheel inputs/contact/RUIC519A.dat" + rail + " --gauge 1435 --inclination 0 --e0 nan", 1,
+       "railfreq-contact: error: --e0: 'nan' is not a number"},
   };
   for (const Bad& b : bad) {
     const ProgramRun r = Execute(b.args + out, scratch);
