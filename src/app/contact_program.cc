@@ -26,6 +26,12 @@ using studies::ContactRunInputs;
 /// than contact::kMaxDeltaRExtentM (0.2 m), so ±100 mm is its half.
 constexpr double kMaxYStartMm = 100.0;
 
+/// Most wheel-profile samples of one contact table (lateral positions × samples per wheel,
+/// each sampled once per roll iteration): 5e7 is 90 times EN 15302's table (201 positions
+/// every 0.1 mm × 2801 samples every 0.05 mm, 0.5 s) — about a minute; a --y-step of 1 µm
+/// on ±10 mm (5.6e7) would only take longer, not be more accurate.
+constexpr double kMaxSearchSamples = 5e7;
+
 /// A usage error: a bad or inconsistent option (exit 1).
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -412,6 +418,14 @@ std::string SetProfileInputs(const CLI::App& app, const Options& o, ContactRunIn
         "(use a step of at least {:.3g} mm)",
         o.sample_step, span_mm, samples, contact::kMaxWheelSamples,
         span_mm / (contact::kMaxWheelSamples - 1.0)));
+  }
+  const double work = samples * static_cast<double>(in->y_m.size());
+  if (!(work <= kMaxSearchSamples)) {
+    throw UsageError(fmt::format(
+        "--y-max {:g} / --y-step {:g} / --sample-step {:g} mm: {} lateral positions × {:.4g} "
+        "wheel samples = {:.3g} gap evaluations per wheel, more than the limit {:g} (use a "
+        "coarser --y-step or --sample-step)",
+        o.y_max, o.y_step, o.sample_step, in->y_m.size(), samples, work, kMaxSearchSamples));
   }
   in->search.roll =
       o.roll == "solve" ? contact::RollTreatment::kSolve : contact::RollTreatment::kIgnore;

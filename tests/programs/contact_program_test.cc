@@ -248,6 +248,10 @@ TEST(ContactProgramTest, BadInputIsReportedAndNothingIsWritten) {
            " --gauge 1435 --inclination 0 --sample-step 1e-7",
        1, "railfreq-contact: error: --sample-step 1e-07 mm: the contact search would sample the "
           "135 mm wide wheel profile at 1.35e+09 points"},
+      {"--wheel inputs/contact/RUIC519A.dat" + rail +
+           " --gauge 1435 --inclination 0 --y-max 10 --y-step 0.001",
+       1, "--y-max 10 / --y-step 0.001 / --sample-step 0.05 mm: 20001 lateral positions × 2701 "
+          "wheel samples = 5.4e+07 gap evaluations per wheel, more than the limit 5e+07"},
       {"--delta-r inputs/contact/dr_ce_E4.dat --y-start nan --y-step 0.1", 1,
        "railfreq-contact: error: --y-start: 'nan' is not a number"},
       {"--delta-r inputs/contact/dr_ce_E4.dat --y-start -7.1 --y-step inf", 1,
