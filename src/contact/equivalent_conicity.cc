@@ -112,9 +112,8 @@ ConicityPoint Kinematic(const DeltaRFunction& dr, double amp, double y_eq, bool 
       const double d = D(std::clamp(y, y1, y2), theta < 0.5 * kPi);
       if (!(d > 0.0)) {
         // The wheelset cannot pass this point (Δr not monotone): no oscillation of this
-        // amplitude about y_eq.
-        p.status = ConicityStatus::kInfiniteWavelength;
-        p.tan_gamma_e = 0.0;
+        // amplitude about y_eq, and no value (not tan γe = 0: the wavelength is not infinite).
+        p.status = ConicityStatus::kNoOscillation;
         return p;
       }
       integral += 0.5 * h * kGaussW[g] * amp * std::sin(theta) / std::sqrt(d);
@@ -155,6 +154,8 @@ const char* ToString(ConicityStatus status) {
       return "out_of_range";
     case ConicityStatus::kNoEquilibrium:
       return "no_equilibrium";
+    case ConicityStatus::kNoOscillation:
+      return "no_oscillation";
   }
   return "?";
 }

@@ -322,10 +322,17 @@ void AddConicityExtra(const ContactRunInputs& in, ContactRun* run) {
   ex["conicity_e0_m"] = run->e0_m;
   ex["conicity_r0_m"] = run->r0_m;
   ex["input_units"] = in.input_units;
-  int out_of_range = 0;
+  int out_of_range = 0, no_oscillation = 0;
   for (const ConicityPoint& p : run->kinematic) {
     out_of_range +=
         p.status == ConicityStatus::kOutOfRange || p.status == ConicityStatus::kNoEquilibrium;
+    no_oscillation += p.status == ConicityStatus::kNoOscillation;
+  }
+  if (no_oscillation > 0) {
+    run->results.warnings.push_back(fmt::format(
+        "equivalent conicity: at {} of {} amplitudes Δr is not monotone between the turning "
+        "points (the wheelset turns back before reaching them); they have no tan_gamma_e",
+        no_oscillation, run->kinematic.size()));
   }
   if (out_of_range > 0) {
     const std::vector<double>& y = run->delta_r->y();

@@ -200,6 +200,24 @@ TEST(EquivalentConicityTest, AmplitudeAtTheTableEndIsComputedOrAbsent) {
   EXPECT_EQ(edge.status, ConicityStatus::kOutOfRange);
 }
 
+TEST(EquivalentConicityTest, NonMonotoneDeltaRBetweenTheTurningPointsHasNoValue) {
+  // Odd Δr (mm): y on [0, 1], 2 − y on [1, 3], y − 4 beyond. S(y) = ∫Δr is even with
+  // S(2) = 1, S(4) = 0, S(5) = 0.5, S(5.5) = 1.125 (mm²). At ŷ = 5 mm the turning points are
+  // ±5 mm, and S(±2 mm) = 1 > C = 0.5: the wheelset turns back at 2 mm. It is no
+  // oscillation of amplitude 5 mm, and its wavelength is finite: no value, not tan γe = 0
+  // ("infinite_wavelength" before). At ŷ = 5.5 mm, C = 1.125 > 1: it passes over.
+  const DeltaRFunction dr = Tabulate(0.007, 1e-4, [](double y) {
+    const double a = std::abs(y) * 1e3;
+    const double v = a <= 1.0 ? a : a <= 3.0 ? 2.0 - a : a - 4.0;
+    return (y < 0.0 ? -v : v) * 1e-3;
+  });
+  const std::vector<ConicityPoint> k = KinematicEquivalentConicity(dr, {0.005, 0.0055});
+  EXPECT_EQ(k[0].status, ConicityStatus::kNoOscillation);
+  EXPECT_STREQ(ToString(k[0].status), "no_oscillation");
+  EXPECT_EQ(k[1].status, ConicityStatus::kOk);
+  EXPECT_GT(k[1].tan_gamma_e, 0.0);
+}
+
 TEST(EquivalentConicityTest, DeltaRFileFormats) {
   const DeltaRFunction one =
       ParseDeltaRTable("-0.2\n\n  -0.1 \n0\n0.1\n0.2\n", "d.dat", {-0.2e-3, 0.1e-3});

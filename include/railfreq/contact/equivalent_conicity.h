@@ -52,6 +52,8 @@ enum class ConicityStatus {
   kInfiniteWavelength,  ///< Δr = 0 at a turning point: tan γe = 0, λ = ∞
   kOutOfRange,          ///< the turning points lie outside the Δr table
   kNoEquilibrium,       ///< Δr has no zero in the table
+  kNoOscillation,       ///< C − S(y) ≤ 0 between the turning points (Δr not monotone):
+                        ///< the wheelset turns back before y2; no tan γe
 };
 const char* ToString(ConicityStatus status);  ///< "ok", "infinite_wavelength", …
 
