@@ -116,6 +116,19 @@ void CheckProfilePoints(const ProfilePoints& points, const std::string& unit_que
                     span * 1e3, name, *lo * 1e3, *hi * 1e3, (*v)[k] * 1e3,
                     kMaxProfileExtentM * 1e3, unit_question, micrometres));
   }
+  // The origin is the profile's reference point (tape circle, rail origin): it lies on or
+  // next to the profile, never metres away (a shift.y of 1e308, a file in another frame).
+  for (const auto& [v, name] : {std::pair{&y, "y"}, std::pair{&z, "z"}}) {
+    const auto far = std::max_element(v->begin(), v->end(), [](double a, double b) {
+      return std::abs(a) < std::abs(b);
+    });
+    if (!(std::abs(*far) > kMaxProfileExtentM)) continue;
+    throw ProfileError(
+        points.file, line_of(static_cast<std::size_t>(far - v->begin())),
+        fmt::format("{} = {:g} mm lies more than {:g} mm from the profile's origin (its "
+                    "reference point, e.g. the tape circle): {}",
+                    name, *far * 1e3, kMaxProfileExtentM * 1e3, unit_question));
+  }
 }
 
 ProfilePoints ParseTwoColumnProfile(std::string_view text, const std::string& file_name,

@@ -118,6 +118,13 @@ TEST(ProfileIoTest, SimpackExtentNamesTheUnitKey) {
     EXPECT_TRUE(Contains(e.what(), "is units.len.f = 1 right (1000 for a file in mm)?"))
         << e.what();
   }
+  // Every point shifted 1 km away (shift.y = 1e6 mm): narrow, but far from the origin.
+  try {
+    ParseSimpackProfile(Simpack("1000\n  shift.y = 1e6", points), "w.prw");
+    FAIL() << "accepted";
+  } catch (const ProfileError& e) {
+    EXPECT_TRUE(Contains(e.what(), "lies more than 500 mm from the profile's origin")) << e.what();
+  }
   try {
     ParseSimpackProfile(Simpack("1000", "    1 2\n    3 inf\n"), "w.prw");
     FAIL() << "accepted";

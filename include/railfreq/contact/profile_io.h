@@ -80,7 +80,8 @@ inline constexpr double kMaxProfilePointGapM = 0.05;
 inline constexpr double kProfileOutlierRatio = 100.0;
 
 /// Checks the outlier rule (kMaxProfilePointGapM and kProfileOutlierRatio, consecutive
-/// points in file order) and the extents (kMaxProfileExtentM in y and in z). The parsers
+/// points in file order), the extents (kMaxProfileExtentM in y and in z) and the distance
+/// of every point from the origin (|y|, |z| ≤ kMaxProfileExtentM). The parsers
 /// call it; `unit_question` ends the message ("is the file in mm?").
 /// @throws ProfileError at the line of the offending point (the outlier; the extreme
 ///         point farther from the profile's median point), with its value in mm.
