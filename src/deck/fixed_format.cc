@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "railfreq/deck/deck_error.h"
+#include "deck/internal/utf8.h"
 
 namespace railfreq::deck {
 namespace {
@@ -178,6 +179,11 @@ bool FixedRecordReader::NextRecord() {
     const size_t comment = line.find('$');
     if (comment != std::string::npos) line.erase(comment);
     if (Trim(line).empty()) continue;
+    const size_t bad = internal::FindInvalidUtf8(line);
+    if (bad != std::string::npos) {
+      throw DeckError({file_, line_number, static_cast<int>(bad) + 1}, "", "",
+                      internal::InvalidUtf8Message(static_cast<unsigned char>(line[bad])));
+    }
     record_ = std::move(line);
     record_line_ = line_number;
     return true;

@@ -4,13 +4,13 @@
 #include <cctype>
 #include <fstream>
 #include <optional>
-#include <sstream>
 #include <system_error>
 #include <utility>
 
 #include "railfreq/core/text.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/deck/field_value.h"
+#include "deck/internal/utf8.h"
 
 namespace railfreq::deck {
 namespace fs = std::filesystem;
@@ -58,18 +58,86 @@ bool IsCardName(std::string_view text) {
 
 using core::Upper;
 
-std::vector<std::string> SplitLines(std::string_view text) {
+constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+
+std::string Mebibytes(size_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
+
+// The rest of `stream`, read with a bound: at most `budget` bytes are kept, so a device
+// (/dev/zero) or a FIFO, which has no size, is refused as soon as it passes the budget.
+// Returns std::nullopt if the file has more than `budget` bytes.
+std::optional<std::string> ReadBounded(std::ifstream& stream, size_t budget) {
+  std::string text;
+  char buffer[1 << 16];
+  while (stream) {
+    stream.read(buffer, sizeof buffer);
+    const size_t got = static_cast<size_t>(stream.gcount());
+    if (got > budget - text.size()) return std::nullopt;
+    text.append(buffer, got);
+  }
+  return text;
+}
+
+// Splits a file's text into lines (LF, CRLF or CR alone end a line; a leading UTF-8
+// byte-order mark is dropped), checking NUL bytes, the line length and the line budget.
+std::vector<std::string> SplitLines(std::string_view text, const std::string& display,
+                                    size_t* lines_left) {
+  if (text.substr(0, kUtf8Bom.size()) == kUtf8Bom) text.remove_prefix(kUtf8Bom.size());
   std::vector<std::string> lines;
   size_t start = 0;
   while (start < text.size()) {
-    size_t end = text.find('\n', start);
+    size_t end = text.find_first_of("\r\n", start);
     if (end == std::string_view::npos) end = text.size();
-    std::string line(text.substr(start, end - start));
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(std::move(line));
+    const int line_number = static_cast<int>(lines.size()) + 1;
+    if (*lines_left == 0) {
+      throw DeckError({display, line_number, 1}, "", "",
+                      "the deck and its included files have more than " +
+                          std::to_string(kMaxDeckLines) + " lines (the limit)");
+    }
+    --*lines_left;
+    const std::string_view line = text.substr(start, end - start);
+    if (line.size() > kMaxLineBytes) {
+      throw DeckError({display, line_number, static_cast<int>(kMaxLineBytes) + 1}, "", "",
+                      "line longer than the limit of " + std::to_string(kMaxLineBytes) +
+                          " bytes (continue a long card on the next line after '&')");
+    }
+    const size_t nul = line.find('\0');
+    if (nul != std::string_view::npos) {
+      throw DeckError({display, line_number, static_cast<int>(nul) + 1}, "", "",
+                      "NUL byte (0x00): a deck is text (is this a binary file?)");
+    }
+    lines.emplace_back(line);
     start = end + 1;
+    if (end < text.size() && text[end] == '\r' && start < text.size() && text[start] == '\n') {
+      ++start;
+    }
   }
   return lines;
+}
+
+// The located error for a deck (card "") or an INCLUDE over kMaxDeckBytes.
+DeckError TooLarge(const SourceLocation& where, const std::string& card,
+                    const std::string& display) {
+  const std::string limit =
+      Mebibytes(kMaxDeckBytes) + " (" + std::to_string(kMaxDeckBytes) + " bytes)";
+  if (card.empty()) {
+    return DeckError(where, "", "",
+                     "the deck is larger than the limit of " + limit +
+                         " for a deck and its included files: a deck is a text file of cards");
+  }
+  return DeckError(where, card, "path",
+                   "'" + display + "' brings the deck and its included files over the limit "
+                   "of " + limit);
+}
+
+// Throws at the first byte of `text` that is not UTF-8.
+void CheckUtf8(std::string_view text, const SourceLocation& line_start,
+               const std::string& card = "") {
+  const size_t bad = internal::FindInvalidUtf8(text);
+  if (bad == std::string_view::npos) return;
+  SourceLocation where = line_start;
+  where.column = static_cast<int>(bad) + 1;
+  throw DeckError(where, card, "",
+                  internal::InvalidUtf8Message(static_cast<unsigned char>(text[bad])));
 }
 
 // Splits one free-field line into tokens. A '$' outside a quoted field starts the comment;
@@ -102,6 +170,7 @@ ScannedLine ScanLine(const std::string& line, const SourceLocation& line_start) 
     }
     scanned.tokens.push_back(std::move(token));
   }
+  CheckUtf8(std::string_view(line).substr(0, i), line_start);  // i: the comment's start
   if (!scanned.tokens.empty() && !scanned.tokens.back().quoted &&
       scanned.tokens.back().text.back() == '&') {
     scanned.continued = true;
@@ -122,7 +191,9 @@ class DeckReader {
   Deck Read(std::string_view text, const std::string& display, const fs::path& dir,
             const fs::path& identity) {
     deck_.file = display;
-    const std::vector<std::string> lines = SplitLines(text);
+    if (text.size() > kMaxDeckBytes) throw TooLarge({display, 1, 1}, "", display);
+    bytes_left_ = kMaxDeckBytes - text.size();
+    const std::vector<std::string> lines = SplitLines(text, display, &lines_left_);
     deck_.end = {display, std::max(1, static_cast<int>(lines.size())), 1};
     for (const auto& [name, value] : overrides_) {
       parameters_[name] = Parameter{value, SourceLocation{}};
@@ -199,6 +270,7 @@ class DeckReader {
     if (i < line.size() && !IsBlank(line[i])) return false;
     SourceLocation where = line_start;
     where.column = static_cast<int>(name_start) + 1;
+    CheckUtf8(line, line_start, "TITLE");  // the whole line: TITLE has no comment
     if (!deck_.title_where.file.empty()) {
       throw DeckError(where, "TITLE", "",
                       "duplicate card (first given at " + deck_.title_where.ToString() + ")");
@@ -334,14 +406,37 @@ class DeckReader {
     const fs::path identity = fs::weakly_canonical(target, ec);
     for (size_t k = 0; k < open_files_.size(); ++k) {
       if (!open_files_[k].identity.empty() && open_files_[k].identity == identity) {
-        std::string chain;
-        for (size_t j = k; j < open_files_.size(); ++j) chain += open_files_[j].display + " -> ";
-        throw DeckError(field.where, card.name, "path", "include cycle: " + chain + display);
+        throw DeckError(field.where, card.name, "path",
+                        "include cycle: " + Chain(k, display));
       }
     }
-    std::ostringstream text;
-    text << stream.rdbuf();
-    ReadLines(SplitLines(text.str()), display, target.parent_path(), identity);
+    if (open_files_.size() > static_cast<size_t>(kMaxIncludeDepth)) {
+      throw DeckError(field.where, card.name, "path",
+                      "nested deeper than the limit of " +
+                          std::to_string(kMaxIncludeDepth) + " INCLUDE levels: " + Chain(0, display));
+    }
+    const std::optional<std::string> text = ReadBounded(stream, bytes_left_);
+    if (!text) throw TooLarge(field.where, card.name, display);
+    bytes_left_ -= text->size();
+    ReadLines(SplitLines(*text, display, &lines_left_), display, target.parent_path(), identity);
+  }
+
+  // "a -> b -> c" from open file `first` to `last`; a chain of more than 8 files names the
+  // first 3 and the last 4 around "... (N files) ...".
+  std::string Chain(size_t first, const std::string& last) const {
+    std::vector<std::string> names;
+    for (size_t k = first; k < open_files_.size(); ++k) names.push_back(open_files_[k].display);
+    names.push_back(last);
+    std::string chain;
+    for (size_t k = 0; k < names.size(); ++k) {
+      if (names.size() > 8 && k == 3) {
+        chain += "... (" + std::to_string(names.size() - 7) + " files) ... -> ";
+        k = names.size() - 5;
+        continue;
+      }
+      chain += names[k] + (k + 1 < names.size() ? " -> " : "");
+    }
+    return chain;
   }
 
   void ReadParam(const Card& card) {
@@ -402,6 +497,8 @@ class DeckReader {
   std::vector<OpenFile> open_files_;
   SourceLocation first_data_card_;
   SourceLocation fixed_where_;
+  size_t bytes_left_ = kMaxDeckBytes;  // of the deck and its included files
+  size_t lines_left_ = kMaxDeckLines;
 };
 
 fs::path Identity(const fs::path& path) {
@@ -418,10 +515,10 @@ Deck ReadDeck(const fs::path& path, const ReaderOptions& options) {
   if (!stream || fs::is_directory(path, ec)) {
     throw DeckError({path.string(), 1, 1}, "DECK", "", "cannot open '" + path.string() + "'");
   }
-  std::ostringstream text;
-  text << stream.rdbuf();
+  const std::optional<std::string> text = ReadBounded(stream, kMaxDeckBytes);
+  if (!text) throw TooLarge({path.string(), 1, 1}, "", path.string());
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  return DeckReader(options).Read(text.str(), path.string(), dir, Identity(path));
+  return DeckReader(options).Read(*text, path.string(), dir, Identity(path));
 }
 
 Deck ParseDeck(std::string_view text, const std::string& file_name, const fs::path& base_dir,
