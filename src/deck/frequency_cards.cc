@@ -79,6 +79,11 @@ std::vector<FrequencyRange> ReadControlRanges(const ValidatedDeck& deck) {
   deck.ExpectCount("FL", ndf + 1, "NDF+1");
   const std::vector<long> df = deck.Integers("DF");
   const std::vector<double>& fl = deck.Reals("FL");
+  if (fl.back() > kMaxFrequencyHz) {
+    throw deck.ValueError("FL", fl.size() - 1,
+                          "must be at most " + FormatNumber(kMaxFrequencyHz) +
+                              " Hz (the limit), got " + FormatNumber(fl.back()));
+  }
   const FrequencySpacing spacing = deck.Integer("IFREQ") == 1 ? FrequencySpacing::kLinear
                                                                : FrequencySpacing::kLogarithmic;
   std::vector<FrequencyRange> ranges;
@@ -108,6 +113,11 @@ std::vector<FrequencyRange> ReadFreqRanges(const ValidatedDeck& deck) {
                             "f_high must be greater than f_low " + FormatNumber(low) + ", got " +
                                 FormatNumber(high));
     }
+    if (high > kMaxFrequencyHz) {
+      throw deck.ValueError("FREQ", g + 1,
+                            "f_high must be at most " + FormatNumber(kMaxFrequencyHz) +
+                                " Hz (the limit), got " + FormatNumber(high));
+    }
     if (!ParseInteger(card.texts[g + 2])) {
       throw deck.ValueError("FREQ", g + 2,
                             "number of points: " +
@@ -118,6 +128,29 @@ std::vector<FrequencyRange> ReadFreqRanges(const ValidatedDeck& deck) {
     ranges.push_back({low, high, static_cast<int>(n), FrequencySpacing::kLogarithmic});
   }
   return ranges;
+}
+
+// Throws at value `index` of card `name` (the points of range `range`) when the ranges up to
+// it have more than kMaxFrequencyPoints points.
+void CheckTotalPoints(const ValidatedDeck& deck, const char* name,
+                      const std::vector<FrequencyRange>& ranges,
+                      const std::vector<size_t>& value_index) {
+  long total = 0;
+  for (size_t r = 0; r < ranges.size(); ++r) {
+    total += ranges[r].points - (r > 0 && ranges[r].low_hz == ranges[r - 1].high_hz ? 1 : 0);
+    if (total > kMaxFrequencyPoints) {
+      throw deck.ValueError(name, value_index[r],
+                            "the frequency ranges up to this one have " + std::to_string(total) +
+                                " points, more than the limit of " +
+                                std::to_string(kMaxFrequencyPoints) + " for all ranges together");
+    }
+  }
+}
+
+std::vector<size_t> Indices(size_t count, size_t first, size_t step) {
+  std::vector<size_t> out;
+  for (size_t k = 0; k < count; ++k) out.push_back(first + k * step);
+  return out;
 }
 
 }  // namespace
@@ -132,7 +165,9 @@ std::vector<double> ReadFrequencies(const ValidatedDeck& deck) {
   }
   if (deck.Has("FREQ")) {
     if (first_of_group) throw deck.ConflictError("FREQ", *first_of_group);
-    return FrequencyPoints(ReadFreqRanges(deck));
+    const std::vector<FrequencyRange> ranges = ReadFreqRanges(deck);
+    CheckTotalPoints(deck, "FREQ", ranges, Indices(ranges.size(), 2, 3));
+    return FrequencyPoints(ranges);
   }
   if (!first_of_group) {
     throw DeckError(deck.end(), "FREQ", "",
@@ -145,7 +180,9 @@ std::vector<double> ReadFrequencies(const ValidatedDeck& deck) {
                                        " is given)");
     }
   }
-  return FrequencyPoints(ReadControlRanges(deck));
+  const std::vector<FrequencyRange> ranges = ReadControlRanges(deck);
+  CheckTotalPoints(deck, "DF", ranges, Indices(ranges.size(), 0, 1));
+  return FrequencyPoints(ranges);
 }
 
 }  // namespace railfreq::deck

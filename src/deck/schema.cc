@@ -1,6 +1,7 @@
 #include "railfreq/deck/schema.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <utility>
@@ -10,6 +11,7 @@
 #include "railfreq/deck/field_value.h"
 #include "railfreq/deck/reader.h"
 #include "railfreq/deck/suggest.h"
+#include "railfreq/units/si_magnitude.h"
 
 namespace railfreq::deck {
 namespace {
@@ -26,6 +28,17 @@ std::string Join(const std::vector<std::string>& names) {
   std::string out;
   for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
   return out;
+}
+
+// The deck-unit counterpart of units::SiMagnitudeProblem, for values read without a
+// conversion (ValidatedDeck::Real) and before one.
+std::string MagnitudeMessage(double number) {
+  if (std::fabs(number) < units::kMinSiMagnitude) {
+    return "magnitude below the limit of " + FormatNumber(units::kMinSiMagnitude) +
+           " for a deck value other than 0, got " + FormatNumber(number);
+  }
+  return "magnitude above the limit of " + FormatNumber(units::kMaxSiMagnitude) +
+         " for any deck value, got " + FormatNumber(number);
 }
 
 }  // namespace
@@ -155,6 +168,7 @@ CheckedCard Schema::Check(const Card& card) const {
     if (spec->type != FieldType::kText) {
       const std::string range = spec->constraint.Check(number);
       if (!range.empty()) throw error(range);
+      if (!units::AcceptedSiMagnitude(number)) throw error(MagnitudeMessage(number));
       if (k > 0) {
         const std::string order = spec->constraint.CheckOrder(checked.numbers.back(), number);
         if (!order.empty()) throw error(order);

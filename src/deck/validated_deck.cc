@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "railfreq/units/si_magnitude.h"
+
 namespace railfreq::deck {
 
 ValidatedDeck::ValidatedDeck(const Deck& deck, std::vector<CardSpec> specs,
@@ -55,15 +57,16 @@ std::vector<long> ValidatedDeck::Integers(std::string_view name) const {
 
 double ValidatedDeck::Si(std::string_view name, double gravity_mps2, size_t index) const {
   const CheckedCard& card = Get(name);
-  return units::ToSi(card.spec.quantity, units_, card.numbers.at(index), gravity_mps2);
+  const double value = card.numbers.at(index);
+  const double si = units::ToSi(card.spec.quantity, units_, value, gravity_mps2);
+  const std::string problem = units::SiMagnitudeProblem(card.spec.quantity, units_, value, si);
+  if (!problem.empty()) throw ValueError(name, index, problem);
+  return si;
 }
 
 std::vector<double> ValidatedDeck::SiValues(std::string_view name, double gravity_mps2) const {
-  const CheckedCard& card = Get(name);
   std::vector<double> out;
-  for (double value : card.numbers) {
-    out.push_back(units::ToSi(card.spec.quantity, units_, value, gravity_mps2));
-  }
+  for (size_t k = 0; k < Get(name).numbers.size(); ++k) out.push_back(Si(name, gravity_mps2, k));
   return out;
 }
 

@@ -158,6 +158,34 @@ TEST(DeckFrequencyCardsTest, FreqErrors) {
   EXPECT_EQ(FrequencyError("FREQ 1 10\n"), "d:1:1: error: FREQ: expected at least 3 values, got 2");
 }
 
+TEST(DeckFrequencyCardsTest, FrequencyLimitsAreLocatedErrors) {
+  // FREQ 0.1 1e308 50 reached the solver as f = inf Hz (robustness #23).
+  EXPECT_EQ(FrequencyError("FREQ 0.1 1e308 50\n"),
+            "d:1:10: error: FREQ value 2: magnitude above the limit of 1e+100 for any deck "
+            "value, got 1e+308");
+  EXPECT_EQ(FrequencyError("FREQ 1e-320 1 5\n"),
+            "d:1:6: error: FREQ value 1: magnitude below the limit of 1e-100 for a deck value "
+            "other than 0, got 1e-320");
+  EXPECT_EQ(FrequencyError("FREQ 0.1 2e6 50\n"),
+            "d:1:10: error: FREQ value 2: f_high must be at most 1000000 Hz (the limit), got "
+            "2000000");
+  EXPECT_EQ(FrequencyError("NDF 1\nIFREQ 1\nDF 2\nFL 1 2e6\n"),
+            "d:4:6: error: FL value 2: must be at most 1000000 Hz (the limit), got 2000000");
+  EXPECT_EQ(Frequencies("FREQ 1e5 1e6 2\n"), (std::vector<double>{1e5, 1e6}));
+}
+
+TEST(DeckFrequencyCardsTest, TotalPointsLimitIsCheckedBeforeThePointsAreMade) {
+  // 100000 points in [1, 10], then one more in [10, 20] (10 is shared): 100001 points.
+  EXPECT_EQ(FrequencyError("FREQ 1 10 100000 10 20 2\n"),
+            "d:1:24: error: FREQ value 6: the frequency ranges up to this one have 100001 "
+            "points, more than the limit of 100000 for all ranges together");
+  EXPECT_EQ(FrequencyError("NDF 2\nIFREQ 1\nDF 100000 3\nFL 1 2 3\n"),
+            "d:3:11: error: DF value 2: the frequency ranges up to this one have 100002 points, "
+            "more than the limit of 100000 for all ranges together");
+  // Ranges apart (not shared) count every point: 99998 + 2 = 100000 is the limit itself.
+  EXPECT_EQ(Frequencies("FREQ 1 10 99998 11 20 2\n").size(), 100000u);
+}
+
 TEST(DeckFrequencyCardsTest, ProgramLimitOnNdf) {
   // Default 7 (FULL, FLEX); LATERAL's Table 6-3 allows 10.
   EXPECT_EQ(FrequencyError("NDF 8\nIFREQ 1\nDF 2 2 2 2 2 2 2 2\nFL 1 2 3 4 5 6 7 8 9\n"),

@@ -253,6 +253,33 @@ TEST(DeckValidatedDeckTest, SetQuantityChangesTheConversion) {
   EXPECT_EQ(v.Echo(1.0).Find("W1")->unit_deck, "ft");
 }
 
+TEST(DeckSchemaTest, MagnitudeBeyondTheLimitOfAnyDeckValue) {
+  // Values read without conversion (ValidatedDeck::Real) are held to the SI limits too.
+  EXPECT_EQ(ValidateError("K1 1\nBETA 1e101\n"),
+            "d:2:6: error: BETA value: magnitude above the limit of 1e+100 for any deck value, "
+            "got 1e+101");
+  EXPECT_EQ(ValidateError("K1 1e-320\nBETA 0\n"),  // a denormal passing "> 0" before
+            "d:1:4: error: K1 value: magnitude below the limit of 1e-100 for a deck value "
+            "other than 0, got 1e-320");
+  EXPECT_EQ(ValidateError("K1 1e100\nBETA 0 1e-100\n"), "<no error>");
+}
+
+TEST(DeckValidatedDeckTest, SiValueBeyondTheLimitIsALocatedError) {
+  // 1e100 lb/in passes the deck-unit check; in N/m it is 1.75e102 (robustness #22, #23).
+  const ValidatedDeck v = Validate("K1 1e100\nBETA 0\nW1 1e100\n");
+  const std::string k1 = ErrorOf([&] { v.Si("K1", 9.81); });
+  EXPECT_EQ(k1.substr(0, 39), "d:1:4: error: K1 value: 1e+100 lb/in is") << k1;
+  EXPECT_NE(k1.find("N/m in SI, beyond the limit of 1e+100 on the magnitude of a value in SI"),
+            std::string::npos)
+      << k1;
+  EXPECT_NE(ErrorOf([&] { v.SiValues("K1", 9.81); }).find("d:1:4: error: K1 value: 1e+100 lb"),
+            std::string::npos);
+  EXPECT_LT(v.Si("W1", 9.81), 1e100);  // 1e100 lb weighs 4.5e99 kg: accepted
+  EXPECT_NE(ErrorOf([&] { v.Echo(9.81); }).find("d:1:4: error: K1 value"), std::string::npos);
+  // In SI the deck value is the SI value.
+  EXPECT_EQ(Validate("UNITS SI\nK1 1e100\nBETA 0\n").Si("K1", 9.81), 1e100);
+}
+
 TEST(DeckInputEchoTest, FindByCardName) {
   InputEcho echo;
   echo.values.push_back({"K1", "Spring", {1.0}, "N/m", {1.0}, "N/m", {}});

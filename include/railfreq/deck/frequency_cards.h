@@ -10,7 +10,8 @@
 ///   Each range includes both of its limits (DF(I) >= 2); a limit shared by two ranges is
 ///   computed once, so the frequencies are strictly increasing, FL(1) … FL(NDF+1),
 ///   DF(1) + … + DF(NDF) − (NDF − 1) of them. The original limit on the total (198 FULL,
-///   200 FLEX) is not imposed; each range is limited to kMaxPointsPerRange points.
+///   200 FLEX) is not imposed; each range is limited to kMaxPointsPerRange points, all
+///   together to kMaxFrequencyPoints, every frequency to kMaxFrequencyHz.
 /// FREQ: each triple is one logarithmic range of n points (2 <= n <= kMaxPointsPerRange)
 ///   including both ends, 0 < f_low < f_high; a range starts at or above the previous
 ///   range's f_high; a shared boundary point is computed once.
@@ -24,6 +25,14 @@ namespace railfreq::deck {
 
 /// Upper limit of the number of points of one range (DF(I) or FREQ n), a guard against typos.
 inline constexpr int kMaxPointsPerRange = 100000;
+/// Upper limit of the number of points of all ranges together: 100000, 500x the report's
+/// own limit (198 FULL, 200 FLEX); each point is one complex solve per damping ratio and one
+/// row of every output table. Checked before any point is computed.
+inline constexpr int kMaxFrequencyPoints = 100000;
+/// Highest frequency of FL and FREQ: 1 MHz, 200x the highest vibration of a rail vehicle
+/// (wheel-rail noise ends near 5 kHz) and 20000x the report's 50 Hz; a larger value is a
+/// typo, and f = 1e308 overflowed to "singular at f = inf Hz".
+inline constexpr double kMaxFrequencyHz = 1e6;
 
 /// Quotable statement of railfreq's interpretation of IFREQ (for --help and the README).
 extern const char kIfreqMeaning[];
@@ -56,7 +65,8 @@ void AddFrequencyCards(Schema* schema, int max_ranges = kMaxFrequencyRanges);
 
 /// Frequencies (Hz, strictly increasing) from a validated deck.
 /// @throws DeckError: both or neither specification ("FREQ: missing required card …"), an
-///   incomplete NDF group, DF/FL counts not matching NDF, a malformed FREQ triple.
+///   incomplete NDF group, DF/FL counts not matching NDF, a malformed FREQ triple, more
+///   than kMaxFrequencyPoints points (at the DF or FREQ value that passes the limit).
 std::vector<double> ReadFrequencies(const ValidatedDeck& deck);
 
 }  // namespace railfreq::deck

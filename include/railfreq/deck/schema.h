@@ -9,6 +9,8 @@
 ///   value groups       "FREQ: expected values in groups of 3, got 4"  at the card name
 ///   wrong type         "K1 value: expected a real number, got 'abc'"  at the value
 ///   out of range       "K1 value: must be > 0, got -5"                at the value
+///   magnitude          "K1 value: magnitude above the limit of 1e+100 for any deck value,
+///                      got 1e+200" (also below 1e-100: a denormal; units/si_magnitude.h)
 ///   not increasing     "FL value 3: must be greater than the previous value 5, got 4"
 /// and then, for the first required card absent (in declaration order),
 ///   missing card       "K1: missing required card (Equalizer spring constant, lb/in)"

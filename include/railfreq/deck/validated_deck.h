@@ -1,7 +1,8 @@
 #pragma once
 /// A deck whose cards all passed Schema::Validate (schema.h): each present card has
 /// values of the declared type, count and range. Values are kept in deck units; Si()
-/// converts with the card's quantity, the deck's UNITS and a gravity constant (weights).
+/// converts with the card's quantity, the deck's UNITS and a gravity constant (weights),
+/// and checks the result's magnitude (units/si_magnitude.h).
 /// The *Error functions build located DeckErrors for the program's cross-card checks,
 /// worded as Schema's own.
 #include <string>
@@ -46,6 +47,8 @@ class ValidatedDeck {
   const std::vector<double>& Reals(std::string_view name) const;
   std::vector<long> Integers(std::string_view name) const;
   /// Value `index` of the card in SI. @param gravity_mps2  g for weights, m/s².
+  /// @throws DeckError at the value if its SI value is refused by units::SiMagnitudeProblem
+  ///   (an overflow to inf, a denormal; units/si_magnitude.h).
   double Si(std::string_view name, double gravity_mps2, size_t index = 0) const;
   std::vector<double> SiValues(std::string_view name, double gravity_mps2) const;
   /// Replaces a card's quantity when it depends on another card (FLEX VORLAM).

@@ -268,6 +268,62 @@ TEST(FullDeckTest, ReadFromFileWithInclude) {
   EXPECT_EQ(in.deck_file, (dir / "full_reference.deck").string());
 }
 
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+TEST(FullDeckTest, CrAndCrLfLineEndsInFreeAndFixedDecks) {
+  // robustness #27: CR alone made the whole deck one line.
+  for (const std::string end : {"\r", "\r\n"}) {
+    ExpectReferenceValues(ParseFullDeck(Replace(FullDeck(), "\n", end), "d"));
+    const FullInputs fixed = ParseFullDeck(Replace(FixedFullDeck(), "\n", end), "f");
+    ExpectReferenceValues(fixed);
+    EXPECT_EQ(fixed.echo.Find("W2")->where.ToString(), "f:8:16");
+  }
+}
+
+const std::filesystem::path kFullData =
+    std::filesystem::path(RAILFREQ_SOURCE_DIR) / "tests" / "tsc" / "full" / "data";
+
+TEST(FullDeckTest, ByteOrderMarkIsSkipped) {
+  // robustness #27: "deck:1:1: error: \uFEFFTITLE: not a card name".
+  const FullInputs in = ReadFullDeck(kFullData / "full_utf8_bom_rejected.deck");
+  EXPECT_EQ(in.title, "probe");
+  EXPECT_EQ(in.echo.Find("L")->where.line, 3);
+}
+
+TEST(FullDeckTest, ValuesThatOverflowInSiAreLocatedErrors) {
+  // robustness #22: W2 1e308 lb is inf kg (exit 1, "mass must be > 0, got inf", no location).
+  const std::string w2 = (kFullData / "full_W2_1e308_rc1_no_location.deck").string();
+  EXPECT_EQ(ErrorOf([&] { ReadFullDeck(w2); }),
+            w2 + ":6:4: error: W2 value: magnitude above the limit of 1e+100 for any deck "
+                 "value, got 1e+308");
+  EXPECT_EQ(FullError(FullDeck({{"K1", "K1 1e308"}})),
+            "d:8:4: error: K1 value: magnitude above the limit of 1e+100 for any deck value, "
+            "got 1e+308");
+  // Within the deck-unit limit, beyond it in SI: 1e99 lb/in is 1.75e101 N/m.
+  const std::string k1 = FullError(FullDeck({{"K1", "K1 1e99"}}));
+  EXPECT_EQ(k1.substr(0, 38), "d:8:4: error: K1 value: 1e+99 lb/in is") << k1;
+  EXPECT_NE(k1.find(" N/m in SI, beyond the limit of 1e+100"), std::string::npos) << k1;
+  EXPECT_EQ(FullError(FullDeck({{"K2", "K2 1e101"}})),
+            "d:9:4: error: K2 value: magnitude above the limit of 1e+100 for any deck value, "
+            "got 1e+101");
+  EXPECT_EQ(FullError(FullDeck({{"RHO", "RHO 1e-320"}})),  // a denormal passing "> 0"
+            "d:11:5: error: RHO value: magnitude below the limit of 1e-100 for a deck value "
+            "other than 0, got 1e-320");
+}
+
+TEST(FullDeckTest, DenormalFrequencyIsALocatedError) {
+  // robustness #23: FREQ 1e-320 1 5 failed in the solver, "singular at f = inf Hz" (exit 3).
+  const std::string path = (kFullData / "full_freq_denormal_inf_hz.deck").string();
+  EXPECT_EQ(ErrorOf([&] { ReadFullDeck(path); }),
+            path + ":13:6: error: FREQ value 1: magnitude below the limit of 1e-100 for a deck "
+                   "value other than 0, got 1e-320");
+}
+
 TEST(FullDeckTest, SpeedOrWavelength) {
   EXPECT_EQ(FullError(FullDeck({}, "LAMBDA 600\n")),
             "d:22:1: error: LAMBDA: cannot be combined with V (given at d:3:1)");
