@@ -71,6 +71,7 @@
 #include <string>
 #include <utility>
 
+#include "tsc/internal/plausibility.h"
 #include "tsc/internal/random_track_cards.h"
 #include "railfreq/deck/frequency_cards.h"
 #include "railfreq/deck/reader.h"
@@ -306,6 +307,9 @@ FlexInputs FromDeck(const deck::Deck& read) {
   in.secondary_damping_ratio = v.Si("BETA2", g);
   in.hanging_stiffness_n_per_m = v.Si("KT", g);
   in.hanging_damping_ratio = v.Si("BETAT", g);
+  internal::CheckCarBodyMass(v, "W2", in.body_mass_kg, &in.warnings);
+  internal::CheckTruckWheelbase(v, "L", in.truck_wheelbase_m, "2A", 2 * in.half_wheelbase_m,
+                                &in.warnings);
   if (in.vltest == 1) {
     in.speed_mps = v.Si("VORLAM", g);
   } else {

@@ -230,7 +230,8 @@ FlexRun RunFlex(const FlexInputs& in) {
   const FlexModel& fm = run.model;
   report::Results& res = run.results;
   internal::StartResults("FLEX", in.title, in.echo, &res);
-  res.warnings = fm.warnings;
+  res.warnings = in.warnings;
+  res.warnings.insert(res.warnings.end(), fm.warnings.begin(), fm.warnings.end());
 
   const bool constant_speed = in.vltest == 1;
   run.frequencies_hz = in.frequencies_hz;

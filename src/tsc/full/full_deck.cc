@@ -43,6 +43,7 @@
 #include <utility>
 
 #include "tsc/internal/deck_gravity.h"
+#include "tsc/internal/plausibility.h"
 #include "railfreq/deck/frequency_cards.h"
 #include "railfreq/deck/reader.h"
 #include "railfreq/deck/schema.h"
@@ -174,6 +175,9 @@ FullInputs FromDeck(const deck::Deck& read) {
   in.secondary_stiffness_n_per_m = v.Si("K2", g);
   in.damping_ratios = v.SiValues("BETA", g);
   in.body_radius_of_gyration_m = v.Si("RHO", g);
+  internal::CheckCarBodyMass(v, "W2", in.body_mass_kg, &in.warnings);
+  internal::CheckTruckWheelbase(v, "L", in.truck_wheelbase_m, "A2", in.vehicle_wheelbase_m,
+                                &in.warnings);
 
   const double beta_count = static_cast<double>(in.damping_ratios.size());
   if (v.Has("N1")) {

@@ -81,6 +81,7 @@ FullRun RunFull(const FullInputs& in) {
   FullRun run;
   report::Results& res = run.results;
   internal::StartResults("FULL", in.title, in.echo, &res);
+  res.warnings = in.warnings;
   res.frequencies_hz = in.frequencies_hz;
   const std::vector<double>& f = in.frequencies_hz;
   const size_t nf = f.size();

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "tsc/internal/deck_gravity.h"
+#include "tsc/internal/plausibility.h"
 #include "tsc/internal/random_track_cards.h"
 #include "railfreq/deck/frequency_cards.h"
 #include "railfreq/deck/reader.h"
@@ -141,6 +142,7 @@ HalfInputs FromDeck(const deck::Deck& read) {
   in.primary_stiffness_n_per_m = v.Si("K2", g);
   in.half_body_mass_kg = v.Si("W1", g);
   in.truck_mass_kg = v.Si("W2", g);
+  internal::CheckCarBodyMass(v, "W1", 2 * in.half_body_mass_kg, &in.warnings);  // half car
   in.wheelset_mass_kg = v.Si("W", g);
   in.rail_mass_per_length_kg_per_m = v.Si("RHOT", g);
   in.rail_area_moment_m4 = v.Si("I", g);

@@ -179,6 +179,7 @@ void AddHalfResults(const HalfInputs& in, const HalfRun& run, const linearize::L
   const int nc = static_cast<int>(hm.wheels.size());
   const double l = in.wheelbase_m;
   internal::StartResults("HALF", in.title, in.echo, &res);
+  res.warnings = in.warnings;
   res.frequencies_hz = f;
   std::vector<double> speed, wavelength;
   for (double fk : f) {

@@ -126,6 +126,7 @@
 #include "railfreq/tsc/lateral/lateral_deck.h"
 
 #include "tsc/internal/deck_gravity.h"
+#include "tsc/internal/plausibility.h"
 #include "tsc/internal/random_track_cards.h"
 
 #include <array>
@@ -522,6 +523,9 @@ LateralInputs FromDeck(const deck::Deck& read, const fs::path& top_dir, bool fix
   in.secondary_above_truck_cg_m = v.Si("E2", g);
   in.secondary_spacing_m = v.Si("2B", g);
   in.secondary_vertical_damping = v.Si("C6", g);
+  internal::CheckCarBodyMass(v, "MBG", in.body_mass_kg, &in.warnings);
+  internal::CheckTruckWheelbase(v, "2HL", in.axle_spacing_m, "W", in.truck_centres_m,
+                                &in.warnings);
 
   in.gravitational_yaw_stiffness = v.Si("KA", g);
   in.rolling_radius_m = v.Si("RO", g);
@@ -545,6 +549,7 @@ LateralInputs FromDeck(const deck::Deck& read, const fs::path& top_dir, bool fix
     in.lateral_creep_coefficient_n = v.Si("FSUBL", g);
     in.longitudinal_creep_coefficient_n = v.Si("FT", g);
     in.conicity = v.Si("ALPHA", g);
+    internal::CheckConicity(v, "ALPHA", in.conicity, &in.warnings);
   }
 
   in.frequencies_hz = deck::ReadFrequencies(v);

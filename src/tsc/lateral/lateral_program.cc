@@ -260,6 +260,7 @@ LateralRun RunLateral(const LateralInputs& in) {
   const LateralModel& lm = run.model;
   report::Results& res = run.results;
   internal::StartResults("LATERAL", in.title, in.echo, &res);
+  res.warnings = in.warnings;
   const bool cross = in.iopt == 2;
   const std::vector<double>& f = in.frequencies_hz;
   res.frequencies_hz = f;

@@ -324,6 +324,25 @@ TEST(FullDeckTest, DenormalFrequencyIsALocatedError) {
                    "value other than 0, got 1e-320");
 }
 
+TEST(FullDeckTest, PlausibilityWarnings) {
+  EXPECT_TRUE(ParseFullDeck(FullDeck(), "d").warnings.empty());
+  // 1e6 lb / 386.4 in/s^2 = 2588 lb s^2/in = 453.2 t: above the 200 t of any car body.
+  const FullInputs heavy = ParseFullDeck(FullDeck({{"W2", "W2 1e6"}}), "d");
+  ASSERT_EQ(heavy.warnings.size(), 1u);
+  EXPECT_EQ(heavy.warnings[0],
+            "d:7:4: W2 = 1000000 lb: a car body of 453.2 t, outside the usual 1 t to 200 t (from "
+            "below any car body to above the heaviest vehicles in service); check the value and "
+            "its unit");
+  // 1000 lb is 0.45 t: below.
+  EXPECT_EQ(ParseFullDeck(FullDeck({{"W2", "W2 1000"}}), "d").warnings.size(), 1u);
+  // L = 60 ft = 18.29 m against A2 = 59.5 ft = 18.14 m: the trucks would overlap.
+  const FullInputs overlap = ParseFullDeck(FullDeck({{"L", "L 60"}}), "d");
+  ASSERT_EQ(overlap.warnings.size(), 1u);
+  EXPECT_EQ(overlap.warnings[0],
+            "d:4:3: L = 60 ft: the truck wheelbase, 18.29 m, is not shorter than the truck "
+            "spacing A2 = 18.14 m: the wheels of the two trucks overlap");
+}
+
 TEST(FullDeckTest, SpeedOrWavelength) {
   EXPECT_EQ(FullError(FullDeck({}, "LAMBDA 600\n")),
             "d:22:1: error: LAMBDA: cannot be combined with V (given at d:3:1)");

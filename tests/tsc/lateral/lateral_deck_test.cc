@@ -264,6 +264,23 @@ TEST(LateralDeckTest, FixedFormatErrorsAreLocatedAtTheField) {
             "(format 15I2)");
 }
 
+TEST(LateralDeckTest, PlausibilityWarnings) {
+  EXPECT_TRUE(ParseLateralDeck(LateralDeck(), "d").warnings.empty());
+  // A conicity of 1e6 rad computes but is no wheel tread (issue 15 item 8).
+  const LateralInputs cone = ParseLateralDeck(LateralDeck({{"ALPHA", "ALPHA 1e6"}}), "d");
+  ASSERT_EQ(cone.warnings.size(), 1u);
+  EXPECT_EQ(cone.warnings[0],
+            "d:38:7: ALPHA = 1000000 rad: a wheel conicity above 1 (a 45 degree cone is a "
+            "flange, not a tread; treads are 0.025 to 0.5); check the value and its unit");
+  // 2HL 60 ft against W 59.5 ft; MBG 1e7 lb is 4.5e3 t.
+  const LateralInputs odd =
+      ParseLateralDeck(LateralDeck({{"2HL", "2HL 60"}, {"MBG", "MBG 1e7"}}), "d");
+  ASSERT_EQ(odd.warnings.size(), 2u);
+  EXPECT_EQ(odd.warnings[0].substr(0, 42), "d:21:5: MBG = 10000000 lb: a car body of 4");
+  EXPECT_EQ(odd.warnings[1].substr(0, 67),
+            "d:11:5: 2HL = 60 ft: the truck wheelbase, 18.29 m, is not shorter t");
+}
+
 TEST(LateralDeckTest, DefaultsAndTheirEcho) {
   const LateralInputs in = ParseLateralDeck(
       LateralDeck({{"G", "$"}, {"IZERO", "$"}, {"DTAG", "$"}, {"ATAG", "$"}, {"PRINT", "$"}}),

@@ -44,6 +44,12 @@ struct FullInputs {
   deck::SourceLocation psd_where;
 
   deck::InputEcho echo;             ///< every card value, SI, for results.json
+
+  /// Plausibility warnings, located (tsc/internal/plausibility.h): physically absurd
+
+  /// values that still compute; copied to report::Results::warnings.
+
+  std::vector<std::string> warnings;
 };
 
 }  // namespace railfreq::tsc

@@ -51,6 +51,9 @@ struct HalfInputs {
   /// PSD, PSDBAND (railfreq extension): vertical random track at V.
   RandomTrackCard random_track;
   deck::InputEcho echo;
+  /// Plausibility warnings, located (tsc/internal/plausibility.h): physically absurd
+  /// values that still compute; copied to report::Results::warnings.
+  std::vector<std::string> warnings;
 };
 
 }  // namespace railfreq::tsc

@@ -72,6 +72,12 @@ struct LateralInputs {
   RandomTrackCard random_track;
 
   deck::InputEcho echo;
+
+  /// Plausibility warnings, located (tsc/internal/plausibility.h): physically absurd
+
+  /// values that still compute; copied to report::Results::warnings.
+
+  std::vector<std::string> warnings;
 };
 
 }  // namespace railfreq::tsc
