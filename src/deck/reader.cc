@@ -412,8 +412,8 @@ class DeckReader {
     }
     if (open_files_.size() > static_cast<size_t>(kMaxIncludeDepth)) {
       throw DeckError(field.where, card.name, "path",
-                      "nested deeper than the limit of " +
-                          std::to_string(kMaxIncludeDepth) + " INCLUDE levels: " + Chain(0, display));
+                      "nested deeper than the limit of " + std::to_string(kMaxIncludeDepth) +
+                          " INCLUDE levels: " + Chain(0, display));
     }
     const std::optional<std::string> text = ReadBounded(stream, bytes_left_);
     if (!text) throw TooLarge(field.where, card.name, display);

@@ -46,7 +46,8 @@ TEST(DeckTextTest, ByteOrderMarkIsSkipped) {
   // Before a data card too, and only at the start: a BOM later is a character of a card.
   EXPECT_EQ(CardsAndPlaces(ParseDeck("\xEF\xBB\xBFK1 1\n", "d")),
             (std::vector<std::string>{"K1@1:1"}));
-  EXPECT_EQ(ParseError("K1 1\n\xEF\xBB\xBFK2 2\n").substr(0, 24), "d:2:1: error: \xEF\xBB\xBFK2: not");
+  EXPECT_EQ(ParseError("K1 1\n\xEF\xBB\xBFK2 2\n").substr(0, 24),
+            "d:2:1: error: \xEF\xBB\xBFK2: not");
 }
 
 TEST(DeckTextTest, ByteOrderMarkOfAnIncludedFileIsSkipped) {
@@ -100,11 +101,14 @@ TEST(DeckTextTest, BytesThatAreNotUtf8AreLocatedErrorsOutsideComments) {
   EXPECT_EQ(ParseError("NAME x &\n  \x80\n"), "d:2:3: error" + message);
   // Ill-formed sequences: overlong '/' (C0 AF), a surrogate (ED A0 80), a code point above
   // U+10FFFF (F4 90 80 80), a lead byte without its continuation at the end of the line.
-  EXPECT_EQ(ParseError("N \xC0\xAF\n"), "d:1:3: error: byte 0xC0 is not UTF-8; save the deck as UTF-8");
-  EXPECT_EQ(ParseError("N \xED\xA0\x80\n"), "d:1:3: error: byte 0xED is not UTF-8; save the deck as UTF-8");
+  EXPECT_EQ(ParseError("N \xC0\xAF\n"),
+            "d:1:3: error: byte 0xC0 is not UTF-8; save the deck as UTF-8");
+  EXPECT_EQ(ParseError("N \xED\xA0\x80\n"),
+            "d:1:3: error: byte 0xED is not UTF-8; save the deck as UTF-8");
   EXPECT_EQ(ParseError("N \xF4\x90\x80\x80\n"),
             "d:1:3: error: byte 0xF4 is not UTF-8; save the deck as UTF-8");
-  EXPECT_EQ(ParseError("N ab\xC3\n"), "d:1:5: error: byte 0xC3 is not UTF-8; save the deck as UTF-8");
+  EXPECT_EQ(ParseError("N ab\xC3\n"),
+            "d:1:5: error: byte 0xC3 is not UTF-8; save the deck as UTF-8");
   // In a comment any byte but NUL is allowed: comments are not written anywhere.
   EXPECT_EQ(ParseDeck("K1 1 $ caf\xE9 (Latin-1)\n$ \x80\xFF\n", "d").cards.size(), 1u);
   // Well-formed UTF-8 of 2, 3 and 4 bytes is kept verbatim.

@@ -21,8 +21,9 @@
 /// repeat count, e.g. 20 values under 8F10.5), reading continues on the next record with
 /// the format restarted, as Fortran format reversion does. Blank lines and lines whose
 /// first non-blank character is '$' are skipped; text from a '$' to the end of a record
-/// is a comment; a record's text before the comment must be UTF-8 (reader.h). Non-blank text after the last field a READ consumed from a record is an
-/// error (it usually means a count such as NDF, N1 or INTDIM disagrees with the data).
+/// is a comment; a record's text before the comment must be UTF-8 (reader.h). Non-blank
+/// text after the last field a READ consumed from a record is an error (it usually means
+/// a count such as NDF, N1 or INTDIM disagrees with the data).
 /// Each value becomes a Field at the column of its first non-blank character (the field's
 /// first column if blank), under a Card named after the variable. Columns are data here:
 /// no '&' continuation, no &param substitution, no NAME=value inside fixed records.
