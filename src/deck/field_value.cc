@@ -15,11 +15,9 @@ bool IsDigit(char c) { return c >= '0' && c <= '9'; }
 
 using core::Upper;
 
-}  // namespace
-
-std::optional<double> ParseReal(std::string_view text) {
-  // Validate the Fortran-style spelling first; std::from_chars alone would accept
-  // "inf", "nan" and would reject the D exponent and a leading '+'.
+// The Fortran-style spelling of a real (field_value.h) normalized for std::from_chars
+// ("+1.5D3" -> "1.5e3"); std::nullopt if `text` is not spelled as a real.
+std::optional<std::string> NormalizedReal(std::string_view text) {
   std::string normalized;
   size_t i = 0;
   if (i < text.size() && (text[i] == '+' || text[i] == '-')) {
@@ -42,9 +40,19 @@ std::optional<double> ParseReal(std::string_view text) {
     if (exponent_digits == 0) return std::nullopt;
   }
   if (i != text.size()) return std::nullopt;
+  return normalized;
+}
+
+}  // namespace
+
+std::optional<double> ParseReal(std::string_view text) {
+  // Validate the Fortran-style spelling first; std::from_chars alone would accept
+  // "inf", "nan" and would reject the D exponent and a leading '+'.
+  const std::optional<std::string> normalized = NormalizedReal(text);
+  if (!normalized) return std::nullopt;
   double value = 0.0;
-  const char* begin = normalized.data();
-  const char* end = begin + normalized.size();
+  const char* begin = normalized->data();
+  const char* end = begin + normalized->size();
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (ec != std::errc() || ptr != end || !std::isfinite(value)) return std::nullopt;
   return value;
@@ -85,7 +93,12 @@ std::string FieldTypeDescription(FieldType type) {
 }
 
 std::string TypeMismatchMessage(FieldType type, std::string_view text) {
-  return "expected " + FieldTypeDescription(type) + ", got '" + std::string(text) + "'";
+  std::string message =
+      "expected " + FieldTypeDescription(type) + ", got '" + std::string(text) + "'";
+  if (type == FieldType::kReal && NormalizedReal(text)) {
+    message += " (outside the range of a double, 4.9e-324 to 1.8e+308 in magnitude)";
+  }
+  return message;
 }
 
 std::string FormatNumber(double value) { return fmt::format("{}", value); }

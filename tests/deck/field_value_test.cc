@@ -47,6 +47,14 @@ TEST(DeckFieldValueTest, Logicals) {
 
 TEST(DeckFieldValueTest, Messages) {
   EXPECT_EQ(TypeMismatchMessage(FieldType::kReal, "abc"), "expected a real number, got 'abc'");
+  // Spelled as a real but not a double: say why.
+  EXPECT_FALSE(ParseReal("1e400"));
+  EXPECT_EQ(TypeMismatchMessage(FieldType::kReal, "1e400"),
+            "expected a real number, got '1e400' (outside the range of a double, 4.9e-324 to "
+            "1.8e+308 in magnitude)");
+  EXPECT_FALSE(ParseReal("-1D-400"));
+  EXPECT_NE(TypeMismatchMessage(FieldType::kReal, "-1D-400").find("outside the range"),
+            std::string::npos);
   EXPECT_EQ(TypeMismatchMessage(FieldType::kInteger, "2.5"), "expected an integer, got '2.5'");
   EXPECT_EQ(FormatNumber(0.1), "0.1");
   EXPECT_EQ(FormatNumber(-5.0), "-5");

@@ -19,7 +19,8 @@ std::optional<bool> ParseLogical(std::string_view text);
 
 /// "a real number", "an integer", "a logical (T, F, TRUE, FALSE, .TRUE., .FALSE., 1, 0)", "text".
 std::string FieldTypeDescription(FieldType type);
-/// "expected <FieldTypeDescription(type)>, got '<text>'".
+/// "expected <FieldTypeDescription(type)>, got '<text>'", plus " (outside the range of a
+/// double, ...)" for a real spelled correctly but not representable ("1e400", "1e-400").
 std::string TypeMismatchMessage(FieldType type, std::string_view text);
 /// Shortest text that reads back as `value` ("0.1", "-5", "1e+30").
 std::string FormatNumber(double value);
