@@ -156,6 +156,10 @@ ModesResult ComputeModes(const linearize::LinearSystem& system, EigenMethod meth
   if (!system.M.allFinite() || !system.C.allFinite() || !system.K.allFinite()) {
     return {core::SolveStatus::kInvalidInput, "non-finite matrix coefficient", {}};
   }
+  if (system.num_dofs() == 0) {
+    // Eigen's solvers do not accept an empty matrix (they crash on it).
+    return {core::SolveStatus::kInvalidInput, "the system has no DOF (every DOF removed)", {}};
+  }
   return method == EigenMethod::kReduced ? Reduced(system) : Generalized(system);
 }
 

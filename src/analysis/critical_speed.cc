@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <utility>
@@ -12,7 +13,8 @@
 namespace railfreq::analysis {
 namespace {
 
-constexpr double kMaxScanPoints = 1e6;
+/// Bisection steps beyond ⌈log2(bracket / tolerance)⌉: round-off in the halving.
+constexpr int kBisectionMargin = 4;
 
 bool IsOscillatory(const Mode& mode, double min_frequency_hz, double max_frequency_hz) {
   return mode.damped_frequency_hz > min_frequency_hz && mode.damped_frequency_hz <= max_frequency_hz;
@@ -84,8 +86,20 @@ bool Refine(const LinearSystemBuilder& builder, const CriticalSpeedOptions& o, d
     *out = osc[j];
     return true;
   };
+  const int max_steps =
+      static_cast<int>(std::ceil(std::log2(std::max(1.0, (hi - lo) / o.tolerance_mps)))) +
+      kBisectionMargin;
+  int steps = 0;
   while (hi - lo > o.tolerance_mps) {
     const double mid = 0.5 * (lo + hi);
+    if (++steps > max_steps || !(mid > lo && mid < hi)) {
+      std::ostringstream os;
+      os << "critical-speed bisection (track " << crossing->track_id << ") did not converge to "
+         << o.tolerance_mps << " m/s in " << max_steps << " steps: bracket [" << lo << ", " << hi
+         << "] m/s";
+      *message = os.str();
+      return false;
+    }
     Mode m;
     if (!tracked_at(mid, lo_mode, &m)) return false;
     if ((m.damping_ratio - o.damping_threshold > 0.0) == lo_above) {
@@ -119,14 +133,38 @@ bool CriticalSpeedOptions::IsValid(std::string* why) const {
   }
   if (!(v_max_mps > v_min_mps)) return fail("v_max_mps must be > v_min_mps");
   if (!(v_step_mps > 0.0)) return fail("v_step_mps must be > 0");
-  if ((v_max_mps - v_min_mps) / v_step_mps > kMaxScanPoints) {
-    return fail("v_step_mps too small: more than 1e6 scan points");
+  const double points = CriticalScanPointCount(*this);
+  if (points > kMaxCriticalScanPoints) {
+    std::ostringstream os;
+    os << "the step " << v_step_mps << " m/s gives " << points << " speeds from " << v_min_mps
+       << " to " << v_max_mps << " m/s, above the limit of " << kMaxCriticalScanPoints
+       << " speeds: use a coarser step";
+    return fail(os.str());
   }
   if (!(damping_threshold > -1.0 && damping_threshold < 1.0)) {
     return fail("damping_threshold must be in (-1, 1)");
   }
   if (!(tolerance_mps > 0.0)) return fail("tolerance_mps must be > 0");
+  if (tolerance_mps < kMinRelativeCriticalTolerance * v_max_mps) {
+    std::ostringstream os;
+    os << "the tolerance " << tolerance_mps << " m/s is below what double precision resolves at "
+       << v_max_mps << " m/s: at least " << kMinRelativeCriticalTolerance * v_max_mps << " m/s ("
+       << kMinRelativeCriticalTolerance << " x the highest speed)";
+    return fail(os.str());
+  }
   return true;
+}
+
+double CriticalScanPointCount(const CriticalSpeedOptions& o) {
+  if (!(o.v_step_mps > 0.0) || !std::isfinite(o.v_step_mps)) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return std::max(0.0, std::ceil((o.v_max_mps - o.v_min_mps) / o.v_step_mps - 1e-9)) + 1.0;
+}
+
+double CriticalScanBytes(const CriticalSpeedOptions& o, int num_dofs) {
+  const double n = std::max(1, num_dofs);
+  return CriticalScanPointCount(o) * 2.0 * n * (16.0 * n + 128.0);
 }
 
 const char* ToString(CriticalSpeedStatus status) {
@@ -162,6 +200,21 @@ CriticalSpeedResult FindCriticalSpeed(const LinearSystemBuilder& builder,
   for (double v : ScanSpeeds(options)) {
     const Evaluation e = Evaluate(builder, v, options);
     if (!e.ok) return fail(e.message);
+    if (result.scan.empty() && !e.all.empty()) {
+      // The first speed gives the system's size: the scan's memory is checked before the
+      // rest is computed.
+      const double bytes = CriticalScanBytes(options, static_cast<int>(e.all.front().shape.size()));
+      if (bytes > kMaxCriticalScanBytes) {
+        std::ostringstream os;
+        os << "the scan of " << CriticalScanPointCount(options) << " speeds would keep about "
+           << bytes / 1e9 << " GB of mode shapes (" << e.all.front().shape.size()
+           << " DOFs), above the limit of " << kMaxCriticalScanBytes / 1e9
+           << " GB: use a coarser step";
+        result.status = CriticalSpeedStatus::kInvalidOptions;
+        result.message = os.str();
+        return result;
+      }
+    }
     const std::vector<Mode> osc = Select(e);
     std::vector<int> ids(osc.size(), -1);
     const std::vector<int> match = MatchModes(previous_osc, osc);

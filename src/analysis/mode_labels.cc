@@ -23,6 +23,12 @@ constexpr double kSingleShare = 0.8;      // one body (or one bogie's wheelsets)
 constexpr double kMixedGroupShare = 0.5;  // below this the second group is named too
 constexpr double kKinematicShare = 0.5;   // lateral + yaw of the wheelsets
 constexpr double kPureRollLateral = 0.05; // lateral energy / (lateral + roll) for "roll"
+// Roots within this fraction of |λ| are one repeated root (round-off of a dense
+// eigensolver is ~1e-13 |λ|; the pairs of identical bogies agree to ~1e-12).
+constexpr double kRepeatedRootTol = 1e-6;
+// Shapes of a repeated root whose remaining component is below this fraction of the largest
+// are dependent (the eigensolver returned one direction twice).
+constexpr double kRankTol = 1e-6;
 
 constexpr int kNumAxes = 6;
 
@@ -183,6 +189,7 @@ Motion Dominant(const BodyEnergy& e, const std::vector<int>& skip_axes = {}) {
 struct GroupLabel {
   std::string full;
   std::string brief;  // for the brackets
+  int phase_a = -1, phase_b = -1;   // the DOFs whose relative phase `full` names, or −1
 };
 
 std::vector<int> Members(const ModeLabeling& info, BodyRole role) {
@@ -236,11 +243,28 @@ GroupLabel BogieLabel(const Analysis& an, const std::vector<int>& bogies) {
   const Motion motion = Dominant(an.Sum(bogies));
   const std::string name = MotionName(motion);
   if (bogies.size() == 2) {
-    const std::string phase =
-        an.Phase(an.DofFor(bogies[0], motion), an.DofFor(bogies[1], motion));
-    if (!phase.empty()) return {"bogie " + name + ", " + phase, "bogie " + name};
+    const int a = an.DofFor(bogies[0], motion), b = an.DofFor(bogies[1], motion);
+    const std::string phase = an.Phase(a, b);
+    if (!phase.empty()) return {"bogie " + name + ", " + phase, "bogie " + name, a, b};
   }
   return {"bogies " + name, "bogies " + name};
+}
+
+// Wheelsets per bogie (front first, as `wheelsets` is).
+std::map<int, std::vector<int>> ByBogie(const Analysis& an, const std::vector<int>& wheelsets) {
+  std::map<int, std::vector<int>> by_bogie;
+  for (int w : wheelsets) {
+    if (an.info.bodies[w].bogie > 0) by_bogie[an.info.bodies[w].bogie].push_back(w);
+  }
+  return by_bogie;
+}
+
+// The bogie whose wheelsets hold ≥ kSingleShare of the wheelsets' energy, or 0.
+int BogieHolding(const Analysis& an, const std::vector<int>& wheelsets, double total) {
+  for (const auto& [bogie, members] : ByBogie(an, wheelsets)) {
+    if (an.Total(members) >= kSingleShare * total) return bogie;
+  }
+  return 0;
 }
 
 GroupLabel WheelsetLabel(const Analysis& an, const std::vector<int>& wheelsets) {
@@ -248,27 +272,26 @@ GroupLabel WheelsetLabel(const Analysis& an, const std::vector<int>& wheelsets) 
   const int single = an.Single(wheelsets);
   const double pair = sum.axis[static_cast<int>(Axis::kY)] + sum.axis[static_cast<int>(Axis::kYaw)];
   if (!(sum.total > 0.0) || pair < kKinematicShare * sum.total) {
-    const std::string label =
+    std::string label =
         single >= 0 ? fmt::format("wheelset {} {}", an.info.bodies[single].ordinal,
                                   MotionName(Dominant(an.bodies[single])))
                     : "wheelsets " + MotionName(Dominant(sum));
+    if (single < 0) {
+      if (const int bogie = BogieHolding(an, wheelsets, sum.total); bogie > 0) {
+        label = fmt::format("bogie {} wheelsets {}", bogie, MotionName(Dominant(sum)));
+      }
+    }
     return {label, label};
   }
   if (single >= 0) {
     const int n = an.info.bodies[single].ordinal;
     return {fmt::format("wheelset {} kinematic (hunting)", n), fmt::format("wheelset {} kinematic", n)};
   }
-  // Wheelsets per bogie (front first, as `wheelsets` is).
-  std::map<int, std::vector<int>> by_bogie;
-  for (int w : wheelsets) {
-    if (an.info.bodies[w].bogie > 0) by_bogie[an.info.bodies[w].bogie].push_back(w);
+  if (const int bogie = BogieHolding(an, wheelsets, sum.total); bogie > 0) {
+    return {fmt::format("bogie {} wheelsets kinematic (hunting)", bogie),
+            fmt::format("bogie {} wheelsets kinematic", bogie)};
   }
-  for (const auto& [bogie, members] : by_bogie) {
-    if (an.Total(members) >= kSingleShare * sum.total) {
-      return {fmt::format("bogie {} wheelsets kinematic (hunting)", bogie),
-              fmt::format("bogie {} wheelsets kinematic", bogie)};
-    }
-  }
+  const std::map<int, std::vector<int>> by_bogie = ByBogie(an, wheelsets);
   if (by_bogie.size() == 2) {
     const std::vector<int>& front = by_bogie.begin()->second;
     const std::vector<int>& rear = std::next(by_bogie.begin())->second;
@@ -285,12 +308,15 @@ GroupLabel WheelsetLabel(const Analysis& an, const std::vector<int>& wheelsets) 
       }
     }
     std::string phase;
+    int counterpart = -1;
     if (best_dof >= 0 && position < rear.size() && an.info.dofs[best_dof].rigid) {
       const Motion m{static_cast<int>(an.info.dofs[best_dof].axis), -1, 0.0};
-      phase = an.Phase(best_dof, an.DofFor(rear[position], m));
+      counterpart = an.DofFor(rear[position], m);
+      phase = an.Phase(best_dof, counterpart);
     }
     if (!phase.empty()) {
-      return {"wheelsets kinematic (hunting), bogies " + phase, "wheelsets kinematic"};
+      return {"wheelsets kinematic (hunting), bogies " + phase, "wheelsets kinematic", best_dof,
+              counterpart};
     }
   }
   return {"wheelsets kinematic (hunting)", "wheelsets kinematic"};
@@ -300,6 +326,75 @@ GroupLabel OtherLabel(const Analysis& an, int body) {
   const std::string label =
       an.info.bodies[body].name + " " + MotionName(Dominant(an.bodies[body]));
   return {label, label};
+}
+
+/// Two roots equal within round-off: a repeated root, whose modes span one eigenspace.
+bool IsRepeatedRoot(const Mode& a, const Mode& b) {
+  const double scale = std::max(std::abs(a.eigenvalue), std::abs(b.eigenvalue));
+  return std::abs(a.eigenvalue - b.eigenvalue) <= kRepeatedRootTol * scale;
+}
+
+/// True if the labels at `indices` are pairwise different.
+bool Distinct(const std::vector<std::string>& labels, const std::vector<std::size_t>& indices) {
+  for (std::size_t a = 0; a < indices.size(); ++a) {
+    for (std::size_t b = 0; b < a; ++b) {
+      if (labels[indices[a]] == labels[indices[b]]) return false;
+    }
+  }
+  return true;
+}
+
+/// cos of the phase between the two DOFs a label's phase names: +1 in phase, −1 opposite.
+double PhaseCosine(const Mode& mode, const GroupLabel& label) {
+  const std::complex<double> a = mode.shape(label.phase_a), b = mode.shape(label.phase_b);
+  const double norm = std::abs(a) * std::abs(b);
+  return norm > 0.0 ? (a * std::conj(b)).real() / norm : 0.0;
+}
+
+/// `label` with its phase qualifier ("in phase" / "out of phase") replaced by `phase`.
+std::string WithPhase(std::string label, const std::string& phase) {
+  for (const char* q : {"out of phase", "in phase"}) {
+    const std::size_t at = label.find(q);
+    if (at != std::string::npos) return label.replace(at, std::string(q).size(), phase);
+  }
+  return label;
+}
+
+GroupLabel LabelWithPhase(const Mode& mode, const Eigen::MatrixXd& mass, const ModeLabeling& info);
+
+/// The labels of the group's modes after Gauss–Jordan elimination of their shapes with full
+/// pivoting (largest remaining component first): basis vector r has 1 at its pivot DOF and 0
+/// at the others' and goes to the mode whose row it came from; "" for modes beyond the rank.
+std::vector<std::string> SplitByDominantDofs(const std::vector<Mode>& modes,
+                                             const std::vector<std::size_t>& group,
+                                             const Eigen::MatrixXd& mass, const ModeLabeling& info) {
+  const Eigen::Index k = static_cast<Eigen::Index>(group.size());
+  const Eigen::Index n = modes[group[0]].shape.size();
+  Eigen::MatrixXcd rows(k, n);
+  for (Eigen::Index r = 0; r < k; ++r) rows.row(r) = modes[group[r]].shape.transpose();
+  std::vector<Eigen::Index> origin(static_cast<std::size_t>(k));
+  for (Eigen::Index r = 0; r < k; ++r) origin[r] = r;
+  const double scale = rows.cwiseAbs().maxCoeff();
+  std::vector<std::string> out(group.size());
+  Eigen::Index rank = 0;
+  for (Eigen::Index r = 0; r < k; ++r) {
+    Eigen::Index pr = 0, pc = 0;
+    const double pivot = rows.bottomRows(k - r).cwiseAbs().maxCoeff(&pr, &pc);
+    if (!(pivot > kRankTol * scale)) break;
+    rows.row(r).swap(rows.row(r + pr));
+    std::swap(origin[r], origin[r + pr]);
+    rows.row(r) /= rows(r, pc);
+    for (Eigen::Index o = 0; o < k; ++o) {
+      if (o != r) rows.row(o) -= rows(o, pc) * rows.row(r);
+    }
+    rank = r + 1;
+  }
+  for (Eigen::Index r = 0; r < rank; ++r) {
+    Mode basis = modes[group[origin[r]]];
+    basis.shape = rows.row(r).transpose();
+    out[origin[r]] = LabelMode(basis, mass, info);
+  }
+  return out;
 }
 
 }  // namespace
@@ -320,6 +415,54 @@ std::vector<EnergyShare> KineticEnergyDistribution(const Mode& mode, const Eigen
 }
 
 std::string LabelMode(const Mode& mode, const Eigen::MatrixXd& mass, const ModeLabeling& info) {
+  return LabelWithPhase(mode, mass, info).full;
+}
+
+std::vector<std::string> LabelModes(const std::vector<Mode>& modes, const Eigen::MatrixXd& mass,
+                                    const ModeLabeling& info) {
+  std::vector<GroupLabel> labels;
+  labels.reserve(modes.size());
+  for (const Mode& m : modes) labels.push_back(LabelWithPhase(m, mass, info));
+  std::vector<std::string> out;
+  for (const GroupLabel& l : labels) out.push_back(l.full);
+  std::vector<bool> done(modes.size(), false);
+  for (std::size_t i = 0; i < modes.size(); ++i) {
+    if (done[i]) continue;
+    std::vector<std::size_t> group{i};
+    for (std::size_t j = i + 1; j < modes.size(); ++j) {
+      if (!done[j] && IsRepeatedRoot(modes[i], modes[j])) group.push_back(j);
+    }
+    for (std::size_t k : group) done[k] = true;
+    if (Distinct(out, group)) continue;   // a repeated root whose modes are told apart
+    const std::size_t j = group.size() == 2 ? group[1] : i;
+    if (j != i && out[i] == out[j] && labels[i].phase_a >= 0 && labels[j].phase_a >= 0) {
+      // A pair of one repeated root spans the in-phase and the out-of-phase motion: the
+      // one whose phase DOFs move closer to in phase is "in phase", the other "out of phase".
+      const bool i_in = PhaseCosine(modes[i], labels[i]) >= PhaseCosine(modes[j], labels[j]);
+      out[i] = WithPhase(out[i], i_in ? "in phase" : "out of phase");
+      out[j] = WithPhase(out[j], i_in ? "out of phase" : "in phase");
+      if (out[i] != out[j]) continue;
+    }
+    // Else the eigenspace's basis with one unit component per mode (the DOFs its motion
+    // reaches most, zero in the others): each basis vector names its own motion.
+    const std::vector<std::string> split = SplitByDominantDofs(modes, group, mass, info);
+    std::vector<std::size_t> all(group.size());
+    for (std::size_t k = 0; k < group.size(); ++k) all[k] = k;
+    const bool split_distinct =
+        Distinct(split, all) &&
+        std::none_of(split.begin(), split.end(), [](const std::string& l) { return l.empty(); });
+    for (std::size_t k = 0; k < group.size(); ++k) {
+      out[group[k]] = split_distinct
+                          ? split[k]
+                          : out[group[k]] + fmt::format(" ({} of {})", k + 1, group.size());
+    }
+  }
+  return out;
+}
+
+namespace {
+
+GroupLabel LabelWithPhase(const Mode& mode, const Eigen::MatrixXd& mass, const ModeLabeling& info) {
   const Analysis an(mode, mass, info);
 
   struct Group {
@@ -343,14 +486,16 @@ std::string LabelMode(const Mode& mode, const Eigen::MatrixXd& mass, const ModeL
   }
   std::stable_sort(groups.begin(), groups.end(),
                    [](const Group& a, const Group& b) { return a.energy > b.energy; });
-  if (groups.empty() || !(groups.front().energy > 0.0)) return "first-order state";
+  if (groups.empty() || !(groups.front().energy > 0.0)) return {"first-order state", "first-order state"};
 
-  std::string label = groups[0].label().full;
+  GroupLabel label = groups[0].label();
   if (groups[0].energy < kMixedGroupShare && groups.size() > 1 && groups[1].energy > 0.0) {
-    label += " (with " + groups[1].label().brief + ")";
+    label.full += " (with " + groups[1].label().brief + ")";
   }
   return label;
 }
+
+}  // namespace
 
 double RollCentreHeightAboveCom(const Mode& mode, const ModeLabeling& info, int body) {
   Validate(mode, info);

@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "railfreq/analysis/critical_speed.h"
+#include "railfreq/analysis/plausible_speed.h"
 #include "railfreq/deck/field_value.h"
 
 namespace railfreq::app {
@@ -94,8 +96,8 @@ studies::SpeedRange ParseSpeedRange(const std::string& text, bool require_step, 
   }
   const bool ok_count = parts.size() == 3 || (!require_step && parts.size() == 2);
   auto fail = [&](const std::string& why) {
-    return std::invalid_argument(fmt::format("{} '{}': {} (expected {} in m/s)", what, text, why,
-                                             require_step ? "V1:V2:dV" : "V1:V2[:dV]"));
+    return std::invalid_argument(fmt::format("error: {} '{}': {} (expected {} in m/s)", what,
+                                             text, why, require_step ? "V1:V2:dV" : "V1:V2[:dV]"));
   };
   if (!ok_count) throw fail("wrong number of fields");
   double v[3] = {0, 0, 1.0};
@@ -107,6 +109,19 @@ studies::SpeedRange ParseSpeedRange(const std::string& text, bool require_step, 
   if (!(v[0] > 0.0)) throw fail("V1 must be > 0");
   if (!(v[1] > v[0])) throw fail("V2 must be greater than V1");
   if (!(v[2] > 0.0)) throw fail("dV must be > 0");
+  if (v[1] > analysis::kMaxPlausibleSpeedMps) {
+    throw fail(fmt::format("V2 = {:g} m/s is above the plausibility limit of {:g} m/s", v[1],
+                           analysis::kMaxPlausibleSpeedMps));
+  }
+  analysis::CriticalSpeedOptions o;
+  o.v_min_mps = v[0];
+  o.v_max_mps = v[1];
+  o.v_step_mps = v[2];
+  const double points = analysis::CriticalScanPointCount(o);
+  if (points > analysis::kMaxCriticalScanPoints) {
+    throw fail(fmt::format("dV = {:g} m/s gives {:g} speeds, above the limit of {:g}", v[2],
+                           points, analysis::kMaxCriticalScanPoints));
+  }
   return {v[0], v[1], v[2]};
 }
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "app/cli_parsers.h"
 #include "app/program_main.h"
 #include "app/stability_default_deck.h"
+#include "railfreq/analysis/plausible_speed.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/core/atomic_output.h"
 #include "railfreq/report/stability_report.h"
@@ -51,6 +53,11 @@ void AddOptions(CLI::App& app, StabilityArgs* a) {
 
 int Run(const StabilityArgs& a) {
   studies::StabilityOptions options;
+  if (a.speed && *a.speed > analysis::kMaxPlausibleSpeedMps) {
+    throw std::invalid_argument(fmt::format("error: --speed: {:g} m/s is above the plausibility "
+                                            "limit of {:g} m/s",
+                                            *a.speed, analysis::kMaxPlausibleSpeedMps));
+  }
   options.speed_mps = a.speed;
   options.threshold = a.threshold;
   options.undamped = a.undamped;

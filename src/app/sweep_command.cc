@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/studies/stability_quantity.h"
+#include "railfreq/sweep/deck_parameters.h"
 #include "railfreq/sweep/parameter_range.h"
 #include "railfreq/sweep/sweep_output.h"
 #include "railfreq/sweep/sweep_plan.h"
@@ -106,7 +108,7 @@ int Sweep(const SweepArgs& a) {
   sweep::Shard shard;
   std::optional<sweep::SweepPlan> plan_or;
   try {
-    for (const std::string& p : a.params) ranges.push_back(sweep::ParseParameter(p));
+    ranges = sweep::ParseParameters(a.params);   // the point limit before any value is made
     quantity = studies::StabilityQuantity::Parse(a.quantity_text);
     quantity.gravity = !a.no_gravity;
     shard = sweep::Shard::Parse(a.shard_text);
@@ -119,6 +121,11 @@ int Sweep(const SweepArgs& a) {
   if (!std::ifstream(deck_path)) {
     // The reader's own message for an unreadable deck (deck::ReadDeck).
     throw deck::DeckError({a.deck, 1, 1}, "DECK", "", "cannot open '" + a.deck + "'");
+  }
+  try {
+    sweep::CheckDeckUsesParameters(deck_path, ranges);
+  } catch (const std::invalid_argument& e) {
+    return Fail(1, e.what());
   }
   const fs::path dir = a.out_dir.empty() ? fs::path(deck_path.stem().string() + ".sweep")
                                          : fs::path(a.out_dir);
@@ -181,7 +188,8 @@ int SweepCommand(int argc, char** argv) {
   auto* shard_option = app.add_option("--shard", a.shard_text, "i/N: run only shard i of N");
   auto* boundary_option = app.add_option(
       "--boundary", a.boundary_value,
-      "contour level of the heat map / line on the plot (default 0 for min_damping@V)");
+      "contour level of the heat map / line on the plot (default 0 for min_damping@V)")
+      ->check(FiniteRange(-std::numeric_limits<double>::max(), std::numeric_limits<double>::max()));
   app.add_option("--out,-o", a.out_dir, "output directory (default ./<deck-stem>.sweep)");
   app.add_option("--merge", a.merge, "merge the outputs of shards (DIR …) into --out");
   try {

@@ -237,7 +237,17 @@ class Builder {
                                 fmt::format("body '{}' has no active {} DOF to block", b.body,
                                             model::AxisName(a)));
         }
-        out_.blocked_dofs.push_back(d);
+        if (std::find(out_.blocked_dofs.begin(), out_.blocked_dofs.end(), d) == out_.blocked_dofs.end()) {
+          out_.blocked_dofs.push_back(d);
+        }
+      }
+      if (static_cast<int>(out_.blocked_dofs.size()) == v.num_dofs()) {
+        // Nothing would be left to analyse or integrate (an empty system has no modes,
+        // responses or states): refused at the card that removed the last DOF.
+        throw deck::DeckError(b.where, "BLOCK", "",
+                              fmt::format("this BLOCK removes the last of the model's {} DOFs: "
+                                          "nothing is left to analyse (unblock at least one)",
+                                          v.num_dofs()));
       }
     }
     BuildLabeling();

@@ -1,6 +1,10 @@
 #include "railfreq/general_vehicle/vehicle_system.h"
 
+#include <algorithm>
+#include <stdexcept>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "railfreq/analysis/dof_reduction.h"
 #include "railfreq/core/numerical_error.h"
@@ -15,6 +19,15 @@ linearize::LinearSystem LinearSystemAt(const GeneralVehicle& vehicle, double spe
   std::vector<int> removed = vehicle.blocked_dofs;
   if (reduction.block_wheelsets) {
     removed.insert(removed.end(), vehicle.wheelset_dofs.begin(), vehicle.wheelset_dofs.end());
+  }
+  std::sort(removed.begin(), removed.end());
+  removed.erase(std::unique(removed.begin(), removed.end()), removed.end());
+  if (static_cast<int>(removed.size()) >= s.num_dofs()) {
+    // BLOCK alone cannot get here (BuildGeneralVehicle refuses it at the card).
+    throw std::invalid_argument(fmt::format(
+        "error: --block-wheelsets: every one of the model's {} DOFs is a wheelset DOF or "
+        "blocked: nothing is left to analyse (run without --block-wheelsets)",
+        s.num_dofs()));
   }
   if (!removed.empty()) s = analysis::RemoveDofs(s, removed);
   if (reduction.remove_damping) {

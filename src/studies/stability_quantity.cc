@@ -76,7 +76,8 @@ StabilityQuantityValue EvaluateStabilityQuantity(
       return out;
     }
     const analysis::CriticalSpeedOptions o =
-        internal::CriticalSpeedSearch(in, internal::DeckCriticalRange(in), in.damping_threshold);
+        internal::CriticalSpeedSearch(in, internal::DeckCriticalRange(in), in.damping_threshold,
+                                      gv.vehicle.num_dofs());
     const analysis::CriticalSpeedResult r = analysis::FindCriticalSpeed(
         [&](double v) { return general_vehicle::LinearSystemAt(gv, v); }, o);
     switch (r.status) {

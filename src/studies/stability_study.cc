@@ -44,19 +44,33 @@ SpeedModes Classify(const std::vector<analysis::Mode>& modes, const std::vector<
   out.speed_mps = speed;
   double scale = 0.0;
   for (const analysis::Mode& m : modes) scale = std::max(scale, std::abs(m.eigenvalue));
+  // Zero roots (rigid drift, wheelset rotation: round-off only) are reported as 0 and
+  // labelled together, as one repeated root (analysis::LabelModes).
+  std::vector<analysis::Mode> zero, other;
+  for (const analysis::Mode& m : modes) {
+    analysis::Mode copy = m;
+    if (std::abs(m.eigenvalue) < kZeroRootTol * scale) {
+      copy.eigenvalue = 0.0;
+      copy.natural_frequency_hz = copy.damped_frequency_hz = copy.damping_ratio = 0.0;
+      zero.push_back(std::move(copy));
+    } else {
+      other.push_back(std::move(copy));
+    }
+  }
+  const std::vector<std::string> zero_labels = analysis::LabelModes(zero, mass, labeling);
+  const std::vector<std::string> labels = analysis::LabelModes(other, mass, labeling);
+  size_t next_zero = 0, next_other = 0;
   for (size_t i = 0; i < modes.size(); ++i) {
     LabelledMode lm;
-    lm.mode = modes[i];
     lm.track_id = i < track_ids.size() ? track_ids[i] : -1;
-    if (std::abs(lm.mode.eigenvalue) < kZeroRootTol * scale) {
-      // A zero root (rigid drift, wheelset rotation): round-off only, reported as 0.
-      lm.mode.eigenvalue = 0.0;
-      lm.mode.natural_frequency_hz = lm.mode.damped_frequency_hz = lm.mode.damping_ratio = 0.0;
-      lm.label = "zero root (free motion: " + analysis::LabelMode(modes[i], mass, labeling) + ")";
+    if (std::abs(modes[i].eigenvalue) < kZeroRootTol * scale) {
+      lm.mode = zero[next_zero];
+      lm.label = "zero root (free motion: " + zero_labels[next_zero++] + ")";
       out.real_roots.push_back(std::move(lm));
       continue;
     }
-    lm.label = analysis::LabelMode(modes[i], mass, labeling);
+    lm.mode = modes[i];
+    lm.label = labels[next_other++];
     if (modes[i].damped_frequency_hz > analysis::CriticalSpeedOptions{}.min_frequency_hz) {
       out.modes.push_back(std::move(lm));
     } else {
@@ -182,25 +196,28 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
   const analysis::LinearSystemBuilder builder = [&](double v) {
     return general_vehicle::LinearSystemAt(run.model, v, options.Reduction());
   };
-  auto search = [&](const SpeedRange& r) {
-    const analysis::CriticalSpeedOptions o = internal::CriticalSpeedSearch(inputs, r, run.threshold);
-    std::string why;
-    if (!o.IsValid(&why)) throw deck::DeckError(DeckEnd(inputs), "CRITICAL", "", why);
+  // Where each range came from, for its errors: the option, or "" for the CRITICAL card.
+  const std::string critical_origin = options.critical ? "--critical" : options.sweep ? "--speeds" : "";
+  const std::string sweep_origin = options.sweep ? "--speeds" : critical_origin;
+  auto search = [&](const SpeedRange& r, const std::string& origin) {
+    const analysis::CriticalSpeedOptions o =
+        internal::CriticalSpeedSearch(inputs, r, run.threshold, run.system.num_dofs(), origin);
     analysis::CriticalSpeedResult res = analysis::FindCriticalSpeed(builder, o);
     if (res.status == analysis::CriticalSpeedStatus::kNumericalFailure) {
       throw core::NumericalError(core::SolveStatus::kNoConvergence, res.message);
     }
     if (res.status == analysis::CriticalSpeedStatus::kInvalidOptions) {
-      throw deck::DeckError(DeckEnd(inputs), "CRITICAL", "", res.message);
+      internal::ThrowRangeError(inputs, origin, res.message);
     }
     return res;
   };
-  run.critical = search(*run.critical_range);
+  run.critical = search(*run.critical_range, critical_origin);
   const auto same = [](const SpeedRange& a, const SpeedRange& b) {
     return a.min_mps == b.min_mps && a.max_mps == b.max_mps && a.step_mps == b.step_mps;
   };
   const analysis::CriticalSpeedResult sweep_result =
-      same(*run.sweep_range, *run.critical_range) ? *run.critical : search(*run.sweep_range);
+      same(*run.sweep_range, *run.critical_range) ? *run.critical
+                                                  : search(*run.sweep_range, sweep_origin);
   std::map<int, size_t> track_index;
   for (const analysis::ScanPoint& p : sweep_result.scan) {
     run.sweep.push_back(Classify(p.modes, p.track_ids, p.speed_mps, run.system.M, labeling));

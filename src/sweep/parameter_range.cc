@@ -79,7 +79,8 @@ Spacing ParseSpacing(const std::string& text) {
       fmt::format("unknown spacing '{}' (expected linear, log or list)", text));
 }
 
-ParameterRange ParseRange(const std::string& name, const std::string& range) {
+ParameterRange ParseRange(const std::string& name, const std::string& range,
+                          std::size_t max_values) {
   if (!IsParamName(name)) {
     Fail(name, range,
          fmt::format("invalid parameter name '{}' (a letter, then letters, digits or '_')",
@@ -101,6 +102,11 @@ ParameterRange ParseRange(const std::string& name, const std::string& range) {
     const std::optional<long> n = deck::ParseInteger(parts[2]);
     if (!n) Fail(name, range, fmt::format("bad number of values '{}' (an integer)", parts[2]));
     if (*n < 1) Fail(name, range, fmt::format("number of values {} is less than 1", *n));
+    if (static_cast<unsigned long>(*n) > max_values) {
+      Fail(name, range, fmt::format("{} values would make the sweep exceed its limit of {} points "
+                                    "(with the --param before it: at most {} values here)",
+                                    *n, kMaxSweepValues, max_values));
+    }
     if (*n == 1 && a != b) Fail(name, range, "n = 1 needs a = b");
     if (*n > 1 && a == b) Fail(name, range, fmt::format("a = b needs n = 1, got n = {}", *n));
     if (log && !(a > 0.0 && b > 0.0)) {
@@ -129,7 +135,12 @@ ParameterRange ParseRange(const std::string& name, const std::string& range) {
   } else {
     p.spacing = Spacing::kList;
     if (Trim(range).empty()) Fail(name, range, "empty list of values");
-    for (const std::string& item : Split(range, ',')) {
+    const std::vector<std::string> items = Split(range, ',');
+    if (items.size() > max_values) {
+      Fail(name, range, fmt::format("{} values would make the sweep exceed its limit of {} points",
+                                    items.size(), kMaxSweepValues));
+    }
+    for (const std::string& item : items) {
       if (item.empty()) Fail(name, range, "empty entry in the list of values");
       p.values.push_back(Number(name, range, item));
       p.texts.push_back(item);
@@ -146,13 +157,24 @@ ParameterRange ParseRange(const std::string& name, const std::string& range) {
   return p;
 }
 
-ParameterRange ParseParameter(const std::string& option) {
+ParameterRange ParseParameter(const std::string& option, std::size_t max_values) {
   const std::size_t eq = option.find('=');
   if (eq == std::string::npos) {
     throw std::invalid_argument(
         fmt::format("--param {}: expected NAME=RANGE (e.g. K1=1e5:1e6:10:log)", option));
   }
-  return ParseRange(Trim(std::string_view(option).substr(0, eq)), Trim(option.substr(eq + 1)));
+  return ParseRange(Trim(std::string_view(option).substr(0, eq)), Trim(option.substr(eq + 1)),
+                    max_values);
+}
+
+std::vector<ParameterRange> ParseParameters(const std::vector<std::string>& options) {
+  std::vector<ParameterRange> out;
+  std::size_t points = 1;
+  for (const std::string& o : options) {
+    out.push_back(ParseParameter(o, kMaxSweepValues / points));
+    points *= out.back().values.size();
+  }
+  return out;
 }
 
 void CheckDistinctNames(const std::vector<ParameterRange>& parameters) {

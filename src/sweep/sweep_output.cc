@@ -485,6 +485,9 @@ SweepResults MergeShards(const std::vector<SweepResults>& shards,
     if (o.deck != first.deck) differ("deck", first.deck, o.deck);
     if (o.quantity != first.quantity) differ("quantity", first.quantity, o.quantity);
     if (o.unit != first.unit) differ("unit", first.unit, o.unit);
+    if (o.shard.count != first.shard.count) {
+      differ("shard count", fmt::format("{}", first.shard.count), fmt::format("{}", o.shard.count));
+    }
     if (o.parameters.size() != first.parameters.size()) {
       differ("parameters", DescribeParameters(first.parameters), DescribeParameters(o.parameters));
     }
@@ -514,6 +517,12 @@ SweepResults MergeShards(const std::vector<SweepResults>& shards,
       if (p.values != plan.Values(p.point)) {
         throw std::runtime_error(fmt::format(
             "--merge: {}: the parameter values of point {} are not the sweep's", names[s], p.point));
+      }
+      const Shard& shard = shards[s].shard;
+      if (shard.count >= 1 && p.point % static_cast<std::size_t>(shard.count) !=
+                                  static_cast<std::size_t>(shard.index - 1)) {
+        throw std::runtime_error(fmt::format("--merge: {}: point {} does not belong to its shard {}",
+                                             names[s], p.point, shard.ToString()));
       }
       if (owner[p.point] >= 0) {
         throw std::runtime_error(fmt::format("--merge: point {} is in both {} and {}", p.point,

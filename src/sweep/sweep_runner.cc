@@ -33,7 +33,8 @@ Evaluation Normalise(Evaluation e) {
     return ErrorEvaluation(fmt::format("the evaluator returned status ok with value {}", e.value));
   }
   if (e.status != "ok") e.value = kNaN;
-  if (!std::isfinite(e.frequency_hz)) e.frequency_hz = kNaN;
+  // A frequency belongs to a mode: none without one (not 0, not inf).
+  if (!std::isfinite(e.frequency_hz) || e.mode.empty()) e.frequency_hz = kNaN;
   return e;
 }
 

@@ -79,5 +79,20 @@ TEST(ComplexModesTest, UndampedEigenfrequenciesOfTwoMassChainByHand) {
   EXPECT_NEAR(r.modes[0].damping_ratio, 0.0, 1e-9);
 }
 
+// Robustness #1/#2: a system with no DOF (every DOF removed) is refused, not handed to
+// Eigen's eigensolver (which crashed on the empty matrix).
+TEST(ComplexModesTest, ASystemWithoutDofsIsInvalidInput) {
+  linearize::LinearSystem empty;
+  empty.M.resize(0, 0);
+  empty.C.resize(0, 0);
+  empty.K.resize(0, 0);
+  for (EigenMethod method : {EigenMethod::kReduced, EigenMethod::kGeneralized}) {
+    const ModesResult r = ComputeModes(empty, method);
+    EXPECT_EQ(r.status, core::SolveStatus::kInvalidInput);
+    EXPECT_NE(r.message.find("no DOF"), std::string::npos) << r.message;
+    EXPECT_TRUE(r.modes.empty());
+  }
+}
+
 }  // namespace
 }  // namespace railfreq::analysis

@@ -233,5 +233,43 @@ TEST(CriticalSpeedTest, RejectsBadOptions) {
   EXPECT_NE(r.message.find("tolerance_mps"), std::string::npos);
 }
 
+// Robustness #5: TOLERANCE 1e-14 at 120 m/s is below one ulp (1.4e-14): the bisection
+// never narrowed its bracket that far and looped for ever. Refused; 1e-9 x V_max is the
+// finest accepted and converges (on the closed-form wheelset) within its step bound.
+TEST(CriticalSpeedTest, UnresolvableToleranceIsRefusedAndTheFinestAcceptedConverges) {
+  CriticalSpeedOptions o = Scan(10.0, 120.0, 1.0);
+  o.tolerance_mps = 1e-14;
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("below what double precision resolves"), std::string::npos) << why;
+  const CriticalSpeedResult refused = FindCriticalSpeed(WheelsetBuilder(), o);
+  EXPECT_EQ(refused.status, CriticalSpeedStatus::kInvalidOptions);
+  o.tolerance_mps = kMinRelativeCriticalTolerance * 120.0;
+  ASSERT_TRUE(o.IsValid(&why)) << why;
+  const CriticalSpeedResult r = FindCriticalSpeed(WheelsetBuilder(), o);
+  ASSERT_EQ(r.status, CriticalSpeedStatus::kFound) << r.message;
+  EXPECT_NEAR(r.critical_speed_mps, HurwitzCriticalSpeed(), 1e-4 * HurwitzCriticalSpeed());
+}
+
+// Robustness #9: the number of speeds is counted before the scan (1e6 speeds of 10:1e6:1
+// passed the old 1e6-point check and grew to GB); the memory of a big system's scan too.
+TEST(CriticalSpeedTest, TooManySpeedsOrTooMuchScanMemoryIsRefusedBeforeTheScan) {
+  EXPECT_EQ(CriticalScanPointCount(Scan(10.0, 20.0, 1.0)), 11.0);
+  EXPECT_EQ(CriticalScanPointCount(Scan(10.0, 20.5, 1.0)), 12.0);   // last point v_max
+  CriticalSpeedOptions o = Scan(10.0, 1e6, 1.0);
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("above the limit of 100000 speeds"), std::string::npos) << why;
+  int calls = 0;
+  const LinearSystemBuilder counting = [&calls, b = WheelsetBuilder()](double v) {
+    ++calls;
+    return b(v);
+  };
+  EXPECT_EQ(FindCriticalSpeed(counting, o).status, CriticalSpeedStatus::kInvalidOptions);
+  EXPECT_EQ(calls, 0);
+  // 58 DOFs (the Manchester car): 2·58·(16·58 + 128) bytes = 122 kB a speed.
+  EXPECT_DOUBLE_EQ(CriticalScanBytes(Scan(0.5, 100.0, 1.0), 58), 101.0 * 116.0 * 1056.0);
+}
+
 }  // namespace
 }  // namespace railfreq::analysis

@@ -238,6 +238,42 @@ TEST_F(ModeLabelsTest, SharesSumToOneAndAreSortedDescending) {
   EXPECT_NEAR(shares[2].share, 60.0 / 3685.0, kRoundoffTol);
 }
 
+// Robustness (issue 15 item 7): the two modes of a repeated root got one label (two "bogie
+// yaw, in phase" at 45.42 Hz on the Manchester car). Two shapes of one eigenspace, both
+// nearer in phase than opposite: the one nearer in phase keeps "in phase", the other is
+// "out of phase"; shapes of a different root are left alone.
+TEST_F(ModeLabelsTest, ARepeatedRootPairGetsInAndOutOfPhase) {
+  // (1, 0.7) and (1, 0.9 + 0.3i): both "in phase" alone; the cosines of their phase
+  // differences are 1 and 0.9/|0.9 + 0.3i| = 0.95, so a stays "in phase".
+  Mode a = Shape({{{kBogie1, Axis::kYaw}, 1.0}, {{kBogie2, Axis::kYaw}, 0.7}});
+  Mode b = Shape({{{kBogie1, Axis::kYaw}, 1.0}, {{kBogie2, Axis::kYaw}, Complex(0.9, 0.3)}});
+  ASSERT_EQ(LabelMode(a, mass_, info_), "bogie yaw, in phase");
+  ASSERT_EQ(LabelMode(b, mass_, info_), "bogie yaw, in phase");
+  EXPECT_EQ(LabelModes({b, a}, mass_, info_),
+            (std::vector<std::string>{"bogie yaw, out of phase", "bogie yaw, in phase"}));
+  Mode c = b;
+  c.eigenvalue *= 1.01;   // another root: each keeps its own label
+  EXPECT_EQ(LabelModes({a, c}, mass_, info_),
+            (std::vector<std::string>{"bogie yaw, in phase", "bogie yaw, in phase"}));
+}
+
+// The zero roots of a car: rigid drift and free wheelset rotations span one eigenspace; the
+// eigensolver returns mixtures, all labelled by the heaviest motion before (five "car body
+// longitudinal"). Labelled on the eigenspace's eliminated basis, each names its own motion.
+TEST_F(ModeLabelsTest, MixedShapesOfARepeatedRootAreLabelledOnTheirEliminatedBasis) {
+  // Car energy 30000 against 2000·0.36 and 30000·0.09 against 2000: both "car body lateral".
+  Mode drift_and_yaw = Shape({{{kCar, Axis::kY}, 1.0}, {{kBogie1, Axis::kPitch}, 0.6}});
+  Mode yaw_and_drift = Shape({{{kCar, Axis::kY}, 0.3}, {{kBogie1, Axis::kPitch}, 1.0}});
+  drift_and_yaw.eigenvalue = yaw_and_drift.eigenvalue = 0.0;
+  ASSERT_EQ(LabelMode(drift_and_yaw, mass_, info_), "car body lateral");
+  ASSERT_EQ(LabelMode(yaw_and_drift, mass_, info_), "car body lateral");
+  EXPECT_EQ(LabelModes({drift_and_yaw, yaw_and_drift}, mass_, info_),
+            (std::vector<std::string>{"car body lateral", "bogie 1 pitch"}));
+  // One direction twice (a defective root): no basis to split, so numbered.
+  EXPECT_EQ(LabelModes({drift_and_yaw, drift_and_yaw}, mass_, info_),
+            (std::vector<std::string>{"car body lateral (1 of 2)", "car body lateral (2 of 2)"}));
+}
+
 TEST(ModeLabelsEnergyTest, SharesWithANonDiagonalMassMatrixMatchAHandComputation) {
   ModeLabeling info;
   info.bodies = {{"car", BodyRole::kCarBody, 1, 0, 0.0, 1.8}};

@@ -6,13 +6,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "railfreq/linearize/linearize.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
+#include "railfreq/general_vehicle/vehicle_system.h"
 #include "support/compare_matrices.h"
+#include "support/deck_error.h"
 
 namespace railfreq::general_vehicle {
 namespace {
@@ -56,6 +59,48 @@ TEST(GeneralVehicleTest, ASymmetricDamperTableGivesNoNote) {
   const GeneralVehicle g = BuildGeneralVehicle(ParseVehicleDeck(
       std::string(kBody) + "DAMPER d A=GROUND B=car AXIS=y -0.2 -300 0 0 0.2 300\n", "s.deck"));
   EXPECT_TRUE(g.linearisation_notes.empty());
+}
+
+// Robustness #2: a BLOCK that removes the last DOF is refused at that card (an empty system
+// crashed Eigen's eigensolver and CVODE in every program).
+TEST(GeneralVehicleTest, BlockingEveryDofIsALocatedErrorAtTheLastBlock) {
+  const std::string deck =
+      "UNITS SI\n"
+      "CONTACT cone TYPE=CONICAL LAMBDA=0.2 R0=0.46 L=0.75 F11=7.0e6 F22=6.0e6\n"
+      "WHEELSET ws MASS=1813 IXX=800 IYY=100 IZZ=1120 CONTACT=cone SPIN=0 DOF=y+yaw\n"
+      "SPRING ky A=GROUND B=ws KY=2.0e6 KYAW=4.0e6\n"
+      "BLOCK ws y\n"
+      "BLOCK ws yaw\n";
+  const VehicleInputs in = ParseVehicleDeck(deck, "blocked.deck");
+  const std::string error = testing::DeckErrorOf([&] { BuildGeneralVehicle(in); });
+  EXPECT_NE(error.find("blocked.deck:6:1: error: BLOCK: this BLOCK removes the last of the "
+                       "model's 2 DOFs"),
+            std::string::npos)
+      << error;
+  // One DOF left: builds, and the analysed system has that DOF.
+  const GeneralVehicle one = BuildGeneralVehicle(ParseVehicleDeck(
+      deck.substr(0, deck.rfind("BLOCK ws yaw")), "one.deck"));
+  EXPECT_EQ(LinearSystemAt(one, 30.0).num_dofs(), 1);
+}
+
+// Robustness #1: --block-wheelsets on a vehicle of wheelsets only leaves no DOF.
+TEST(GeneralVehicleTest, BlockingTheWheelsetsOfAWheelsetOnlyModelIsAUsageError) {
+  const GeneralVehicle gv = BuildGeneralVehicle(ParseVehicleDeck(
+      "UNITS SI\n"
+      "CONTACT cone TYPE=CONICAL LAMBDA=0.2 R0=0.46 L=0.75 F11=7.0e6 F22=6.0e6\n"
+      "WHEELSET ws MASS=1813 IXX=800 IYY=100 IZZ=1120 CONTACT=cone SPIN=0 DOF=y+yaw\n"
+      "SPRING ky A=GROUND B=ws KY=2.0e6 KYAW=4.0e6\n",
+      "ws.deck"));
+  SystemReduction blocked;
+  blocked.block_wheelsets = true;
+  try {
+    LinearSystemAt(gv, 30.0, blocked);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("error: --block-wheelsets: every one of the model's 2 DOFs"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -368,6 +370,29 @@ TEST(VehicleDeckTest, DamperAndFrictionErrorsAreLocated) {
   EXPECT_EQ(error("FRICTION f 5 A=a B=GROUND AXIS=x F0=5"),
             "e.deck:3:12: error: FRICTION value 2: unexpected value '5' (fields after the name "
             "are NAME=value)");
+}
+
+// Robustness (issue 15 item 8): a denormal stiffness passed "> 0", 1e308 reached the solver.
+// Element coefficients are 0 or of a plausible magnitude (the located field is what
+// matters: the deck layer may refuse a denormal number first, with its own words).
+TEST(VehicleDeckTest, ImplausibleElementCoefficientsAreLocatedErrors) {
+  const std::string head = "UNITS SI\nBODY a MASS=1 IXX=1 IYY=1 IZZ=1\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"SPRING s A=GROUND B=a KY=1e-320\n", "d.deck:3:23: error: SPRING KY: "},
+      {"SPRING s A=GROUND B=a KY=1e308\n", "d.deck:3:23: error: SPRING KY: "},
+      {"SPRING s A=GROUND B=a KY=1e5 K26=1e-310\n", "d.deck:3:30: error: SPRING K26: "},
+      {"SERIES s A=GROUND B=a AXIS=y K=1e6 C=1e-300\n", "d.deck:3:36: error: SERIES C: "},
+      {"ROD r A=GROUND B=a K=1e20\n", "d.deck:3:20: error: ROD K: "},
+  };
+  for (const auto& [card, message] : cases) {
+    const std::string error =
+        testing::DeckErrorOf([&] { ParseVehicleDeck(head + card, "d.deck"); });
+    EXPECT_EQ(error.rfind(message, 0), 0u) << card << error;
+  }
+  EXPECT_EQ(testing::DeckErrorOf([&] {
+              ParseVehicleDeck(head + "SPRING s A=GROUND B=a KY=1e-6 KZ=1e12 KX=0\n", "d.deck");
+            }),
+            "<no error>");
 }
 
 TEST(VehicleDeckTest, TheManchesterDeckReads) {

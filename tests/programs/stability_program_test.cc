@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -100,6 +102,84 @@ TEST(StabilityProgramTest, BlockedWheelsetsGiveCarBodyAndBogieModesOnly) {
     EXPECT_EQ(m["label"].get<std::string>().find("wheelset"), std::string::npos) << m["label"];
   }
   EXPECT_TRUE(j["critical_speed_mps"].is_null());
+  fs::remove_all(work);
+}
+
+// The suspended wheelset of inputs/stability/suspended_wheelset.deck (robustness
+// reproducers), with `extra` cards after it and `critical`/`tolerance` in place of its own.
+std::string WheelsetDeck(const std::string& critical, const std::string& tolerance,
+                         const std::string& extra = "", const std::string& speed = "50") {
+  return "UNITS SI\nSPEED " + speed + "\n" + critical + "\n" + tolerance +
+         "\nCONTACT cone TYPE=CONICAL LAMBDA=0.2 R0=0.46 L=0.75 F11=7.0e6 F22=6.0e6\n"
+         "WHEELSET ws MASS=1813 IXX=800 IYY=100 IZZ=1120 CONTACT=cone SPIN=0 DOF=y+yaw\n"
+         "SPRING ky A=GROUND B=ws KY=2.0e6\nSPRING kpsi A=GROUND B=ws KYAW=4.0e6\n" + extra;
+}
+
+testing::ProgramRun RunOnDeck(const fs::path& work, const std::string& deck,
+                              const std::string& args = "") {
+  std::ofstream(work / "w.deck") << deck;
+  return RunProgram("stability", "w.deck --out o " + args, work, work);
+}
+
+// Robustness #1, #2: no DOF left segfaulted (exit 139); now the BLOCK card or the option.
+TEST(StabilityProgramTest, NoDofLeftIsALocatedErrorNotACrash) {
+  const fs::path work = ScratchDirectory("stability_no_dof");
+  const testing::ProgramRun blocked = RunOnDeck(
+      work, WheelsetDeck("CRITICAL 10 120 1", "TOLERANCE 0.01", "BLOCK ws y yaw\n"));
+  EXPECT_EQ(blocked.exit_code, 2) << blocked.err;
+  EXPECT_NE(blocked.err.find("w.deck:10:1: error: BLOCK: this BLOCK removes the last of the "
+                             "model's 2 DOFs"),
+            std::string::npos)
+      << blocked.err;
+  const testing::ProgramRun option = RunProgram(
+      "stability", Deck("suspended_wheelset.deck") + " --block-wheelsets --out o", work, work);
+  EXPECT_EQ(option.exit_code, 1) << option.err;
+  EXPECT_NE(option.err.find("railfreq-stability: error: --block-wheelsets: every one of the "
+                            "model's 2 DOFs"),
+            std::string::npos)
+      << option.err;
+  EXPECT_FALSE(fs::exists(work / "o"));
+  fs::remove_all(work);
+}
+
+// Robustness #5 (endless bisection), #9 (1e6 speeds grew to GB), #20 (located at line 1 with
+// an internal field name), #21 (a command-line value reported as a deck error), item 8
+// (1e308 m/s printed as "inf km/h"): each ends at once with its card or option.
+TEST(StabilityProgramTest, UnusableSpeedsAndTolerancesAreRefusedAtTheirCardOrOption) {
+  const fs::path work = ScratchDirectory("stability_ranges");
+  const std::vector<std::tuple<std::string, std::string, int, std::string>> cases = {
+      {WheelsetDeck("CRITICAL 10 120 1", "TOLERANCE 1e-14"), "", 2,
+       "w.deck:4:11: error: TOLERANCE value: 1e-14 m/s is below what double precision "
+       "resolves at the highest speed 120 m/s: at least 1.2e-07 m/s"},
+      {WheelsetDeck("CRITICAL 10 1e6 1", "TOLERANCE 0.01"), "", 2,
+       "w.deck:3:13: error: CRITICAL value 2: 1e6 is 1e+06 m/s, above the plausibility limit "
+       "of 1000 m/s"},
+      {WheelsetDeck("CRITICAL 10 1000 0.001", "TOLERANCE 0.01"), "", 2,
+       "w.deck:3:18: error: CRITICAL dV: the step dV = 0.001 m/s gives 990001 speeds from V1 "
+       "to V2, above the limit of 100000 speeds"},
+      {WheelsetDeck("CRITICAL 10 120 1e-9", "TOLERANCE 0.01"), "", 2,
+       "w.deck:3:17: error: CRITICAL dV: the step dV = 1e-09 m/s gives 1.1e+11 speeds"},
+      {WheelsetDeck("CRITICAL 10 120 1", "TOLERANCE 0.01", "", "1e308"), "", 2,
+       "w.deck:2:7: error: SPEED value: 1e308 is 1e+308 m/s, above the plausibility limit of "
+       "1000 m/s"},
+      {WheelsetDeck("CRITICAL 10 120 1", "TOLERANCE 0.01"), "--speeds 10:20:1e-9", 1,
+       "railfreq-stability: error: --speeds '10:20:1e-9': dV = 1e-09 m/s gives 1e+10 speeds, "
+       "above the limit of 100000"},
+      {WheelsetDeck("CRITICAL 10 120 1", "TOLERANCE 0.01"), "--speeds 10:1e6:1", 1,
+       "railfreq-stability: error: --speeds '10:1e6:1': V2 = 1e+06 m/s is above the "
+       "plausibility limit of 1000 m/s"},
+      {WheelsetDeck("CRITICAL 10 120 1", "TOLERANCE 0.01"), "--critical 10:1000:0.001", 1,
+       "railfreq-stability: error: --critical '10:1000:0.001': dV = 0.001 m/s gives 990001 "
+       "speeds"},
+      {WheelsetDeck("CRITICAL 10 120 1", "TOLERANCE 0.01"), "--speed 1e308", 1,
+       "railfreq-stability: error: --speed: 1e+308 m/s is above the plausibility limit"},
+  };
+  for (const auto& [deck, args, code, message] : cases) {
+    const testing::ProgramRun r = RunOnDeck(work, deck, args);
+    EXPECT_EQ(r.exit_code, code) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << "\nstderr: " << r.err;
+    EXPECT_FALSE(fs::exists(work / "o")) << args;
+  }
   fs::remove_all(work);
 }
 

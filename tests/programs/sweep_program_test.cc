@@ -280,5 +280,90 @@ TEST(SweepProgramTest, RealEvaluatorDeckErrorAtTheFirstPointExitsTwo) {
   fs::remove_all(s);
 }
 
+// The robustness reproducers' sweep_param.deck: the suspended wheelset with PARAM lam, ky.
+std::string ParamDeck(const std::string& tolerance = "0.01") {
+  return "TITLE SUSPENDED WHEELSET WITH PARAMS\nUNITS SI\nSPEED 50\nCRITICAL 10 120 1\n"
+         "TOLERANCE " + tolerance + "\nPARAM lam 0.2\nPARAM ky 2.0e6\n"
+         "CONTACT cone TYPE=CONICAL LAMBDA=&lam R0=0.46 L=0.75 F11=7.0e6 F22=6.0e6\n"
+         "WHEELSET ws MASS=1813 IXX=800 IYY=100 IZZ=1120 CONTACT=cone SPIN=0 DOF=y+yaw\n"
+         "SPRING ky A=GROUND B=ws KY=&ky\nSPRING kpsi A=GROUND B=ws KYAW=4.0e6\n";
+}
+
+// Robustness #10 (1e9 values allocated for 25 s before the 1e7 cap), #17 (an unknown name
+// ran every point identically, exit 0), #26 (--boundary nan written into sweep.svg): usage
+// errors before any point runs.
+TEST(SweepProgramTest, OversizedUnknownOrNonFiniteParametersAreUsageErrors) {
+  const fs::path s = Scratch("robust_usage");
+  WriteText(s / "p.deck", ParamDeck());
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"p.deck --param lam=0.1:0.3:1000000000",
+       "railfreq-sweep: --param lam=0.1:0.3:1000000000: 1000000000 values would make the sweep "
+       "exceed its limit of 10000000 points"},
+      {"p.deck --param lam=0.1:0.3:10000 --param ky=1e6:2e6:10000",
+       "railfreq-sweep: --param ky=1e6:2e6:10000: 10000 values would make the sweep exceed its "
+       "limit of 10000000 points (with the --param before it: at most 1000 values here)"},
+      {"p.deck --param foo=1,2,3",
+       "railfreq-sweep: error: --param foo: 'foo' changes nothing in p.deck: it is not a PARAM "
+       "the deck uses (its PARAM names: lam, ky)"},
+      {"p.deck --param kx=1,2,3", "its PARAM names: lam, ky); did you mean 'ky'?"},
+      {"p.deck --param lam=0.1:0.3:3 --boundary nan", "--boundary"},
+      {"p.deck --param lam=0.1:0.3:3 --boundary inf", "--boundary"},
+  };
+  for (const auto& [args, message] : cases) {
+    const ProgramRun r = Sweep(args, s);
+    EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << "\nstderr: " << r.err;
+    EXPECT_EQ(Written(s), std::vector<std::string>{"p.deck"}) << args;
+  }
+  fs::remove_all(s);
+}
+
+// Robustness #5 in the sweep: TOLERANCE 1e-14 looped for ever at the first point.
+TEST(SweepProgramTest, UnresolvableToleranceIsADeckErrorAtTheFirstPoint) {
+  const fs::path s = Scratch("robust_tolerance");
+  WriteText(s / "t.deck", ParamDeck("1e-14"));
+  const ProgramRun r = Sweep("t.deck --param lam=0.2,0.3 --threads 2", s);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("t.deck:5:11: error: TOLERANCE value: 1e-14 m/s is below what double "
+                       "precision resolves"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(Written(s), std::vector<std::string>{"t.deck"});
+  fs::remove_all(s);
+}
+
+// A point without a critical speed has no frequency: empty in the CSV, null in the JSON
+// (it was 0). lam = 0.01: the wheelset stays stable up to 120 m/s.
+TEST(SweepProgramTest, PointsWithoutACriticalSpeedHaveNoFrequency) {
+  const fs::path s = Scratch("robust_not_found");
+  WriteText(s / "p.deck", ParamDeck());
+  const ProgramRun r = Sweep("p.deck --param lam=0.01,0.2 --out o", s);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(Slurp(s / "o" / "results.json"));
+  ASSERT_EQ(j["points"].size(), 2u);
+  EXPECT_EQ(j["points"][0]["status"], "not_found");
+  EXPECT_TRUE(j["points"][0]["frequency_hz"].is_null()) << j["points"][0];
+  EXPECT_EQ(j["points"][1]["status"], "ok");
+  EXPECT_GT(j["points"][1]["frequency_hz"].get<double>(), 0.0);
+  const std::string csv = Slurp(s / "o" / "results.csv");
+  EXPECT_NE(csv.find("\n0,0.01,,not_found,,,"), std::string::npos) << csv;
+  fs::remove_all(s);
+}
+
+// --merge of shards of different counts (1/2 with 2/3) is refused (it merged them).
+TEST(SweepProgramTest, MergeRejectsShardsOfDifferentCounts) {
+  const fs::path s = Scratch("merge_counts");
+  WriteText(s / "part1" / "results.json", ShardJson(1, "critical_speed", kShard1Points));
+  std::string other = ShardJson(2, "critical_speed", kShard2Points);
+  other.replace(other.find("\"count\": 2"), 10, "\"count\": 3");
+  WriteText(s / "part2" / "results.json", other);
+  const ProgramRun r = Sweep("--merge part1 part2 --out m", s);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--merge: part2 has shard count '3' but part1 has '2'"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(s / "m"));
+  fs::remove_all(s);
+}
+
 }  // namespace
 }  // namespace railfreq

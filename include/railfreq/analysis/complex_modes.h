@@ -39,6 +39,7 @@ struct ModesResult {
   bool ok() const { return status == core::SolveStatus::kSuccess; }
 };
 
+/// status kInvalidInput for a non-finite coefficient or a system with no DOF.
 ModesResult ComputeModes(const linearize::LinearSystem& system, EigenMethod method = EigenMethod::kReduced);
 
 }  // namespace railfreq::analysis

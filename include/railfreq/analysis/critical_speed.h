@@ -27,12 +27,39 @@
 
 namespace railfreq::analysis {
 
+/// At most this many scan speeds: a 0.1 m/s step over the whole plausible range 0–1000 m/s
+/// is 1e4 speeds; 1e5 is ten times the finest scan a study needs, and at ~20 µs per speed of
+/// a two-DOF system (~30 ms for a 58-DOF car) the bound keeps the work finite.
+constexpr double kMaxCriticalScanPoints = 1e5;
+/// The kept scan (every mode's shape at every speed, estimated by CriticalScanBytes) may use
+/// at most 1 GB: a quarter of a small 4 GB machine; the 116-speed scan of the 58-DOF
+/// Manchester car needs 14 MB.
+constexpr double kMaxCriticalScanBytes = 1e9;
+/// The bisection tolerance must be at least this fraction of v_max_mps: 1e-9·V is ~4.5e6
+/// ulp of V, so the bisection reaches it in a few dozen steps (1e-14 at 120 m/s is below one
+/// ulp, 1.4e-14: the bracket never gets there); 1e-9 × 100 m/s = 0.1 µm/s is finer than
+/// any study needs.
+constexpr double kMinRelativeCriticalTolerance = 1e-9;
+
+struct CriticalSpeedOptions;
+
+/// The number of scan speeds v_min, v_min + Δv, …, v_max (a double: no overflow for any
+/// finite input; +∞ if Δv ≤ 0 or not finite).
+double CriticalScanPointCount(const CriticalSpeedOptions& options);
+
+/// Estimated bytes the scan keeps for a system of num_dofs DOFs: at most 2·n modes per
+/// speed, each with an n-component complex shape plus ~128 bytes of bookkeeping:
+///   speeds × 2n × (16 n + 128).
+double CriticalScanBytes(const CriticalSpeedOptions& options, int num_dofs);
+
 struct CriticalSpeedOptions {
   double v_min_mps = 1.0;            ///< lowest scan speed (m/s), ≥ 0
   double v_max_mps = 100.0;          ///< highest scan speed (m/s), > v_min_mps
   double v_step_mps = 1.0;           ///< scan step Δv (m/s), > 0
   double damping_threshold = 0.0;    ///< ζ*, in (−1, 1); 0 = stability limit
-  double tolerance_mps = 0.01;       ///< width of the final bisection bracket (m/s), > 0
+  /// Width of the final bisection bracket (m/s), ≥ kMinRelativeCriticalTolerance·v_max_mps.
+  /// The bisection takes at most ⌈log2(Δv / tolerance)⌉ + 4 steps (kNumericalFailure past it).
+  double tolerance_mps = 0.01;
   /// Oscillatory modes are those with a damped frequency above this (Hz), ≥ 0. The default
   /// 0.01 Hz (a 100 s period, below any vehicle mode) leaves out the pairs into which
   /// round-off splits multiple zero roots (rigid longitudinal drift, wheelset rotation
@@ -42,7 +69,8 @@ struct CriticalSpeedOptions {
   /// leave out the high-frequency wheelset modes on the contact stiffness (~200 Hz), which
   /// have almost no damping at any speed and so would sit below any positive threshold.
   double max_frequency_hz = std::numeric_limits<double>::infinity();
-  /// True if the options are usable; otherwise false with the reason in *why (if not null).
+  /// True if the options are usable (finite, ordered, at most kMaxCriticalScanPoints speeds,
+  /// the tolerance resolvable); otherwise false with the reason in *why (if not null).
   bool IsValid(std::string* why) const;
 };
 
@@ -90,8 +118,10 @@ struct CriticalSpeedResult {
 };
 
 /// Finds the linear critical speed of the systems builder(V), V in [v_min, v_max].
-/// Never throws for numerical failure (status kNumericalFailure) or invalid options
-/// (status kInvalidOptions); exceptions of `builder` propagate.
+/// Never throws for numerical failure (status kNumericalFailure: ComputeModes fails, a
+/// tracked mode is lost or the bisection does not converge) or invalid options (status
+/// kInvalidOptions, also when the scan would need more than kMaxCriticalScanBytes: checked
+/// after the first speed, whose system gives the size); exceptions of `builder` propagate.
 CriticalSpeedResult FindCriticalSpeed(const LinearSystemBuilder& builder,
                                       const CriticalSpeedOptions& options);
 

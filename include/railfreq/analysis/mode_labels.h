@@ -42,7 +42,8 @@
 ///     the sign of Re(φ_a conj(φ_b)) of the highest-energy wheelset DOF of the front bogie
 ///     (a) and the same axis of the wheelset in the same position of the rear bogie (b);
 ///     else "wheelsets kinematic (hunting)". Other wheelset motions: "wheelset N <motion>"
-///     (one wheelset ≥ 80 %) or "wheelsets <motion>".
+///     (one wheelset ≥ 80 %), "bogie N wheelsets <motion>" (the wheelsets of bogie N ≥ 80 %)
+///     or "wheelsets <motion>".
 ///  6. kOther body: "<name> <motion>".
 ///  7. A mode without kinetic energy (only massless DOFs move): "first-order state".
 /// Short labels (for the brackets of rule 1) drop the phase qualifier and "(hunting)".
@@ -98,6 +99,19 @@ std::vector<EnergyShare> KineticEnergyDistribution(const Mode& mode, const Eigen
 /// The mode's label, from its kinetic-energy distribution (rules in the file comment).
 /// @throws std::invalid_argument as KineticEnergyDistribution.
 std::string LabelMode(const Mode& mode, const Eigen::MatrixXd& mass, const ModeLabeling& info);
+
+/// The labels of all modes of one system, each as LabelMode, except that the modes of a
+/// repeated root (|λ_i − λ_j| ≤ 1e-6 |λ|) are told apart when two share a label: a pair whose
+/// label names a phase ("bogie yaw, in phase") gets "in phase" for the mode whose two phase
+/// DOFs are nearer in phase (larger cos of their phase difference) and "out of phase" for
+/// the other (any two vectors of the eigenspace are eigenvectors: together they span both
+/// motions); any other group is labelled on the eigenspace's basis found by Gauss–Jordan
+/// elimination of its shapes with full pivoting (each basis vector 1 at its own DOF, 0 at
+/// the others' pivots: the five zero roots of a car become "car body longitudinal" and four
+/// "wheelset N pitch"), or, when those labels are not distinct, " (k of n)" is appended.
+/// @throws std::invalid_argument as KineticEnergyDistribution.
+std::vector<std::string> LabelModes(const std::vector<Mode>& modes, const Eigen::MatrixXd& mass,
+                                    const ModeLabeling& info);
 
 /// Roll-centre height above the centre of mass of `body` in the mode (m),
 ///   h_rc = Re(y·conj(θ)) / |θ|²,

@@ -141,6 +141,9 @@ struct VehicleInputs {
   bool has_critical_range = false;
   double damping_threshold = 0.0;             ///< THRESHOLD ζ*
   double tolerance_mps = 0.01;                ///< TOLERANCE of the critical speed
+  /// The CRITICAL card's step field and the TOLERANCE card's value (empty file: not given),
+  /// where the critical-speed search reports a step or tolerance it cannot use.
+  deck::SourceLocation critical_step_where, tolerance_where;
   double max_mode_frequency_hz = 30.0;        ///< FMAX: modes tracked for the critical speed
   std::vector<VehicleBodyInput> bodies;       ///< deck order (placement order)
   std::vector<VehicleContactInput> contacts;

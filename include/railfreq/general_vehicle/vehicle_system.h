@@ -21,7 +21,8 @@ struct SystemReduction {
 };
 
 /// The reduced linear system of `vehicle` at speed_mps (m/s, > 0 when there is a contact).
-/// @throws core::NumericalError (kSingular) if remove_damping meets a node held by dampers only.
+/// @throws core::NumericalError (kSingular) if remove_damping meets a node held by dampers only;
+///         std::invalid_argument ("--block-wheelsets: …") if block_wheelsets leaves no DOF.
 linearize::LinearSystem LinearSystemAt(const GeneralVehicle& vehicle, double speed_mps,
                                        const SystemReduction& reduction = {});
 

@@ -10,6 +10,7 @@
 /// Thread-safe: no shared mutable state; several evaluations may run concurrently.
 #include <filesystem>
 #include <map>
+#include <cmath>
 #include <string>
 
 namespace railfreq::studies {
@@ -31,7 +32,7 @@ struct StabilityQuantityValue {
   double value = 0.0;           ///< m/s or dimensionless; NaN when status != "ok"
   std::string status;           ///< "ok", "not_found", "unstable_at_minimum", "numerical_failure"
   std::string mode_label;       ///< the critical (or least-damped) mode's label
-  double frequency_hz = 0.0;    ///< its damped frequency
+  double frequency_hz = std::nan("");   ///< its damped frequency (NaN: no mode, e.g. not_found)
   std::string message;          ///< detail for non-ok statuses
 };
 

@@ -83,8 +83,8 @@ std::string SummaryLine(const SweepResults& results, const std::filesystem::path
 
 /// Merges the results of shards of one sweep (e.g. ReadSweepResults of each --merge DIR);
 /// `names` (same length) label them in messages. The result is shard 1/1 with every point.
-/// @throws std::runtime_error if the shards differ in deck, quantity, unit or parameters
-///         (names, spacing, values, texts), if a point index is out of range or its parameter
+/// @throws std::runtime_error if the shards differ in deck, quantity, unit, shard count N or
+///         parameters (names, spacing, values, texts), if a point is not of its shard (p mod N ≠ i − 1), if a point index is out of range or its parameter
 ///         values are not the plan's, if a point appears in two shards ("point 7 is in both A
 ///         and B"), or if points are missing ("missing points: 3, 5-9 (6 of 12)").
 SweepResults MergeShards(const std::vector<SweepResults>& shards,

@@ -22,6 +22,7 @@ void ReadFriction(const internal::ElementCard& k, VehicleElementInput* e) {
   k.CheckPositive("V0", p->regularisation_velocity_mps);
   p->stiffness_n_per_m = k.RealOr("K", Quantity::kStiffness, 0.0);
   k.CheckNonNegative("K", p->stiffness_n_per_m);
+  k.CheckCoefficient("K", p->stiffness_n_per_m);
   e->parameters = std::move(p);
 }
 

@@ -19,6 +19,8 @@ void ReadSeries(const internal::ElementCard& k, VehicleElementInput* e) {
   p->stiffness_n_per_m = k.Required("K", Quantity::kStiffness, "series stiffness");
   k.CheckPositive("C", p->damping_n_s_per_m);
   k.CheckPositive("K", p->stiffness_n_per_m);
+  k.CheckCoefficient("C", p->damping_n_s_per_m);
+  k.CheckCoefficient("K", p->stiffness_n_per_m);
   e->parameters = std::move(p);
 }
 

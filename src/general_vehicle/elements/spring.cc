@@ -41,6 +41,8 @@ void ReadSpring(const internal::ElementCard& k, VehicleElementInput* e) {
     p->damping(i, i) = k.RealOr(kDiagonalC[i], qc, 0.0);
     k.CheckNonNegative(kDiagonalK[i], p->stiffness(i, i));
     k.CheckNonNegative(kDiagonalC[i], p->damping(i, i));
+    k.CheckCoefficient(kDiagonalK[i], p->stiffness(i, i));
+    k.CheckCoefficient(kDiagonalC[i], p->damping(i, i));
   }
   for (int i = 0; i < 6; ++i) {
     for (int j = i + 1; j < 6; ++j) {
@@ -54,6 +56,8 @@ void ReadSpring(const internal::ElementCard& k, VehicleElementInput* e) {
         throw k.Error(*f, ck, "translation–rotation damping coupling needs UNITS SI");
       }
       const double kv = k.RealOr(kk, qk, 0.0), cv = k.RealOr(ck, qc, 0.0);
+      k.CheckCoefficient(kk, kv);
+      k.CheckCoefficient(ck, cv);
       p->stiffness(i, j) = p->stiffness(j, i) = kv;
       p->damping(i, j) = p->damping(j, i) = cv;
     }

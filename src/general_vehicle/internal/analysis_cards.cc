@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 
 #include "general_vehicle/internal/keyed_card.h"
+#include "railfreq/analysis/critical_speed.h"
+#include "railfreq/analysis/plausible_speed.h"
 #include "railfreq/core/text.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/deck/field_value.h"
@@ -50,6 +52,7 @@ class TopLevelReader {
   void ReadAnalysisCard(const Card& c) {
     if (c.name == "SPEED") {
       in_.design_speed_mps = Single(c, Quantity::kSpeed, true);
+      CheckPlausibleSpeed(c, c.fields[0], "value", in_.design_speed_mps);
     } else if (c.name == "THRESHOLD") {
       in_.damping_threshold = Single(c, Quantity::kDimensionless, false);
       if (!(std::abs(in_.damping_threshold) < 1.0)) {
@@ -57,6 +60,7 @@ class TopLevelReader {
       }
     } else if (c.name == "TOLERANCE") {
       in_.tolerance_mps = Single(c, Quantity::kSpeed, true);
+      in_.tolerance_where = c.fields[0].where;
     } else if (c.name == "EQUILIBRIUM") {
       if (c.fields.size() != 1 || !c.fields[0].key.empty()) {
         throw DeckError(c.where, c.name, "", "expects one value: ON or OFF");
@@ -289,6 +293,17 @@ class TopLevelReader {
     return units::ToSi(q, in_.units, *v, in_.gravity_mps2);
   }
 
+  // A speed above analysis::kMaxPlausibleSpeedMps (the field's own value, SI).
+  void CheckPlausibleSpeed(const Card& c, const Field& f, const std::string& label,
+                           double speed_mps) const {
+    if (speed_mps <= analysis::kMaxPlausibleSpeedMps) return;
+    throw DeckError(f.where, c.name, label,
+                    fmt::format("{} is {:g} m/s, above the plausibility limit of {:g} m/s "
+                                "({:g} km/h; the wheel-rail speed record is 159.7 m/s)",
+                                f.text, speed_mps, analysis::kMaxPlausibleSpeedMps,
+                                analysis::kMaxPlausibleSpeedMps * 3.6));
+  }
+
   void ParseCritical(const Card& c) {
     if (c.fields.size() < 2 || c.fields.size() > 3) {
       throw DeckError(c.where, c.name, "",
@@ -314,10 +329,25 @@ class TopLevelReader {
         throw DeckError(c.fields[i].where, c.name, label, "the step must be > 0");
       }
     }
+    CheckPlausibleSpeed(c, c.fields[1], "value 2", v[1]);
     in_.critical_min_mps = v[0];
     in_.critical_max_mps = v[1];
     in_.critical_step_mps = v[2];
     in_.has_critical_range = true;
+    // The number of scan speeds, before anything is allocated for them.
+    analysis::CriticalSpeedOptions o;
+    o.v_min_mps = v[0];
+    o.v_max_mps = v[1];
+    o.v_step_mps = v[2];
+    const double points = analysis::CriticalScanPointCount(o);
+    const Field& step = c.fields.size() == 3 ? c.fields[2] : c.fields[1];
+    in_.critical_step_where = step.where;
+    if (points > analysis::kMaxCriticalScanPoints) {
+      throw DeckError(step.where, c.name, "dV",
+                      fmt::format("the step dV = {:g} m/s gives {:g} speeds from V1 to V2, above "
+                                  "the limit of {:g} speeds: use a coarser step",
+                                  v[2], points, analysis::kMaxCriticalScanPoints));
+    }
   }
 
   VehicleInputs& in_;

@@ -1,6 +1,9 @@
+#include "general_vehicle/internal/element_kind.h"
+
+#include <cmath>
+
 #include <fmt/format.h>
 
-#include "general_vehicle/internal/element_kind.h"
 #include "general_vehicle/internal/vehicle_axes.h"
 #include "railfreq/deck/field_value.h"
 #include "railfreq/units/units.h"
@@ -60,7 +63,20 @@ std::pair<double, double> ElementCard::StiffnessAndDamping(Quantity qk, Quantity
   const double c = RealOr("C", qc, 0.0);
   CheckNonNegative("K", k);
   CheckNonNegative("C", c);
+  CheckCoefficient("K", k);
+  CheckCoefficient("C", c);
   return {k, c};
+}
+
+void ElementCard::CheckCoefficient(const std::string& key, double value) const {
+  const double a = std::abs(value);
+  if (a == 0.0 || (a >= kMinElementCoefficient && a <= kMaxElementCoefficient)) return;
+  const deck::Field* f = Find(key);
+  if (f == nullptr) return;
+  throw Error(*f, key,
+              fmt::format("{} ({:g} in SI units) is outside the plausible magnitude {:g} to {:g} "
+                          "of a stiffness or damping coefficient (give 0 for none)",
+                          f->text, value, kMinElementCoefficient, kMaxElementCoefficient));
 }
 
 double ElementCard::TableValue(size_t i, Quantity q) const {

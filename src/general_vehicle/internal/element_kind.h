@@ -19,6 +19,13 @@
 
 namespace railfreq::general_vehicle::internal {
 
+/// The plausible magnitudes of an element's stiffness and damping coefficients (SI: N/m,
+/// N s/m, N m/rad, N m s/rad, N/rad): 1e-6 is 1e-12 of a typical suspension stiffness (no
+/// effect on any mode: a unit slip or typo); 1e12 is ~700 times the wheel-rail normal
+/// contact stiffness (1.4e9 N/m), the stiffest coupling of a rail vehicle model.
+constexpr double kMinElementCoefficient = 1e-6;
+constexpr double kMaxElementCoefficient = 1e12;
+
 /// An element card as its kind's reader sees it: the NAME= fields (KeyedCard) and the
 /// offset of the placed assembly, so that points come out in the vehicle frame.
 class ElementCard : public KeyedCard {
@@ -39,6 +46,10 @@ class ElementCard : public KeyedCard {
   /// K= (required, `what`) and C= (default 0), both >= 0, in SI: {k, c}.
   std::pair<double, double> StiffnessAndDamping(units::Quantity qk, units::Quantity qc,
                                                 const char* what) const;
+  /// A stiffness or damping coefficient (SI) of field `key` is 0 or of a magnitude in
+  /// [kMinElementCoefficient, kMaxElementCoefficient]: a denormal 1e-320 passes "> 0" but
+  /// is no spring, 1e308 overflows the solver. @throws deck::DeckError at the field.
+  void CheckCoefficient(const std::string& key, double value) const;
   /// Positional value `i` (1: the first after the name) converted to SI.
   double TableValue(size_t i, units::Quantity q) const;
   /// An error at positional value `i`, labelled "value i+1".
