@@ -127,7 +127,7 @@ TEST(StabilityProgramTest, NoDofLeftIsALocatedErrorNotACrash) {
   const testing::ProgramRun blocked = RunOnDeck(
       work, WheelsetDeck("CRITICAL 10 120 1", "TOLERANCE 0.01", "BLOCK ws y yaw\n"));
   EXPECT_EQ(blocked.exit_code, 2) << blocked.err;
-  EXPECT_NE(blocked.err.find("w.deck:10:1: error: BLOCK: this BLOCK removes the last of the "
+  EXPECT_NE(blocked.err.find("w.deck:9:1: error: BLOCK: this BLOCK removes the last of the "
                              "model's 2 DOFs"),
             std::string::npos)
       << blocked.err;
