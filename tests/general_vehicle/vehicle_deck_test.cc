@@ -395,6 +395,30 @@ TEST(VehicleDeckTest, ImplausibleElementCoefficientsAreLocatedErrors) {
             "<no error>");
 }
 
+// Every NAME=value and table value is checked after its conversion to SI (units/si_magnitude.h,
+// robustness issue 15 item 4): "R0=1e-320" is a denormal that passes "> 0" and made the Hertz
+// solution infinite (exit 1, no location); a mass of 1e308 lb is inf kg.
+TEST(VehicleDeckTest, ValuesBeyondTheSiMagnitudeLimitsAreLocatedErrors) {
+  const std::string head = "UNITS SI\nBODY a MASS=1 IXX=1 IYY=1 IZZ=1\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"CONTACT c TYPE=CONICAL LAMBDA=0.2 R0=1e-320 L=0.75 F11=7e6 F22=6e6\n",
+       "d.deck:3:38: error: CONTACT R0: "},
+      {"BODY b MASS=1e200 IXX=1 IYY=1 IZZ=1\n", "d.deck:3:13: error: BODY MASS: "},
+      {"BUMPSTOP s A=GROUND B=a AXIS=y 0.025 0 0.03 1e-310\n", "d.deck:3:47: error: BUMPSTOP value 4: "},
+  };
+  for (const auto& [card, message] : cases) {
+    const std::string error =
+        testing::DeckErrorOf([&] { ParseVehicleDeck(head + card, "d.deck"); });
+    EXPECT_EQ(error.rfind(message, 0), 0u) << card << error;
+    EXPECT_NE(error.find("limit of 1e"), std::string::npos) << error;
+  }
+  const std::string us = testing::DeckErrorOf([&] {
+    ParseVehicleDeck("UNITS US\nBODY a MASS=1 IXX=1 IYY=1 IZZ=1\nSPRING s A=GROUND B=a KY=1e99\n",
+                     "d.deck");
+  });  // 1e99 lb/in is 1.75e101 N/m: accepted in deck units, refused in SI
+  EXPECT_EQ(us.rfind("d.deck:3:23: error: SPRING KY: ", 0), 0u) << us;
+}
+
 TEST(VehicleDeckTest, TheManchesterDeckReads) {
   const VehicleInputs in =
       ReadVehicleDeck(std::string(RAILFREQ_SOURCE_DIR) + "/inputs/stability/manchester_vehicle1.deck");

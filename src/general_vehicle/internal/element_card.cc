@@ -6,6 +6,7 @@
 
 #include "general_vehicle/internal/vehicle_axes.h"
 #include "railfreq/deck/field_value.h"
+#include "railfreq/units/si_magnitude.h"
 #include "railfreq/units/units.h"
 
 namespace railfreq::general_vehicle::internal {
@@ -83,7 +84,10 @@ double ElementCard::TableValue(size_t i, Quantity q) const {
   const deck::Field& f = *positional()[i];
   const auto v = deck::ParseReal(f.text);
   if (!v) throw TableError(i, deck::TypeMismatchMessage(deck::FieldType::kReal, f.text));
-  return units::ToSi(q, units(), *v, gravity_mps2());
+  const double si = units::ToSi(q, units(), *v, gravity_mps2());
+  const std::string problem = units::SiMagnitudeProblem(q, units(), *v, si);
+  if (!problem.empty()) throw TableError(i, problem);
+  return si;
 }
 
 deck::DeckError ElementCard::TableError(size_t i, const std::string& message) const {

@@ -8,6 +8,7 @@
 
 #include "railfreq/deck/field_value.h"
 #include "railfreq/deck/suggest.h"
+#include "railfreq/units/si_magnitude.h"
 #include "railfreq/units/units.h"
 
 namespace railfreq::general_vehicle::internal {
@@ -76,7 +77,10 @@ std::string KeyedCard::RequiredText(const std::string& key, const std::string& w
 double KeyedCard::Convert(const Field& f, const std::string& label, Quantity q) const {
   const auto v = deck::ParseReal(f.text);
   if (!v) throw Error(f, label, deck::TypeMismatchMessage(deck::FieldType::kReal, f.text));
-  return units::ToSi(q, system_, *v, g_);
+  const double si = units::ToSi(q, system_, *v, g_);
+  const std::string problem = units::SiMagnitudeProblem(q, system_, *v, si);
+  if (!problem.empty()) throw Error(f, label, problem);
+  return si;
 }
 
 std::optional<double> KeyedCard::Real(const std::string& key, Quantity q) const {
