@@ -3,14 +3,23 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 namespace railfreq::psd {
 
 TabulatedRealisation::TabulatedRealisation(std::shared_ptr<const TrackRealisation> realisation, double s_min_m,
                                            double s_max_m, double step_m)
     : r_(std::move(realisation)), s0_(s_min_m), h_(step_m) {
   if (!r_) throw std::invalid_argument("TabulatedRealisation: no realisation");
-  if (!(step_m > 0.0) || !(s_max_m > s_min_m)) {
-    throw std::invalid_argument("TabulatedRealisation: need step > 0 and s_max > s_min");
+  if (!(step_m > 0.0) || !(s_max_m > s_min_m) || !std::isfinite(s_min_m) || !std::isfinite(s_max_m)) {
+    throw std::invalid_argument("TabulatedRealisation: need step > 0 and finite s_max > s_min");
+  }
+  const double points = (s_max_m - s_min_m) / step_m;
+  if (!(points <= kMaxTabulatedPoints)) {
+    throw std::invalid_argument(fmt::format(
+        "tabulating the track realisation over {:.4g} m at {:.3g} m steps (lambda_min/40) needs "
+        "{:.3g} points; the limit is {:.0e} (raise the minimum wavelength, lambda=, or shorten the run)",
+        s_max_m - s_min_m, step_m, points, kMaxTabulatedPoints));
   }
   const size_t n = static_cast<size_t>(std::ceil((s_max_m - s_min_m) / h_)) + 2;
   f_.resize(n);

@@ -129,12 +129,20 @@ TrackSpec ParseTrackSpec(const std::string& text) {
     } else if (key == "scale") {
       spec.scale = Number(text, "a scale factor >= 0", value);
       if (spec.scale < 0.0) Fail(text, "a scale factor >= 0", value);
+      if (spec.scale > kMaxSpectrumScale) {
+        Fail(text, fmt::format("a scale factor <= {:g} (a plausibility limit: {:g}x the amplitude)",
+                               kMaxSpectrumScale, std::sqrt(kMaxSpectrumScale)), value);
+      }
     } else if (key == "lambda") {
       const std::vector<std::string> mm = Split(value, ':');
       if (mm.size() != 2) Fail(text, "lambda=min:max (wavelengths in m)", value);
       const double lo = Number(text, "a minimum wavelength in m", mm[0]);
       const double hi = Number(text, "a maximum wavelength in m", mm[1]);
       if (!(lo >= 0.0) || !(hi > lo)) Fail(text, "lambda=min:max with 0 <= min < max", value);
+      if ((lo > 0.0 && lo < kMinSpecWavelengthM) || hi > kMaxSpecWavelengthM) {
+        Fail(text, fmt::format("wavelengths within {:g}..{:g} m (plausibility limits)", kMinSpecWavelengthM,
+                               kMaxSpecWavelengthM), value);
+      }
       spec.min_wavelength_m = lo;
       spec.max_wavelength_m = hi;
     } else if (key == "component") {

@@ -12,6 +12,7 @@
 #include "railfreq/analysis/mode_labels.h"
 #include "railfreq/core/numerical_error.h"
 #include "railfreq/general_vehicle/vehicle_system.h"
+#include "railfreq/timesim/run_limits.h"
 #include "railfreq/timesim/vehicle_ode.h"
 
 namespace railfreq::studies {
@@ -211,6 +212,19 @@ void ResolveRampSettings(const CriticalRampOptions& o, const analysis::CriticalS
   }
 }
 
+// Both ramps' output times against timesim::kMaxOutputTimes. @throws RampSizeError.
+void CheckRampSizes(const CriticalRampComparison& c, double step) {
+  const double down = (c.hold_s + std::abs(c.v_max_mps - c.v_min_mps) / c.rate_mps2) / step;
+  const double up = std::abs(c.v_max_mps - c.v_up_start_mps) / c.rate_mps2 / step;
+  const double count = std::max(down, up);
+  if (!(count <= timesim::kMaxOutputTimes)) {
+    throw RampSizeError(fmt::format(
+        "the ramps (HOLD {:.4g} s, VMIN {:.4g}, VUP {:.4g}, VMAX {:.4g} m/s at RATE {:.4g} m/s per s) need "
+        "{:.3g} output times at the {:.4g} s step; the limit is {:.0e}", c.hold_s, c.v_min_mps,
+        c.v_up_start_mps, c.v_max_mps, c.rate_mps2, count, step, timesim::kMaxOutputTimes));
+  }
+}
+
 // The ramp down's limit cycle at VMAX and the speed where it is lost.
 void AnalyseRampDown(CriticalRampComparison* c_out) {
   CriticalRampComparison& c = *c_out;
@@ -333,6 +347,7 @@ CriticalRampComparison RunCriticalRamp(const general_vehicle::VehicleInputs& in,
   // 40 samples per period of the fastest expected hunting (the linear mode, or 10 Hz).
   const double f_ref = std::max(c.linear_frequency_hz, 1.0);
   const double step = std::min(0.005, 1.0 / (40.0 * std::max(f_ref, 2.0)));
+  CheckRampSizes(c, step);
 
   if (o.run_down) {
     c.down = Ramp(gv, signal, c.down_amplitude_m, c.v_max_mps, c.v_min_mps, c.rate_mps2, c.hold_s, step, io,

@@ -15,6 +15,7 @@
 
 #include "railfreq/analysis/complex_modes.h"
 #include "railfreq/core/numerical_error.h"
+#include "railfreq/core/text.h"
 #include "railfreq/analysis/random_response.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/psd/octave_bands.h"
@@ -22,6 +23,7 @@
 #include "railfreq/psd/spectral_integrals.h"
 #include "railfreq/general_vehicle/vehicle_system.h"
 #include "railfreq/psd/track_spectrum_spec.h"
+#include "railfreq/timesim/run_limits.h"
 
 namespace railfreq::studies {
 namespace {
@@ -83,14 +85,18 @@ std::vector<RidePointSpec> RidePoints(const general_vehicle::VehicleInputs& in, 
         throw deck::DeckError(r.where, "RIDEPOINT", "BODY",
                               "no BODY= given and the deck has no ROLE=CARBODY body");
       }
-      out.push_back({r.name, Tag(r.name), index.at(body), body, r.position_m});
+      const auto it = index.find(body);
+      if (it == index.end()) throw deck::DeckError(r.where, "RIDEPOINT", "BODY", fmt::format("no body named '{}'", body));
+      out.push_back({r.name, Tag(r.name), it->second, body, r.position_m});
     }
     return out;
   }
   if (car < 0) {
-    throw std::invalid_argument(
-        "railfreq-psd rates car-body points: the deck needs a ROLE=CARBODY body or RIDEPOINT "
-        "cards with BODY=");
+    // Located at the first BODY card (the deck's start without any).
+    const deck::SourceLocation where = in.bodies.empty() ? deck::SourceLocation{in.deck_file, 1, 1} : in.bodies[0].where;
+    throw deck::DeckError(where, "BODY", "ROLE",
+                          "railfreq-psd rates car-body points: the deck needs a ROLE=CARBODY body or "
+                          "RIDEPOINT cards with BODY=");
   }
   const general_vehicle::VehicleBodyInput& cb = in.bodies[car];
   std::sort(bogies.begin(), bogies.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
@@ -185,17 +191,60 @@ void AddOutputs(const general_vehicle::VehicleInputs& in, const general_vehicle:
   }
 }
 
+// Every computed value of the run finite. @throws core::NumericalError naming the first one
+// that is not (overflow of an extreme speed or spectrum), before anything is written.
+void CheckFinite(const PsdRun& run) {
+  const auto fail = [&](const std::string& what, double v) {
+    throw core::NumericalError(core::SolveStatus::kInvalidInput,
+                               fmt::format("random response at V = {:.4g} m/s: {} is not finite ({}); "
+                                           "the speed or the spectrum's scale is out of range",
+                                           run.speed_mps, what, v));
+  };
+  const auto all = [&](const std::string& what, const std::vector<double>& v) {
+    for (double x : v) {
+      if (!std::isfinite(x)) fail(what, x);
+    }
+  };
+  for (const PsdComponent& c : run.components) {
+    all(std::string(psd::ToString(c.component)) + " track PSD", c.temporal_psd);
+    if (!std::isfinite(c.track_rms)) fail(std::string(psd::ToString(c.component)) + " track rms", c.track_rms);
+  }
+  for (const PsdPoint& p : run.points) {
+    all(p.name + " vertical PSD", p.vertical);
+    all(p.name + " lateral PSD", p.lateral);
+    for (const auto& v : p.vertical_by_component) all(p.name + " vertical PSD", v);
+    for (const auto& v : p.lateral_by_component) all(p.name + " lateral PSD", v);
+    for (double v : {p.vertical_rms, p.lateral_rms, p.vertical_band_rms, p.lateral_band_rms}) {
+      if (!std::isfinite(v)) fail(p.name + " rms", v);
+    }
+  }
+  for (const psd::RidePoint& r : run.ride.points) {
+    for (double v : {r.wb_vertical_rms_m_s2, r.wd_lateral_rms_m_s2, r.mean_comfort_estimate,
+                     r.sperling_vertical, r.sperling_lateral, r.en14363_vertical_rms_m_s2,
+                     r.en14363_lateral_rms_m_s2}) {
+      if (!std::isfinite(v)) fail(r.name + " ride index", v);
+    }
+  }
+  for (const PsdDofRms& d : run.dof_rms) {
+    if (!std::isfinite(d.rms)) fail(d.dof + " rms", d.rms);
+  }
+}
+
 }  // namespace
 
 PsdProblem BuildPsdProblem(const general_vehicle::VehicleInputs& in, const PsdOptions& options) {
   PsdProblem problem;
   PsdRun& run = problem.run;
-  run.title = in.title;
+  run.title = core::ValidUtf8(in.title);   // the rule of every writer, before the run
   run.octave_b = in.psd.octave_b;
   run.band_lo_hz = in.psd.band_lo_hz;
   run.band_hi_hz = in.psd.band_hi_hz;
   // Speed and spectrum: the command line overrides the deck.
   if (options.speed_mps) {
+    if (!(*options.speed_mps > 0.0 && *options.speed_mps <= timesim::kMaxSpeedMps)) {
+      throw std::invalid_argument(fmt::format("--speed: {:.4g} m/s is outside the plausible range 0..{:g} m/s",
+                                              *options.speed_mps, timesim::kMaxSpeedMps));
+    }
     run.speed_mps = *options.speed_mps;
   } else if (in.design_speed_mps > 0.0) {
     run.speed_mps = in.design_speed_mps;
@@ -319,7 +368,7 @@ PsdRun RunPsd(const general_vehicle::VehicleInputs& in, const PsdOptions& option
   std::vector<Eigen::MatrixXd> by_component;
   for (const analysis::RandomComponent& c : problem.components) by_component.push_back(solve({c}));
 
-  run.ride.title = fmt::format("{}, {}, V = {:.4g} m/s ({:.4g} km/h)", in.title, run.spec_text,
+  run.ride.title = fmt::format("{}, {}, V = {:.4g} m/s ({:.4g} km/h)", run.title, run.spec_text,
                                run.speed_mps, run.speed_mps * 3.6);
   run.ride.category = psd::VehicleCategory::kPassengerCoach;
   for (size_t p = 0; p < num_points; ++p) {
@@ -340,6 +389,7 @@ PsdRun RunPsd(const general_vehicle::VehicleInputs& in, const PsdOptions& option
   for (size_t k = 0; k < problem.dof_rows.size(); ++k) {
     run.dof_rms[k].rms = psd::Rms(f, Row(total, static_cast<int>(2 * num_points + k)), 0.0, INFINITY);
   }
+  CheckFinite(run);
   return run;
 }
 

@@ -393,7 +393,8 @@ std::vector<core::OutputFile> TimesimOutputFiles(const TimesimRun& run) {
   if (run.critical_ramp) j["critical_ramp"] = CriticalRampJson(*run.critical_ramp);
   j["equilibrium"] = run.equilibrium.is_null() ? nlohmann::json{{"enabled", false}} : run.equilibrium;
   j["warnings"] = run.warnings;
-  files.push_back({"results.json", j.dump(2) + "\n"});
+  // Invalid UTF-8 in text becomes U+FFFD (core::ValidUtf8, the rule of every writer).
+  files.push_back({"results.json", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n"});
   return files;
 }
 

@@ -9,13 +9,16 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 
 #include <fmt/format.h>
 
 #include "railfreq/core/numerical_error.h"
+#include "railfreq/core/text.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/general_vehicle/general_vehicle.h"
 #include "railfreq/model/profile_wheelset_contact.h"
+#include "railfreq/timesim/run_limits.h"
 #include "studies/internal/timesim_comparisons.h"
 #include "studies/internal/timesim_track.h"
 
@@ -23,6 +26,14 @@ namespace railfreq::studies {
 namespace {
 
 constexpr double kDefaultOutputStep = 0.002;
+
+// A command-line speed up to timesim::kMaxSpeedMps. @throws std::invalid_argument naming it.
+void CheckSpeedOption(double v_mps, const char* option) {
+  if (!(std::abs(v_mps) <= timesim::kMaxSpeedMps)) {
+    throw std::invalid_argument(fmt::format("{}: {:.4g} m/s is beyond the plausibility limit of {:g} m/s",
+                                            option, v_mps, timesim::kMaxSpeedMps));
+  }
+}
 
 bool AnyProfileContact(const general_vehicle::VehicleInputs& in) {
   bool any_profile = false;
@@ -43,7 +54,10 @@ void SetUpRun(const general_vehicle::VehicleInputs& in, const TimesimOptions& o,
                         "contact-angle spin {})", o.friction_coefficient, spin ? "on" : "off")
           : "quasi-linear contact of the linear analyses (linear creep)";
   // Speed.
+  if (o.speed_mps) CheckSpeedOption(*o.speed_mps, "--speed");
   if (o.speed_ramp) {
+    CheckSpeedOption(o.speed_ramp->first, "--speed-ramp");
+    CheckSpeedOption(o.speed_ramp->second, "--speed-ramp");
     run->speed_start_mps = o.speed_ramp->first;
     run->speed_end_mps = o.speed_ramp->second;
   } else if (o.speed_mps || in.design_speed_mps > 0.0) {
@@ -97,9 +111,23 @@ void RunRampJob(const general_vehicle::VehicleInputs& in, const TimesimOptions& 
   take(&ro.down_amplitude_m, card.down_amplitude_m);
   take(&ro.up_amplitude_m, card.up_amplitude_m);
   if (ro.signal.empty()) ro.signal = card.signal;
+  for (const std::optional<double>* v : {&o.ramp.v_max_mps, &o.ramp.v_min_mps, &o.ramp.v_up_start_mps}) {
+    if (*v) CheckSpeedOption(**v, "--ramp-speeds");
+  }
   std::optional<general_vehicle::GeneralVehicle> deck_linear;
   if (nonlinear_contact) deck_linear = general_vehicle::BuildGeneralVehicle(in, {});
-  run->critical_ramp = RunCriticalRamp(in, gv, deck_linear ? &*deck_linear : nullptr, ro, run->integrator, progress);
+  try {
+    run->critical_ramp = RunCriticalRamp(in, gv, deck_linear ? &*deck_linear : nullptr, ro, run->integrator, progress);
+  } catch (const RampSizeError& e) {
+    // Located at the RAMP card when it gave the rate, the hold or a speed.
+    for (const auto& [key, cli, from_card] : {std::tuple{"RATE", &o.ramp.rate_mps2, &card.rate_mps2},
+                                         std::tuple{"HOLD", &o.ramp.hold_s, &card.hold_s},
+                                         std::tuple{"VMAX", &o.ramp.v_max_mps, &card.v_max_mps},
+                                         std::tuple{"VMIN", &o.ramp.v_min_mps, &card.v_min_mps}}) {
+      if (!*cli && *from_card) throw deck::DeckError(card.where, "RAMP", key, e.what());
+    }
+    throw std::invalid_argument(std::string("--ramp-rate, --ramp-hold, --ramp-speeds: ") + e.what());
+  }
   run->track_description = "straight perfect track";
   for (const RampRecord* r : {run->critical_ramp->down ? &*run->critical_ramp->down : nullptr,
                               run->critical_ramp->up ? &*run->critical_ramp->up : nullptr}) {
@@ -127,7 +155,25 @@ double Duration(const general_vehicle::VehicleInputs& in, const TimesimOptions& 
   if (o.duration_s) return *o.duration_s;
   if (in.timesim.duration_s > 0.0) return in.timesim.duration_s;
   if (decay) return 8.0 / decay->mode.damped_frequency_hz;
-  throw std::invalid_argument("no duration: give a DURATION card or --duration");
+  throw deck::DeckError({in.deck_file, 1, 1}, "DURATION", "",
+                        "no duration: give a DURATION card (or --duration)");
+}
+
+// The run's output times, at most timesim::kMaxOutputTimes, checked before allocating.
+std::vector<double> OutputTimes(const TimesimOptions& o, const TimesimRun& run, bool decay) {
+  const double count = run.duration_s / run.output_step_s;
+  if (!(count <= timesim::kMaxOutputTimes)) {
+    const std::string source = o.duration_s ? "--duration (or the T of --speed-ramp V0:V1:T)"
+                               : decay      ? "--compare-decay (8 periods of the mode)"
+                                            : "DURATION";
+    throw std::invalid_argument(fmt::format(
+        "{}: {:.6g} s at an output step of {:.6g} s needs {:.3g} output times; the limit is {:.0e}",
+        source, run.duration_s, run.output_step_s, count, timesim::kMaxOutputTimes));
+  }
+  const int steps = static_cast<int>(std::ceil(count - 1e-9));
+  std::vector<double> times(steps + 1);
+  for (int k = 0; k <= steps; ++k) times[k] = std::min(run.duration_s, k * run.output_step_s);
+  return times;
 }
 
 // Every rigid DOF, and every body's lateral position relative to the track centre line.
@@ -214,7 +260,7 @@ void RecordWheelRail(const model::Vehicle& v, const timesim::VehicleOde& ode, co
 TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOptions& o,
                       const timesim::OutputCallback& progress) {
   TimesimRun run;
-  run.title = in.title;
+  run.title = core::ValidUtf8(in.title);   // checked before the run: every writer takes it
   general_vehicle::GeneralVehicleOptions gvo;
   gvo.nonlinear_profile_contact = !o.linear_contact;
   gvo.friction_coefficient = o.friction_coefficient;
@@ -247,6 +293,7 @@ TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOpt
   if (decay) {
     run.output_step_s = std::min(run.output_step_s, 1.0 / (40.0 * decay->mode.damped_frequency_hz));
   }
+  const std::vector<double> times = OutputTimes(o, run, decay.has_value());
   const std::shared_ptr<internal::Track> track = internal::MakeTrack(
       in, o, gv, run.speed_start_mps, run.speed_end_mps, run.duration_s, &run.track_description);
   const double x_lead = internal::LeadingWheelsetX(gv);
@@ -254,9 +301,6 @@ TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOpt
                                 [track](double t) { return track->Speed(t); });
 
   // Integrate.
-  const int steps = static_cast<int>(std::ceil(run.duration_s / run.output_step_s - 1e-9));
-  std::vector<double> times(steps + 1);
-  for (int k = 0; k <= steps; ++k) times[k] = std::min(run.duration_s, k * run.output_step_s);
   const timesim::TimeHistory h = timesim::Integrate(ode, ode.State(q0, qd0), times, run.integrator, progress);
   if (!h.ok()) throw core::NumericalError(h.status, h.message);
   run.stats = h.stats;

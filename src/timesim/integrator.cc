@@ -1,5 +1,6 @@
 #include "railfreq/timesim/integrator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -12,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "railfreq/timesim/run_limits.h"
 #include "timesim/internal/reduced_newton_solver.h"
 
 namespace railfreq::timesim {
@@ -24,10 +26,28 @@ struct UserData {
   Eigen::MatrixXd jac;
 };
 
+// The first component of x that is not finite or beyond kMaxStateMagnitude (-1: none).
+Eigen::Index BlownUpComponent(const Eigen::Ref<const Eigen::VectorXd>& x) {
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    if (!(std::abs(x[i]) <= kMaxStateMagnitude)) return i;
+  }
+  return -1;
+}
+
+std::string BlowUpMessage(double t, Eigen::Index i, double value) {
+  return fmt::format("at t = {:.6g} s: state component {} is {:.6g}, beyond the blow-up limit {:.0e} "
+                     "(m, rad, m/s or rad/s)", t, i, value, kMaxStateMagnitude);
+}
+
 int RhsCallback(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* d = static_cast<UserData*>(user);
   const long n = NV_LENGTH_S(y);
   d->x = Eigen::Map<const Eigen::VectorXd>(NV_DATA_S(y), n);
+  // A blown-up state (even a trial one) ends the run: smaller steps cannot bring it back.
+  if (const Eigen::Index i = BlownUpComponent(d->x); i >= 0) {
+    if (d->error.empty()) d->error = BlowUpMessage(t, i, d->x[i]);
+    return -1;
+  }
   try {
     d->ode->Rhs(t, d->x, &d->xdot);
   } catch (const std::exception& e) {
@@ -146,18 +166,31 @@ TimeHistory Integrate(const VehicleOde& ode, const Eigen::VectorXd& x0,
   if (flag == CV_SUCCESS && o.analytic_jacobian) flag = CVodeSetJacFn(cv.mem, JacobianCallback);
   if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(cv.mem, o.max_steps);
   if (flag == CV_SUCCESS && o.max_step_s > 0.0) flag = CVodeSetMaxStep(cv.mem, o.max_step_s);
+  if (flag == CV_SUCCESS) flag = CVodeSetMinStep(cv.mem, kMinStepS);
   if (flag != CV_SUCCESS) return fail(core::SolveStatus::kInvalidInput, "CVODE set-up: " + cvode_error);
   for (size_t k = 1; k < times.size(); ++k) {
     sunrealtype t = 0.0;
+    // CVODE's step limit holds per call: the budget left of the whole run's max_steps.
+    long taken = 0;
+    CVodeGetNumSteps(cv.mem, &taken);
+    CVodeSetMaxNumSteps(cv.mem, std::max(1L, o.max_steps - taken));
     flag = CVode(cv.mem, times[k], cv.y, &t, CV_NORMAL);
     if (flag < 0) {
       h.states.conservativeResize(n, static_cast<Eigen::Index>(h.times_s.size()));
-      const std::string m = !data.error.empty() ? data.error : cvode_error;
+      std::string m = !data.error.empty() ? data.error : cvode_error;
+      if (flag == CV_TOO_MUCH_WORK) {
+        m = fmt::format("the step limit of the run ({} steps) is reached; {}", o.max_steps, m);
+      }
       return fail(core::SolveStatus::kNoConvergence,
                   fmt::format("time integration stopped at t = {:.6g} s (CVODE flag {}): {}", t,
                               flag, m));
     }
     const Eigen::Map<const Eigen::VectorXd> x(NV_DATA_S(cv.y), n);
+    if (const Eigen::Index i = BlownUpComponent(x); i >= 0) {
+      h.states.conservativeResize(n, static_cast<Eigen::Index>(h.times_s.size()));
+      return fail(core::SolveStatus::kNoConvergence,
+                  "time integration stopped " + BlowUpMessage(times[k], i, x[i]));
+    }
     h.times_s.push_back(times[k]);
     h.states.col(static_cast<Eigen::Index>(k)) = x;
     if (callback && !callback(static_cast<int>(k), times[k], x)) break;

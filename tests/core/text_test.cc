@@ -19,5 +19,18 @@ TEST(TextTest, TrimRemovesLeadingAndTrailingWhiteSpaceOnly) {
   EXPECT_EQ(Trim(""), "");
 }
 
+TEST(TextTest, ValidUtf8ReplacesEachIllFormedByte) {
+  EXPECT_EQ(ValidUtf8("plain ASCII"), "plain ASCII");
+  EXPECT_EQ(ValidUtf8("caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x9A\x86"), "caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x9A\x86");
+  const std::string r = "\xEF\xBF\xBD";
+  EXPECT_EQ(ValidUtf8("A\xFF" "B"), "A" + r + "B");          // not a lead byte
+  EXPECT_EQ(ValidUtf8("\xC3"), r);                          // truncated
+  EXPECT_EQ(ValidUtf8("\xC0\xAF"), r + r);                  // overlong '/'
+  EXPECT_EQ(ValidUtf8("\xED\xA0\x80"), r + r + r);          // surrogate U+D800
+  EXPECT_EQ(ValidUtf8("\xF4\x90\x80\x80"), r + r + r + r);  // above U+10FFFF
+  EXPECT_TRUE(IsValidUtf8("caf\xC3\xA9"));
+  EXPECT_FALSE(IsValidUtf8("caf\xE9"));   // Latin-1 e-acute
+}
+
 }  // namespace
 }  // namespace railfreq::core

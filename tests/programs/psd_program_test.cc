@@ -67,5 +67,25 @@ TEST(PsdProgramTest, ErrorsAreLocatedExitNonZeroAndWriteNothing) {
   fs::remove_all(work);
 }
 
+TEST(PsdProgramTest, ImplausibleSpeedAndScaleAreUsageErrorsNotWriterFailures) {
+  // Robustness #24: --speed 1e308 and scale=1e308 exited 1 from the JSON writer's guard
+  // ("extra.… is not finite (inf / -nan)") after the whole run.
+  const fs::path work = ScratchDirectory("psd_limits");
+  std::ofstream(work / "ok.deck") << kDeck;
+  testing::ProgramRun r = RunProgram("psd", "ok.deck --track ERRI:high --speed 1e308 --out o", work, work);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("railfreq-psd: --speed: 1e+308 m/s is outside the plausible range 0..300 m/s"),
+            std::string::npos) << r.err;
+  r = RunProgram("psd", "ok.deck --track ERRI:high,scale=1e308 --speed 30 --out o", work, work);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--track: track spec 'ERRI:high,scale=1e308': expected a scale factor <= 10000"),
+            std::string::npos) << r.err;
+  r = RunProgram("psd", "ok.deck --track POWER:1e300:2,component=alignment --out o", work, work);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("railfreq-psd: numerical error: random response at V = 40 m/s:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(work / "o"));
+  fs::remove_all(work);
+}
+
 }  // namespace
 }  // namespace railfreq

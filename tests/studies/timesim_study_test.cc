@@ -132,7 +132,7 @@ TEST(TimesimPresetTest, BadOptionsAreClearErrors) {
   o.initial["NOSUCH.y"] = 0.001;
   EXPECT_THROW(RunTimesim(in, o), std::invalid_argument);
   TimesimOptions none;
-  EXPECT_THROW(RunTimesim(in, none), std::invalid_argument);   // no duration
+  EXPECT_THROW(RunTimesim(in, none), deck::DeckError);   // no duration: at the deck (timesim_limits_test)
   const std::string bad = "UNITS SI\nSPEED 10\nDURATION 1\nINITIAL WS.q 0.01\n"
                           "CONTACT cone TYPE=CONICAL LAMBDA=0.2 R0=0.46 L=0.75 F11=7e6 F22=6e6\n"
                           "WHEELSET ws MASS=1813 IXX=800 IYY=100 IZZ=1120 CONTACT=cone DOF=y+yaw\n"

@@ -5,12 +5,14 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "railfreq/analysis/complex_modes.h"
 #include "railfreq/analysis/dof_reduction.h"
 #include "railfreq/linearize/linearize.h"
+#include "railfreq/model/force_element.h"
 #include "railfreq/model/linear_spring_damper.h"
 #include "railfreq/model/vehicle.h"
 #include "railfreq/timesim/vehicle_ode.h"
@@ -227,6 +229,71 @@ TEST(IntegratorTest, ElementFailureIsAStatusNotNaN) {
   IntegratorOptions bad;
   bad.relative_tolerance = 0.0;
   EXPECT_EQ(Integrate(ode, x, Grid(1.0, 10), bad).status, core::SolveStatus::kInvalidInput);
+}
+
+// f = +k q on every DOF: a negative spring (the library's springs refuse k < 0).
+class NegativeSpring : public model::ForceElement {
+ public:
+  explicit NegativeSpring(double k) : k_(k) {}
+  const std::string& name() const override { return name_; }
+  void AddForces(const model::Vehicle&, const model::ElementState& s, Eigen::VectorXd* f) const override {
+    *f += k_ * s.q;
+  }
+  bool AddJacobians(const model::Vehicle&, const model::ElementState& s, model::ForceJacobians* j) const override {
+    j->dq.diagonal().array() += k_;
+    (void)s;
+    return true;
+  }
+
+ private:
+  double k_;
+  std::string name_ = "negative spring";
+};
+
+// An unstable mass (m = 1000 kg, f = 4e5 q: x = x0 cosh(ωt), ω = 20 /s).
+VehicleOde UnstableMass(model::Vehicle* v) {
+  v->AddRigidBody("mass", 1000, {1, 1, 1}, {0, 0, 0}, {Axis::kZ});
+  v->AddElement(std::make_shared<NegativeSpring>(4e5));
+  return VehicleOde(*v, {}, {}, Constant(10.0));
+}
+
+TEST(IntegratorTest, BlowUpEndsWithNoConvergenceNamingTheTime) {
+  // x = 1 cm cosh(20 t), v = 0.2 m/s sinh(20 t): v passes kMaxStateMagnitude (1e6 m/s)
+  // first, at t = asinh(5e6)/20 = 0.771 s (x at 0.958 s); the run stops within a step of it
+  // with a status (before: it went on to 1e300 and beyond, or hung).
+  model::Vehicle v;
+  const VehicleOde ode = UnstableMass(&v);
+  Eigen::VectorXd x(2);
+  x << 0.01, 0.0;
+  const TimeHistory h = Integrate(ode, x, Grid(5.0, 500));
+  ASSERT_FALSE(h.ok());
+  EXPECT_EQ(h.status, core::SolveStatus::kNoConvergence);
+  EXPECT_NE(h.message.find("blow-up limit"), std::string::npos) << h.message;
+  ASSERT_FALSE(h.times_s.empty());
+  const double t_limit = std::asinh(5e6) / 20.0;
+  EXPECT_GT(h.times_s.back(), t_limit - 0.02) << h.message;   // the last output time reached
+  EXPECT_LT(h.times_s.back(), t_limit + 0.05) << h.message;
+  EXPECT_NE(h.message.find("state component 1 is"), std::string::npos) << h.message;
+  EXPECT_NE(h.message.find("beyond the blow-up limit 1e+06"), std::string::npos) << h.message;
+}
+
+TEST(IntegratorTest, StepLimitHoldsOverTheWholeRunNotPerOutputTime) {
+  // CVODE's limit is per call; max_steps is the run's. A 1 ms oscillator over 100 output
+  // times needs ~10 steps per output time: a budget of 200 stops it early.
+  model::Vehicle v;
+  const int b = v.AddRigidBody("mass", 1, {1, 1, 1}, {0, 0, 0}, {Axis::kZ});
+  v.AddElement(std::make_shared<model::LinearSpringDamper>(
+      "spring", Attachment::Ground(), Attachment::BodyPoint(b, {0, 0, 0}),
+      Eigen::Vector3d(0, 0, 4e7), Eigen::Vector3d(0, 0, 0)));
+  const VehicleOde ode(v, {}, {}, Constant(10.0));
+  Eigen::VectorXd x(2);
+  x << 0.01, 0.0;
+  IntegratorOptions o;
+  o.max_steps = 200;
+  const TimeHistory h = Integrate(ode, x, Grid(1.0, 100), o);
+  ASSERT_FALSE(h.ok());
+  EXPECT_NE(h.message.find("step limit of the run (200 steps)"), std::string::npos) << h.message;
+  EXPECT_LT(h.times_s.back(), 0.1);   // 200 steps of ~0.1 ms (before: 200 per output time, 1 s)
 }
 
 }  // namespace

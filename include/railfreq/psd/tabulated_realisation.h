@@ -12,10 +12,15 @@
 
 namespace railfreq::psd {
 
+/// 1e6 grid points (16 MB, ~4e9 harmonic terms to fill): 25 km of track at λ_min = 1 m, over
+/// 100x the path of the longest committed random-track run.
+constexpr double kMaxTabulatedPoints = 1e6;
+
 class TabulatedRealisation {
  public:
-  /// @param step_m  h > 0; @throws std::invalid_argument if h ≤ 0, s_max ≤ s_min or the
-  ///   realisation is null.
+  /// @param step_m  h > 0; @throws std::invalid_argument if h ≤ 0, s_max ≤ s_min, a bound is
+  ///   not finite, the grid (s_max − s_min)/h exceeds kMaxTabulatedPoints (the message gives
+  ///   the length, the step, the points and the limit) or the realisation is null.
   TabulatedRealisation(std::shared_ptr<const TrackRealisation> realisation, double s_min_m, double s_max_m,
                        double step_m);
   /// Value (m or rad) and slope (per m) at s (m).

@@ -15,6 +15,7 @@
 ///   component := "vertical" | "alignment" | "cross-level" | "crosslevel" | "gauge"
 ///   option    := "scale=" number                                 S × number (≥ 0)
 ///              | "lambda=" min ":" max                           S = 0 outside [min, max] m
+///                                                                (min 0 or ≥ 1 mm, max ≤ 10 km)
 ///              | "component=" component                          same as ":component"
 /// e.g. "ERRI:high", "ERRI:low:vertical", "FRA:4", "FRA:6:alignment", "FRA-SEED003:5",
 /// "FRYBA:3", "SNCF:poor", "TABLE:measured.psd,component=alignment", "POWER:1e-7:2",
@@ -28,6 +29,13 @@
 #include "railfreq/psd/track_spectrum.h"
 
 namespace railfreq::psd {
+
+/// scale= at most 1e4 (100x the amplitude of the form: beyond the worst class of every form).
+constexpr double kMaxSpectrumScale = 1e4;
+/// lambda= within 1 mm (the shortest rail roughness of rolling noise) .. 10 km (longer than any
+/// track geometry record resolves); lambda=0:max keeps meaning "no lower limit".
+constexpr double kMinSpecWavelengthM = 1e-3;
+constexpr double kMaxSpecWavelengthM = 1e4;
 
 struct TrackSpec {
   enum class Form { kErri, kFra, kFraSeed003, kFryba, kSncf, kTable, kPower };

@@ -29,6 +29,7 @@
 /// Both ramps are biased by the rate (the collapse after the fold takes a few cycles; the
 /// envelope minimum moves by O(a)); halving a shows the size of the bias.
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -86,8 +87,16 @@ struct CriticalRampComparison {
   std::vector<std::string> warnings;
 };
 
+/// A ramp whose record (hold + |V1 − V0|/rate at the output step) would exceed
+/// timesim::kMaxOutputTimes; what() gives the times, the step and the limit.
+class RampSizeError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 /// @throws std::invalid_argument (options, no linear critical speed and no V_max given,
-///   unknown signal), core::NumericalError (eigenvalues, integration).
+///   unknown signal), RampSizeError (checked before integrating), core::NumericalError
+///   (eigenvalues, integration).
 /// @param deck_linear  the deck's linear model (quasi-linear contact) when `model` has the
 ///   nonlinear profile contact, else null.
 CriticalRampComparison RunCriticalRamp(const general_vehicle::VehicleInputs& inputs, const general_vehicle::GeneralVehicle& model,

@@ -24,7 +24,7 @@ struct IntegratorOptions {
   double absolute_tolerance_m = 1e-9;  ///< atol of positions (m, rad), > 0
   double rate_time_scale_s = 0.01;     ///< atol of rates = atol / this (m/s, rad/s)
   double max_step_s = 0.0;             ///< 0: unlimited
-  long max_steps = 5'000'000;          ///< over the whole run
+  long max_steps = 5'000'000;          ///< over the whole run (CVODE's own limit is per output time)
   /// true: VehicleOde::Jacobian (element Jacobians, chain rule); false: CVODE's difference
   /// quotients (one Rhs per state per Jacobian).
   bool analytic_jacobian = true;
@@ -57,7 +57,10 @@ using OutputCallback = std::function<bool(int k, double t, const Eigen::VectorXd
 
 /// Integrates from x0 at output_times[0] through every output time (strictly increasing).
 /// CVODE failures (error test, convergence, an element throwing, a non-finite state) are a
-/// status kNoConvergence / kInvalidInput with CVODE's message, never NaN.
+/// status kNoConvergence / kInvalidInput with CVODE's message, never NaN; so are a state
+/// component beyond timesim::kMaxStateMagnitude (run_limits.h; in a step or a Newton trial
+/// state), a step below timesim::kMinStepS and the step budget max_steps, the message
+/// naming the time reached.
 TimeHistory Integrate(const VehicleOde& ode, const Eigen::VectorXd& x0,
                       const std::vector<double>& output_times, const IntegratorOptions& options = {},
                       const OutputCallback& callback = {});

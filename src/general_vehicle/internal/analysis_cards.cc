@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <string>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -11,6 +13,7 @@
 #include "railfreq/core/text.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/deck/field_value.h"
+#include "railfreq/timesim/run_limits.h"
 #include "railfreq/units/units.h"
 
 namespace railfreq::general_vehicle::internal {
@@ -39,6 +42,7 @@ class TopLevelReader {
       }
       ReadAnalysisCard(c);
     }
+    CheckOutputTimes();
     for (const Card& c : top) {
       if (c.name == "RIDEPOINT") ParseRidePoint(c);
       if (c.name == "INITIAL") ParseInitial(c, &in_.timesim.initial);
@@ -81,9 +85,9 @@ class TopLevelReader {
     } else if (c.name == "PSDBAND") {
       ParsePsdBand(c);
     } else if (c.name == "DURATION") {
-      in_.timesim.duration_s = Single(c, Quantity::kDimensionless, true);   // s in both unit systems
+      ParseDuration(c);
     } else if (c.name == "OUTPUTSTEP") {
-      in_.timesim.output_step_s = Single(c, Quantity::kDimensionless, true);   // s in both unit systems
+      ParseOutputStep(c);
     } else if (c.name == "SEED") {
       const double v = Single(c, Quantity::kDimensionless, false);
       if (!(v >= 0 && v == std::floor(v) && v < 9e15)) {
@@ -103,6 +107,41 @@ class TopLevelReader {
     return KeyedCard(c, in_.units, in_.gravity_mps2, std::move(keys));
   }
 
+  // DURATION t (s in both unit systems): finite, > 0.
+  void ParseDuration(const Card& c) {
+    in_.timesim.duration_s = Single(c, Quantity::kDimensionless, true);
+    if (!std::isfinite(in_.timesim.duration_s)) {
+      throw DeckError(c.fields[0].where, c.name, "value", "the duration must be finite");
+    }
+    duration_where_ = c.fields[0].where;
+  }
+
+  // OUTPUTSTEP dt (s in both unit systems): finite, > 0.
+  void ParseOutputStep(const Card& c) {
+    in_.timesim.output_step_s = Single(c, Quantity::kDimensionless, true);
+    if (!std::isfinite(in_.timesim.output_step_s)) {
+      throw DeckError(c.fields[0].where, c.name, "value", "the output step must be finite");
+    }
+    output_step_where_ = c.fields[0].where;
+  }
+
+  // DURATION / OUTPUTSTEP (default 0.002 s) output times against timesim::kMaxOutputTimes,
+  // located at OUTPUTSTEP when it is given, else at DURATION.
+  void CheckOutputTimes() const {
+    const VehicleTimesimInput& t = in_.timesim;
+    if (!(t.duration_s > 0.0)) return;
+    const bool step_given = t.output_step_s > 0.0;
+    const double step = step_given ? t.output_step_s : 0.002;
+    const double count = t.duration_s / step;
+    if (count <= timesim::kMaxOutputTimes) return;
+    const std::string m = fmt::format(
+        "DURATION {:.6g} s at an output step of {:.6g} s needs {:.3g} output times; the limit is "
+        "{:.0e} (lengthen OUTPUTSTEP or shorten DURATION)", t.duration_s, step, count,
+        timesim::kMaxOutputTimes);
+    if (step_given) throw DeckError(output_step_where_, "OUTPUTSTEP", "value", m);
+    throw DeckError(duration_where_, "DURATION", "value", m);
+  }
+
   // SHIFT AMPLITUDE= START= LENGTH=
   void ParseShift(const Card& c) {
     const KeyedCard k = Keyed(c, {"AMPLITUDE", "START", "LENGTH"});
@@ -115,6 +154,15 @@ class TopLevelReader {
     t.shift_length_m = k.Required("LENGTH", Quantity::kLengthInches, "length of the shift");
     k.CheckNonNegative("START", t.shift_start_m);
     k.CheckPositive("LENGTH", t.shift_length_m);
+    if (!(std::abs(t.shift_amplitude_m) <= timesim::kMaxShiftAmplitudeM)) {
+      throw k.Error(*k.Find("AMPLITUDE"), "AMPLITUDE",
+                    fmt::format("|AMPLITUDE| must be <= {:g} m (about ten flange clearances), got {}",
+                                timesim::kMaxShiftAmplitudeM, k.Find("AMPLITUDE")->text));
+    }
+    if (!std::isfinite(t.shift_start_m) || !std::isfinite(t.shift_length_m)) {
+      const char* key = std::isfinite(t.shift_start_m) ? "LENGTH" : "START";
+      throw k.Error(*k.Find(key), key, fmt::format("must be finite, got {}", k.Find(key)->text));
+    }
     t.has_shift = true;
     t.shift_where = c.where;
   }
@@ -142,6 +190,35 @@ class TopLevelReader {
     r.hold_s = k.Real("HOLD", Quantity::kDimensionless);   // s in both unit systems
     if (r.hold_s) k.CheckNonNegative("HOLD", *r.hold_s);
     r.signal = k.Text("SIGNAL").value_or("");
+    CheckRamp(k, r);
+  }
+
+  // The RAMP card's plausibility: speeds up to timesim::kMaxSpeedMps, finite values,
+  // VMIN < VMAX and VUP < VMAX where both are given. The record sizes the rate and the hold
+  // imply are checked by the critical ramp (studies/critical_ramp.h), which knows the step.
+  void CheckRamp(const KeyedCard& k, const VehicleTimesimInput::Ramp& r) const {
+    for (const auto& [key, v] : {std::pair{"VMAX", r.v_max_mps}, std::pair{"VMIN", r.v_min_mps},
+                                 std::pair{"VUP", r.v_up_start_mps}}) {
+      if (v && !(*v <= timesim::kMaxSpeedMps)) {
+        throw k.Error(*k.Find(key), key,
+                      fmt::format("{} ({:.4g} m/s) is beyond the plausibility limit of {:g} m/s",
+                                  k.Find(key)->text, *v, timesim::kMaxSpeedMps));
+      }
+    }
+    for (const auto& [key, v] : {std::pair{"RATE", r.rate_mps2}, std::pair{"HOLD", r.hold_s},
+                                 std::pair{"DOWN", r.down_amplitude_m}, std::pair{"UP", r.up_amplitude_m}}) {
+      if (v && !std::isfinite(*v)) {
+        throw k.Error(*k.Find(key), key, fmt::format("must be finite, got {}", k.Find(key)->text));
+      }
+    }
+    if (r.v_max_mps && r.v_min_mps && !(*r.v_min_mps < *r.v_max_mps)) {
+      throw k.Error(*k.Find("VMIN"), "VMIN",
+                    fmt::format("VMIN ({}) must be below VMAX ({})", k.Find("VMIN")->text, k.Find("VMAX")->text));
+    }
+    if (r.v_max_mps && r.v_up_start_mps && !(*r.v_up_start_mps < *r.v_max_mps)) {
+      throw k.Error(*k.Find("VUP"), "VUP",
+                    fmt::format("VUP ({}) must be below VMAX ({})", k.Find("VUP")->text, k.Find("VMAX")->text));
+    }
   }
 
   // INITIAL dof value [dof value …]: initial displacements (m or rad) of named DOFs.
@@ -321,6 +398,7 @@ class TopLevelReader {
   }
 
   VehicleInputs& in_;
+  deck::SourceLocation duration_where_, output_step_where_;   // DURATION, OUTPUTSTEP values
 };
 
 }  // namespace

@@ -2,10 +2,13 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <stdexcept>
+#include <string>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "railfreq/deck/deck_error.h"
 #include "railfreq/model/vehicle.h"
 #include "railfreq/psd/track_spectrum.h"
 
@@ -13,6 +16,13 @@ namespace railfreq::studies::internal {
 namespace {
 
 constexpr int kRandomHarmonics = 2000;
+
+// A track spec's error (or a realisation too fine to tabulate) located at the PSD card when
+// the spec came from there, else named after --track.
+[[noreturn]] void Relocate(const std::exception& e, bool from_deck, const general_vehicle::VehicleInputs& in) {
+  if (from_deck) throw deck::DeckError(in.psd.spec_where, "PSD", "value", e.what());
+  throw std::invalid_argument(std::string("--track: ") + e.what());
+}
 
 }  // namespace
 
@@ -37,7 +47,7 @@ std::shared_ptr<Track> MakeTrack(const general_vehicle::VehicleInputs& in, const
                                     in.timesim.shift_length_m));
   }
   const std::string spec_text = o.track_spec.value_or(in.psd.spec);
-  if (!spec_text.empty()) {
+  if (!spec_text.empty()) try {
     const psd::TrackSpec spec = psd::ParseTrackSpec(spec_text);
     psd::TrackRealisationOptions ro;
     ro.min_wavelength_m = spec.min_wavelength_m.value_or(1.0);
@@ -52,6 +62,8 @@ std::shared_ptr<Track> MakeTrack(const general_vehicle::VehicleInputs& in, const
                                         psd::Spectrum(spec, c, std::filesystem::path(in.deck_file).parent_path()), ro));
       described.push_back(track->random.back().second->description());
     }
+  } catch (const std::invalid_argument& e) {
+    Relocate(e, !o.track_spec, in);
   }
   *description = described.empty() ? "straight perfect track" : fmt::format("{}", fmt::join(described, "; "));
   if (!track->random.empty()) {
@@ -60,7 +72,11 @@ std::shared_ptr<Track> MakeTrack(const general_vehicle::VehicleInputs& in, const
     for (const general_vehicle::GeneralWheelsetInputs& w : gv.track_inputs) x_min = std::min(x_min, w.x_m);
     for (const model::Body& b : gv.vehicle.bodies()) x_min = std::min(x_min, b.position_m.x());
     for (const auto& [c, r] : track->random) lambda = std::min(lambda, r->realised_min_wavelength_m());
-    track->Tabulate(-(x_lead - x_min) - 1.0, track->Path(duration) + 1.0, lambda);
+    try {
+      track->Tabulate(-(x_lead - x_min) - 1.0, track->Path(duration) + 1.0, lambda);
+    } catch (const std::invalid_argument& e) {
+      Relocate(e, !o.track_spec, in);
+    }
   }
   return track;
 }
