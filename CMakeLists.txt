@@ -28,7 +28,7 @@ target_link_libraries(railfreq_umfpack INTERFACE ${UMFPACK_LIBRARY} ${AMD_LIBRAR
 
 set(RAILFREQ_WARNINGS -Wall -Wextra)
 
-# --- Sanitizers and fuzzing (own binary dirs: presets asan and fuzz; README "Fuzzing and
+# --- Sanitizers and fuzzing (own binary dir build-asan, preset asan; README "Fuzzing and
 # sanitizers"). Empty by default: the normal build is unchanged.
 set(RAILFREQ_SANITIZE "" CACHE STRING
     "Sanitizers for every target, e.g. address,undefined (empty: none)")
@@ -64,18 +64,6 @@ target_link_libraries(railfreq PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nloh
                                        SUNDIALS::sunmatrixdense_shared
                                        SUNDIALS::sunlinsoldense_shared)
 target_compile_options(railfreq PRIVATE ${RAILFREQ_WARNINGS})
-if(RAILFREQ_BUILD_FUZZERS)
-  # Coverage feedback for libFuzzer in the modules the readers live in; the numerical
-  # modules stay uninstrumented, so the tests of the same build run at sanitizer speed.
-  file(GLOB_RECURSE RAILFREQ_FUZZED_SOURCES CONFIGURE_DEPENDS
-       ${PROJECT_SOURCE_DIR}/src/core/*.cc ${PROJECT_SOURCE_DIR}/src/units/*.cc
-       ${PROJECT_SOURCE_DIR}/src/deck/*.cc ${PROJECT_SOURCE_DIR}/src/contact/*.cc
-       ${PROJECT_SOURCE_DIR}/src/psd/*.cc ${PROJECT_SOURCE_DIR}/src/sweep/parameter_range.cc
-       ${PROJECT_SOURCE_DIR}/src/general_vehicle/*.cc ${PROJECT_SOURCE_DIR}/src/tsc/*.cc
-       ${PROJECT_SOURCE_DIR}/src/app/cli_parsers.cc)
-  set_source_files_properties(${RAILFREQ_FUZZED_SOURCES} TARGET_DIRECTORY railfreq
-                              PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
-endif()
 
 # --- Programs: one thin executable per TSC program ---------------------------------
 file(GLOB RAILFREQ_PROGRAMS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/programs/*.cc)
@@ -129,7 +117,7 @@ if(RAILFREQ_BUILD_BENCH)
   target_link_libraries(railfreq_bench PRIVATE railfreq::railfreq benchmark::benchmark)
 endif()
 
-# --- libFuzzer targets (fuzz/README section in the top README) ----------------------------
+# --- libFuzzer targets (fuzz/; README "Fuzzing and sanitizers") ------------------------------
 if(RAILFREQ_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()

@@ -83,7 +83,7 @@ for t in "${targets[@]}"; do
          "$t" "${execs:-0}" "${rate:-0}" "$crashes" "$reg_failed" "$reg_total")
   summary+=("$line")
   echo "$line"
-  if [ $crashes -gt 0 ]; then
+  if [ $crashes -gt 0 ] && [ "$keep_going" != --keep-going ]; then
     grep -m1 -E "ERROR: (AddressSanitizer|UndefinedBehaviorSanitizer|libFuzzer)|runtime error|terminate called|what\(\)" \
       "$log" | sed "s/^/  $t: /"
     find "$art" -type f -newer "$log.start" | head -5 | sed "s/^/  input: /"
