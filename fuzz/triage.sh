@@ -21,15 +21,15 @@ for t in $targets; do
   for f in $(ls -t "$dir" | head -200); do
     out=$(timeout 60 "$build/fuzz/${t}_fuzzer" -rss_limit_mb=2048 -timeout=10 "$dir/$f" 2>&1)
     [ $? -eq 0 ] && continue
-    what=$(printf "%s\n" "$out" | grep -v "Running" | grep -m1 -E "ERROR: |runtime error|what\(\)|_fuzzer: " |
-           sed -E 's/0x[0-9a-f]+//g; s/[0-9]+//g; s#/tmp/railfreq-fuzz-[A-Za-z]*#TMP#g' | cut -c1-160)
-    frame=$(printf "%s\n" "$out" | grep -m1 -E "#[0-9]+ .* (/[^ ]*)?/src/" |
+    what=$(printf "%s\n" "$out" | grep -av "Running" | grep -a -m1 -E "ERROR: |runtime error|what\(\)|_fuzzer: " |
+           sed -E 's/0x[0-9a-f]+//g; s/[0-9]+//g; s#/tmp/railfreq-fuzz-[A-Za-z0-9]*/.*#TMP/...#g' | cut -c1-160)
+    frame=$(printf "%s\n" "$out" | grep -a -m1 -E "#[0-9]+ .* (/[^ ]*)?/src/" |
             sed -E 's/.* in //; s/ \(.*//' | cut -c1-160)
     key="$what | $frame"
     count[$key]=$(( ${count[$key]:-0} + 1 ))
     if [ -z "${example[$key]:-}" ]; then
       example[$key]="$dir/$f"
-      detail[$key]=$(printf "%s\n" "$out" | grep -v "Running" | grep -E "ERROR: |runtime error|what\(\)|_fuzzer: |#[0-9]+ .*/src/" |
+      detail[$key]=$(printf "%s\n" "$out" | grep -av "Running" | grep -a -E "ERROR: |runtime error|what\(\)|_fuzzer: |#[0-9]+ .*/src/" |
                      head -6)
     fi
   done
