@@ -28,6 +28,17 @@ target_link_libraries(railfreq_umfpack INTERFACE ${UMFPACK_LIBRARY} ${AMD_LIBRAR
 
 set(RAILFREQ_WARNINGS -Wall -Wextra)
 
+# --- Sanitizers and fuzzing (own binary dir build-asan, preset asan; README "Fuzzing and
+# sanitizers"). Empty by default: the normal build is unchanged.
+set(RAILFREQ_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, e.g. address,undefined (empty: none)")
+if(RAILFREQ_SANITIZE)
+  add_compile_options(-fsanitize=${RAILFREQ_SANITIZE} -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${RAILFREQ_SANITIZE})
+endif()
+option(RAILFREQ_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
+
 # --- Library -------------------------------------------------------------------
 file(GLOB_RECURSE RAILFREQ_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cc)
 # The embedded default deck of railfreq-stability (app/stability_default_deck.h).
@@ -113,4 +124,9 @@ if(RAILFREQ_BUILD_BENCH)
   find_package(benchmark REQUIRED)                 # libbenchmark-dev
   add_executable(railfreq_bench ${PROJECT_SOURCE_DIR}/bench/frequency_response_bench.cc)
   target_link_libraries(railfreq_bench PRIVATE railfreq::railfreq benchmark::benchmark)
+endif()
+
+# --- libFuzzer targets (fuzz/; README "Fuzzing and sanitizers") ------------------------------
+if(RAILFREQ_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
