@@ -92,8 +92,9 @@ int Run(const StabilityArgs& a) {
   std::vector<core::OutputFile> files = studies::StabilityOutputFiles(run);
   std::string report_path = a.report;
   if (report_path.empty() && (embedded || !a.time_domain.empty())) report_path = (dir / "stability_report.html").string();
-  core::WriteOutputFiles(files, dir);
-  if (!report_path.empty()) report::WriteStabilityReport(html, report_path);
+  std::vector<core::StandaloneFile> report_file;
+  if (!report_path.empty()) report_file.push_back({report_path, report::RenderStabilityReportHtml(html)});
+  core::WriteOutputFiles(files, dir, report_file);   // all or nothing: the directory and the report
   fmt::print(std::cout, "\nSUMMARY: {} modes, {} real roots at {:.4g} m/s; {} speeds swept; "
                         "outputs in {}/{}\n",
              run.design.modes.size(), run.design.real_roots.size(), run.design_speed_mps,
@@ -117,6 +118,10 @@ int StabilityCommand(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return ParseErrorExit(app, e);
+  }
+  if (app.count("--report") > 0 && args.report.empty()) {
+    fmt::print(std::cerr, "railfreq-stability: error: --report: the file name is empty\n");
+    return 1;
   }
   return RunReportingErrors("stability", [&]() -> int { return Run(args); });
 }

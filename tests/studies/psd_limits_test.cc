@@ -43,7 +43,7 @@ TEST(PsdLimitsTest, ImplausibleCommandLineSpeedAndScaleAreOptionErrors) {
   // Before: exit 1 from the JSON writer's guard ("extra.… is not finite (inf / -nan)").
   PsdOptions speed;
   speed.speed_mps = 1e308;
-  EXPECT_EQ(OptionError(speed), "--speed: 1e+308 m/s is outside the plausible range 0..300 m/s");
+  EXPECT_EQ(OptionError(speed), "--speed: 1e+308 m/s is outside the plausible range 0..1000 m/s");
   PsdOptions scale;
   scale.track_spec = "ERRI:high,scale=1e308";
   EXPECT_EQ(OptionError(scale),

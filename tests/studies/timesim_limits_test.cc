@@ -69,11 +69,11 @@ TEST(TimesimLimitsTest, ImplausibleSpeedsOfTheCommandLineAreRefused) {
   TimesimOptions o;
   o.duration_s = 1.0;
   o.speed_ramp = std::pair{70.0, 1e308};
-  EXPECT_EQ(OptionError("", o), "--speed-ramp: 1e+308 m/s is beyond the plausibility limit of 300 m/s");
+  EXPECT_EQ(OptionError("", o), "--speed-ramp: 1e+308 m/s is beyond the plausibility limit of 1000 m/s");
   TimesimOptions s;
   s.duration_s = 1.0;
-  s.speed_mps = 301.0;
-  EXPECT_EQ(OptionError("", s), "--speed: 301 m/s is beyond the plausibility limit of 300 m/s");
+  s.speed_mps = 1001.0;
+  EXPECT_EQ(OptionError("", s), "--speed: 1001 m/s is beyond the plausibility limit of 1000 m/s");
 }
 
 TEST(TimesimLimitsTest, NoDurationIsADeckError) {
@@ -83,7 +83,7 @@ TEST(TimesimLimitsTest, NoDurationIsADeckError) {
 TEST(TimesimLimitsTest, RampCardErrorsAreLocated) {
   EXPECT_EQ(DeckError("RAMP VMAX=60 VMIN=70\n"), "t.deck:6:14: error: RAMP VMIN: VMIN (70) must be below VMAX (60)");
   EXPECT_EQ(DeckError("RAMP VMAX=1e308\n"),
-            "t.deck:6:6: error: RAMP VMAX: 1e308 (1e+308 m/s) is beyond the plausibility limit of 300 m/s");
+            "t.deck:6:6: error: RAMP VMAX: 1e308 (1e+308 m/s) is beyond the plausibility limit of 1000 m/s");
   EXPECT_NE(DeckError("RAMP VMAX=60 VUP=60\n").find("t.deck:6:14: error: RAMP VUP: VUP (60) must be below VMAX"),
             std::string::npos);
 }

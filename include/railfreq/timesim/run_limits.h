@@ -3,6 +3,8 @@
 /// checked before anything is allocated or integrated; the errors name the card or option,
 /// the value or size it needs and the limit.
 
+#include "railfreq/analysis/plausible_speed.h"
+
 namespace railfreq::timesim {
 
 /// 1e6 output times per record: 2000 s at the default 2 ms output step, ~10x the longest
@@ -10,9 +12,9 @@ namespace railfreq::timesim {
 /// 30-DOF vehicle at this size holds ~0.5 GB of states.
 constexpr double kMaxOutputTimes = 1e6;
 
-/// 300 m/s (1080 km/h): nearly twice the rail speed record (574.8 km/h, 159.7 m/s); the
-/// critical-speed scans of the committed decks end at 150 m/s.
-constexpr double kMaxSpeedMps = 300.0;
+/// The one speed limit of every program (analysis/plausible_speed.h, 1000 m/s): a speed the
+/// linear analyses accept can also be simulated.
+constexpr double kMaxSpeedMps = analysis::kMaxPlausibleSpeedMps;
 
 /// 0.1 m: about ten times a wheelset's flange clearance (±8-10 mm); a larger lateral shift
 /// (SHIFT AMPLITUDE=) puts the track beside the vehicle.
