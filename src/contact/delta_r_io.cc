@@ -58,6 +58,12 @@ DeltaRFunction ParseDeltaRTable(std::string_view text, const std::string& file_n
                            fmt::format("y = {} mm does not increase (previous line: {} mm)", v[0],
                                        y.back() * 1e3));
       }
+      if (!y.empty() && !(v[0] * 1e-3 - y.back() >= kMinDeltaRStepM)) {
+        throw ProfileError(file_name, line_no,
+                           fmt::format("y = {} mm is less than the minimum increment {:g} mm "
+                                       "above the previous line's {} mm",
+                                       v[0], kMinDeltaRStepM * 1e3, y.back() * 1e3));
+      }
       y.push_back(v[0] * 1e-3);
       dr.push_back(v[1] * 1e-3);
     } else {
@@ -98,6 +104,11 @@ DeltaRFunction ParseDeltaRTable(std::string_view text, const std::string& file_n
     throw ProfileError(file_name, 0,
                        fmt::format("the y step must be positive and finite, got {} mm",
                                    *grid.y_step_m * 1e3));
+  }
+  if (!(*grid.y_step_m >= kMinDeltaRStepM)) {
+    throw ProfileError(file_name, 0,
+                       fmt::format("the y step {:g} mm is below the minimum {:g} mm",
+                                   *grid.y_step_m * 1e3, kMinDeltaRStepM * 1e3));
   }
   const double y_end = *grid.y_start_m + *grid.y_step_m * static_cast<double>(dr.size() - 1);
   if (!(std::abs(*grid.y_start_m) <= kMaxDeltaRExtentM &&

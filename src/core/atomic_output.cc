@@ -165,11 +165,13 @@ std::FILE* CreateTemporary(const fs::path& target, fs::path* temp) {
     std::FILE* f = std::fopen(temp->c_str(), "wbx");
     if (f != nullptr) return f;
     if (errno != EEXIST) {
-      throw std::runtime_error(
-          fmt::format("cannot create {}: {}", temp->string(), std::strerror(errno)));
+      throw std::runtime_error(fmt::format("cannot write {}: cannot create {}: {}",
+                                           target.string(), temp->string(),
+                                           std::strerror(errno)));
     }
   }
-  throw std::runtime_error(fmt::format("cannot create a temporary file in {}", dir.string()));
+  throw std::runtime_error(fmt::format("cannot write {}: cannot create a temporary file in {}",
+                                       target.string(), dir.string()));
 }
 
 /// Plain file names only: not empty, no '/', no leading '.', no name twice.

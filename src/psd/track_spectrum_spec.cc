@@ -61,6 +61,15 @@ Irregularity Component(const std::string& text, const std::string& s) {
 }  // namespace
 
 TrackSpec ParseTrackSpec(const std::string& text) {
+  // A control character (a NUL from a deck or a fuzzer) would cut the messages that quote
+  // the spec or its TABLE path (fuzz/regressions/track_spectrum/nul_in_table_path).
+  for (size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7f) {
+      throw std::invalid_argument(fmt::format(
+          "track spec: character {} is the control character 0x{:02x}", i + 1, c));
+    }
+  }
   TrackSpec spec;
   spec.text = text;
   const std::vector<std::string> parts = Split(text, ',');

@@ -49,10 +49,18 @@ TEST(DeltaRIoTest, NonFiniteGridStartIsNamedNotTheStep) {
   // Before: "the y step must be positive and finite, got 0.1 mm" for a NaN start.
   const std::string m = ErrorOf("-0.1\n0\n0.1\n", {std::nan(""), 1e-4});
   EXPECT_EQ(m, "d.dat: error: the y start must be finite, got nan mm");
-  // A step below the start's round-off: the grid does not increase (std::invalid_argument,
-  // exit 1 without a location before).
+  // A step below the start's round-off (the grid did not increase: std::invalid_argument,
+  // exit 1 without a location before), or a denormal one (fuzz/regressions/delta_r: the
+  // conicity's 2a³/3 underflowed to 0, tan γe NaN): below the 1 nm minimum.
   const std::string tiny = ErrorOf("-0.1\n0\n0.1\n", {0.1, 1e-30});
-  EXPECT_TRUE(Contains(tiny, "d.dat: error: the grid (y start 100 mm, y step 1e-27 mm)")) << tiny;
+  EXPECT_EQ(tiny, "d.dat: error: the y step 1e-27 mm is below the minimum 1e-06 mm") << tiny;
+  EXPECT_TRUE(Contains(ErrorOf("-0.1\n0\n", {1e-320, 1e-320}), "mm is below the minimum 1e-06 mm"));
+  EXPECT_EQ(ErrorOf("-0.1\n0\n0.1\n", {-1e-4, 1e-9}), "no error");
+  EXPECT_EQ(ErrorOf("0 -0.1\n1e-7 0\n"),
+            "d.dat:2: error: y = 1e-07 mm is less than the minimum increment 1e-06 mm above the "
+            "previous line's 0 mm");
+  // A grid from -1e300 m (fuzz/regressions/delta_r/grid_1e300_first_moment_nan).
+  EXPECT_TRUE(Contains(ErrorOf("-0.1\n0\n0.1\n", {-1e300, 1e300}), "|y start| and the span"));
   EXPECT_EQ(ErrorOf("-0.1\n0\n0.1\n", {-1e-4, std::nan("")}),
             "d.dat: error: the y step must be positive and finite, got nan mm");
 }

@@ -130,6 +130,9 @@ TEST(TrackSpectrumSpec, MissingComponentMessages) {
 }
 
 TEST(TrackSpectrumSpec, ParseErrorMessages) {
+  EXPECT_EQ(ParseError(std::string("TABLE:missing\0.psd", 18)),
+            "track spec: character 14 is the control character 0x00");
+  EXPECT_EQ(ParseError("ERRI:high\t"), "track spec: character 10 is the control character 0x09");
   EXPECT_EQ(ParseError("ERRI"),
             "track spec 'ERRI': expected a form ERRI:, FRA:, FRA-SEED003:, FRYBA:, SNCF:, "
             "TABLE: or POWER:, got 'ERRI'");

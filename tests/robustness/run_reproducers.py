@@ -59,7 +59,7 @@ def cases(B, I, R):
     no_staging = lambda d: not [f for f in os.listdir(d) if ".staging" in f]
     return [
         # 1 crashes
-        Case("block_wheelsets", [f"{B}/railfreq-stability", sw, "--block-wheelsets", "--out", "o"], {2}, r"block"),
+        Case("block_wheelsets", [f"{B}/railfreq-stability", sw, "--block-wheelsets", "--out", "o"], {1}, r"--block-wheelsets"),
         Case("all_blocked_stability", [f"{B}/railfreq-stability", f"{R}/all_dofs_blocked_segfault.deck", "--out", "o"], {2}, r"\.deck:\d+:\d+"),
         Case("all_blocked_timesim", [f"{B}/railfreq-timesim", f"{R}/all_dofs_blocked_segfault.deck", "--duration", "0.5", "--out", "o"], {2}, r"\.deck:\d+:\d+"),
         Case("all_blocked_sweep", [f"{B}/railfreq-sweep", f"{R}/all_dofs_blocked_sweep.deck", "--param", "lam=0.1,0.2", "--out", "o"], {2}, r"\.deck:\d+:\d+"),

@@ -10,7 +10,10 @@
 ///   kMaxDeltaRExtentM  the y span (and |y start| of a one-column grid): 0.2 m; EN 15302's
 ///                      tables span ±7.1…±15 mm and the flanges stop a wheelset at about
 ///                      ±10 mm, so 0.2 m is more than 6× the widest table;
-///   kMaxDeltaRM        |Δr|: 0.1 m; Δr cannot exceed the flange height (about 30 mm).
+///   kMaxDeltaRM        |Δr|: 0.1 m; Δr cannot exceed the flange height (about 30 mm);
+///   kMinDeltaRStepM    the y step (grid) and every y increment (two columns): 1 nm, a
+///                      thousandth of the 1 µm to which Δr tables give y (a denormal step
+///                      made the conicity's 2a³/3 underflow to 0 and tan γe NaN).
 /// @throws ProfileError "file:line[:column]: error: …" for a malformed line, a value that
 ///         is not a finite decimal number (with its column), a line with a different number
 ///         of values than the first, a non-increasing y, a value beyond the limits, a
@@ -28,6 +31,7 @@ namespace railfreq::contact {
 
 inline constexpr double kMaxDeltaRExtentM = 0.2;
 inline constexpr double kMaxDeltaRM = 0.1;
+inline constexpr double kMinDeltaRStepM = 1e-9;
 
 struct DeltaRGrid {
   std::optional<double> y_start_m;  ///< first y for one-column files, m
