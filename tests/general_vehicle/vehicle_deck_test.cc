@@ -402,9 +402,9 @@ TEST(VehicleDeckTest, ValuesBeyondTheSiMagnitudeLimitsAreLocatedErrors) {
   const std::string head = "UNITS SI\nBODY a MASS=1 IXX=1 IYY=1 IZZ=1\n";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"CONTACT c TYPE=CONICAL LAMBDA=0.2 R0=1e-320 L=0.75 F11=7e6 F22=6e6\n",
-       "d.deck:3:38: error: CONTACT R0: "},
-      {"BODY b MASS=1e200 IXX=1 IYY=1 IZZ=1\n", "d.deck:3:13: error: BODY MASS: "},
-      {"BUMPSTOP s A=GROUND B=a AXIS=y 0.025 0 0.03 1e-310\n", "d.deck:3:47: error: BUMPSTOP value 4: "},
+       "d.deck:3:35: error: CONTACT R0: "},
+      {"BODY b MASS=1e200 IXX=1 IYY=1 IZZ=1\n", "d.deck:3:8: error: BODY MASS: "},
+      {"BUMPSTOP s A=GROUND B=a AXIS=y 0.025 0 0.03 1e-310\n", "d.deck:3:45: error: BUMPSTOP value 5: "},
   };
   for (const auto& [card, message] : cases) {
     const std::string error =

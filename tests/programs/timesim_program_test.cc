@@ -42,7 +42,7 @@ TEST(TimesimProgramTest, HugeShiftIsALocatedErrorNotAHang) {
   std::ofstream(work / "s.deck") << kWheelset << "DURATION 3\nSHIFT AMPLITUDE=1e308 START=1 LENGTH=0.1\n";
   const Timed t = RunTimed("s.deck --out o", work);
   EXPECT_EQ(t.run.exit_code, 2) << t.run.err;
-  EXPECT_NE(t.run.err.find("s.deck:9:7: error: SHIFT AMPLITUDE: |AMPLITUDE| must be <= 0.1 m"), std::string::npos)
+  EXPECT_NE(t.run.err.find("s.deck:9:7: error: SHIFT AMPLITUDE: 1e+308 m is beyond the limit"), std::string::npos)
       << t.run.err;
   EXPECT_LT(t.seconds, 5.0);
   EXPECT_FALSE(fs::exists(work / "o"));
@@ -68,14 +68,18 @@ TEST(TimesimProgramTest, ImplausibleSpeedRampAndDurationsAreUsageErrors) {
   fs::remove_all(work);
 }
 
-TEST(TimesimProgramTest, InvalidUtf8InTheTitleIsWrittenAsReplacementCharacters) {
+TEST(TimesimProgramTest, InvalidUtf8InTheTitleIsALocatedErrorBeforeTheRun) {
   // Robustness #15 (timesim_title_invalid_utf8.deck): after the whole simulation, exit 1 with
-  // "[json.exception.type_error.316] invalid UTF-8 byte".
+  // "[json.exception.type_error.316] invalid UTF-8 byte". Now the deck reader's encoding rule
+  // (deck/reader.h: UTF-8 outside comments) refuses it before anything runs; the writers'
+  // own U+FFFD replacement is tested in tests/core.
   const fs::path work = ScratchDirectory("timesim_utf8");
   std::ofstream(work / "t.deck") << "TITLE WHEELSET \x80LINEAR\n" << kWheelset;
   const Timed t = RunTimed("t.deck --duration 0.1 --out o", work);
-  ASSERT_EQ(t.run.exit_code, 0) << t.run.err;
-  EXPECT_NE(Slurp(work / "o" / "results.json").find("WHEELSET \xEF\xBF\xBDLINEAR"), std::string::npos);
+  EXPECT_EQ(t.run.exit_code, 2) << t.run.err;
+  EXPECT_NE(t.run.err.find("t.deck:1:16: error: TITLE: byte 0x80 is not UTF-8"), std::string::npos)
+      << t.run.err;
+  EXPECT_FALSE(fs::exists(work / "o"));
   fs::remove_all(work);
 }
 

@@ -38,10 +38,14 @@ std::string OptionError(const std::string& extra, const TimesimOptions& o) {
 }
 
 TEST(TimesimLimitsTest, ShiftAmplitudeBeyondTenFlangeClearancesIsALocatedError) {
-  // Before: AMPLITUDE=1e308 hung (1e50 too); 1e20 "finished".
-  EXPECT_EQ(DeckError("DURATION 1\nSHIFT AMPLITUDE=1e308 START=1 LENGTH=0.1\n"),
+  // Before: AMPLITUDE=1e308 hung (1e50 too); 1e20 "finished". (1e308 is now refused first by
+  // the deck's SI magnitude limit, 1e100: units/si_magnitude.h.)
+  EXPECT_EQ(DeckError("DURATION 1\nSHIFT AMPLITUDE=1e50 START=1 LENGTH=0.1\n"),
             "t.deck:7:7: error: SHIFT AMPLITUDE: |AMPLITUDE| must be <= 0.1 m (about ten flange "
-            "clearances), got 1e308");
+            "clearances), got 1e50");
+  EXPECT_EQ(DeckError("DURATION 1\nSHIFT AMPLITUDE=1e308 START=1 LENGTH=0.1\n"),
+            "t.deck:7:7: error: SHIFT AMPLITUDE: 1e+308 m is beyond the limit of 1e+100 on the "
+            "magnitude of a value in SI");
   EXPECT_EQ(DeckError("DURATION 1\nSHIFT AMPLITUDE=-0.2 START=1 LENGTH=0.1\n").substr(0, 26),
             "t.deck:7:7: error: SHIFT A");
 }
@@ -82,8 +86,8 @@ TEST(TimesimLimitsTest, NoDurationIsADeckError) {
 
 TEST(TimesimLimitsTest, RampCardErrorsAreLocated) {
   EXPECT_EQ(DeckError("RAMP VMAX=60 VMIN=70\n"), "t.deck:6:14: error: RAMP VMIN: VMIN (70) must be below VMAX (60)");
-  EXPECT_EQ(DeckError("RAMP VMAX=1e308\n"),
-            "t.deck:6:6: error: RAMP VMAX: 1e308 (1e+308 m/s) is beyond the plausibility limit of 1000 m/s");
+  EXPECT_EQ(DeckError("RAMP VMAX=1e50\n"),
+            "t.deck:6:6: error: RAMP VMAX: 1e50 (1e+50 m/s) is beyond the plausibility limit of 1000 m/s");
   EXPECT_NE(DeckError("RAMP VMAX=60 VUP=60\n").find("t.deck:6:14: error: RAMP VUP: VUP (60) must be below VMAX"),
             std::string::npos);
 }
