@@ -412,6 +412,16 @@ TEST(VehicleDeckTest, ValuesBeyondTheSiMagnitudeLimitsAreLocatedErrors) {
     EXPECT_EQ(error.rfind(message, 0), 0u) << card << error;
     EXPECT_NE(error.find("limit of 1e"), std::string::npos) << error;
   }
+  // A conicity of 1e6 (issue 15 item 8): above a 45° cone; 1 itself is accepted.
+  EXPECT_EQ(testing::DeckErrorOf([&] {
+              ParseVehicleDeck(head + "CONTACT c TYPE=CONICAL LAMBDA=1e6 R0=0.46 L=0.75\n", "d.deck");
+            }),
+            "d.deck:3:24: error: CONTACT LAMBDA: 1e6 is above 1 (a 45° cone is a flange, not a "
+            "tread; worn treads reach about 0.5, EN 15302)");
+  EXPECT_EQ(testing::DeckErrorOf([&] {
+              ParseVehicleDeck(head + "CONTACT c TYPE=CONICAL LAMBDA=1 R0=0.46 L=0.75\n", "d.deck");
+            }),
+            "<no error>");
   const std::string us = testing::DeckErrorOf([&] {
     ParseVehicleDeck("UNITS US\nBODY a MASS=1 IXX=1 IYY=1 IZZ=1\nSPRING s A=GROUND B=a KY=1e99\n",
                      "d.deck");

@@ -11,6 +11,8 @@
 namespace railfreq::general_vehicle::internal {
 namespace {
 
+constexpr double kMaxConicity = 1.0;  // tan of a 45° cone
+
 namespace fs = std::filesystem;
 using core::Upper;
 using deck::Field;
@@ -96,6 +98,14 @@ VehicleContactInput ReadContactCard(const KeyedCard& k, std::string name,
     ci.type = VehicleContactInput::Type::kConical;
     ci.conicity = k.Required("LAMBDA", Quantity::kDimensionless, "equivalent conicity");
     k.CheckNonNegative("LAMBDA", ci.conicity);
+    // kMaxConicity: a tread cone steeper than 45° is a flange; worn treads reach about 0.5
+    // (EN 15302), so a LAMBDA of 1e6 is a typo, not a vehicle (robustness issue 15 item 8).
+    if (ci.conicity > kMaxConicity) {
+      throw k.Error(*k.Find("LAMBDA"), "LAMBDA",
+                    fmt::format("{} is above {:g} (a 45° cone is a flange, not a tread; worn "
+                                "treads reach about 0.5, EN 15302)",
+                                *k.Text("LAMBDA"), kMaxConicity));
+    }
     ci.rolling_radius_m = k.Required("R0", Quantity::kLengthInches, "rolling radius");
     k.CheckPositive("R0", ci.rolling_radius_m);
     ci.contact_half_distance_m =
