@@ -4,17 +4,12 @@
 #include <cstdint>
 
 #include "fuzz_support.h"
-#include "railfreq/deck/deck_error.h"
 #include "railfreq/tsc/half/half_deck.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace railfreq;
-  const std::string_view buffer = fuzz::AsText(data, size);
-  if (fuzz::NamesSpecialFile(buffer)) return -1;
-  const std::string text = fuzz::SplitFiles(buffer);
-  try {
-    tsc::ParseHalfDeck(text, "fuzz.deck", fuzz::ScratchDir());
-  } catch (const deck::DeckError&) {
-  }
-  return 0;
+  return fuzz::FuzzDeckReader(data, size, [](const std::string& text, const std::string& name,
+                                             const std::filesystem::path& dir) {
+    tsc::ParseHalfDeck(text, name, dir);
+  });
 }
