@@ -17,6 +17,8 @@ list(FILTER RAILFREQ_FUZZ_LIBRARY_SOURCES EXCLUDE REGEX
      "general_vehicle/(general_vehicle|vehicle_equilibrium|vehicle_system)\\.cc$")
 list(APPEND RAILFREQ_FUZZ_LIBRARY_SOURCES ${src}/tsc/internal/deck_gravity.cc
      ${src}/tsc/internal/plausibility.cc
+     ${src}/analysis/critical_speed.cc ${src}/analysis/complex_modes.cc
+     ${src}/analysis/mode_tracking.cc ${src}/linearize/linear_system.cc
      ${src}/tsc/internal/random_track_cards.cc ${src}/sweep/parameter_range.cc
      ${src}/app/cli_parsers.cc)
 add_library(railfreq_fuzz_readers STATIC ${RAILFREQ_FUZZ_LIBRARY_SOURCES} fuzz_support.cc)
