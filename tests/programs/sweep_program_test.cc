@@ -289,7 +289,7 @@ std::string ParamDeck(const std::string& tolerance = "0.01") {
          "SPRING ky A=GROUND B=ws KY=&ky\nSPRING kpsi A=GROUND B=ws KYAW=4.0e6\n";
 }
 
-// Robustness #10 (1e9 values allocated for 25 s before the 1e7 cap), #17 (an unknown name
+// Robustness #10 (1e9 values allocated for 25 s before the point cap), #17 (an unknown name
 // ran every point identically, exit 0), #26 (--boundary nan written into sweep.svg): usage
 // errors before any point runs.
 TEST(SweepProgramTest, OversizedUnknownOrNonFiniteParametersAreUsageErrors) {
@@ -298,10 +298,10 @@ TEST(SweepProgramTest, OversizedUnknownOrNonFiniteParametersAreUsageErrors) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"p.deck --param lam=0.1:0.3:1000000000",
        "railfreq-sweep: --param lam=0.1:0.3:1000000000: 1000000000 values would make the sweep "
-       "exceed its limit of 10000000 points"},
-      {"p.deck --param lam=0.1:0.3:10000 --param ky=1e6:2e6:10000",
+       "exceed its limit of 1000000 points"},
+      {"p.deck --param lam=0.1:0.3:1000 --param ky=1e6:2e6:10000",
        "railfreq-sweep: --param ky=1e6:2e6:10000: 10000 values would make the sweep exceed its "
-       "limit of 10000000 points (with the --param before it: at most 1000 values here)"},
+       "limit of 1000000 points (with the --param before it: at most 1000 values here)"},
       {"p.deck --param foo=1,2,3",
        "railfreq-sweep: error: --param foo: 'foo' changes nothing in p.deck: it is not a PARAM "
        "the deck uses (its PARAM names: lam, ky)"},

@@ -85,13 +85,13 @@ TEST(SweepPlanTest, RejectsInvalidPlans) {
   EXPECT_THROW(SweepPlan({Range("a", {1}), Range("A", {2})}), std::invalid_argument);
   EXPECT_THROW(SweepPlan({Range("a", {})}), std::invalid_argument);
   EXPECT_THROW(SweepPlan({Range("a", {1})}, Shard{3, 2}), std::invalid_argument);
-  std::vector<double> many(1000);
+  std::vector<double> many(1000);  // 1000 x 1000 x 11 points, above the 1e6 limit
   for (std::size_t k = 0; k < many.size(); ++k) many[k] = static_cast<double>(k);
   try {
     SweepPlan({Range("a", many), Range("b", many), Range("c", {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11})});
     ADD_FAILURE() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "the sweep has more than 10000000 points");
+    EXPECT_EQ(std::string(e.what()), "the sweep has more than 1000000 points");
   }
 }
 

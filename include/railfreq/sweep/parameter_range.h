@@ -17,9 +17,11 @@
 namespace railfreq::sweep {
 
 /// At most this many values in one --param, and points in the whole sweep (the product):
-/// SweepPlan's kMaxSweepPoints (sweep_plan.h) is this limit, 1e7 (a guard against typos
-/// such as 1:2:1000000 twice).
-constexpr std::size_t kMaxSweepValues = 10'000'000;
+/// SweepPlan's kMaxSweepPoints (sweep_plan.h) is this limit, 1e6: 100x a 100 x 100 map, and
+/// about 14 h of critical speeds at 50 ms each (a guard against typos such as 1:2:1000000
+/// twice). It was 1e7; making and formatting 3.3e6 values of one --param took > 10 s under
+/// the sanitizers (fuzz/regressions/cli_values).
+constexpr std::size_t kMaxSweepValues = 1'000'000;
 
 enum class Spacing { kLinear, kLog, kList };
 

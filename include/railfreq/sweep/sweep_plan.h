@@ -25,7 +25,7 @@ struct Shard {
   std::string ToString() const;   ///< "i/N"
 };
 
-/// Most points a sweep may have (a guard against typos such as 1:2:1000000 twice): 1e7, the
+/// Most points a sweep may have (a guard against typos such as 1:2:1000000 twice): 1e6, the
 /// limit ParseParameters applies before the values are made (parameter_range.h).
 constexpr std::size_t kMaxSweepPoints = kMaxSweepValues;
 
