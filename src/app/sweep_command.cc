@@ -63,7 +63,9 @@ struct SweepArgs {
 };
 
 int Fail(int code, const std::string& message) {
-  fmt::print(std::cerr, "railfreq-sweep: {}\n", message);
+  // One form for every error: "railfreq-sweep: error: …".
+  fmt::print(std::cerr, "railfreq-sweep: {}{}\n", message.rfind("error: ", 0) == 0 ? "" : "error: ",
+             message);
   return code;
 }
 

@@ -74,7 +74,7 @@ TEST(PsdProgramTest, ImplausibleSpeedAndScaleAreUsageErrorsNotWriterFailures) {
   std::ofstream(work / "ok.deck") << kDeck;
   testing::ProgramRun r = RunProgram("psd", "ok.deck --track ERRI:high --speed 1e308 --out o", work, work);
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("railfreq-psd: --speed: 1e+308 m/s is outside the plausible range 0..1000 m/s"),
+  EXPECT_NE(r.err.find("railfreq-psd: error: --speed: 1e+308 m/s is outside the plausible range 0..1000 m/s"),
             std::string::npos) << r.err;
   r = RunProgram("psd", "ok.deck --track ERRI:high,scale=1e308 --speed 30 --out o", work, work);
   EXPECT_EQ(r.exit_code, 1);

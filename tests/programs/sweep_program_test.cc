@@ -64,22 +64,22 @@ TEST(SweepProgramTest, UsageErrorsExitOneAndWriteNothing) {
   const fs::path s = Scratch("usage");
   WriteText(s / "v.deck", "UNITS SI\nPARAM yhat 0.003\n");
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"", "railfreq-sweep: a DECK is required (or --merge DIR …); see --help"},
-      {"v.deck", "railfreq-sweep: at least one --param NAME=RANGE is required; see --help"},
-      {"v.deck --param yhat=1:x:3", "railfreq-sweep: --param yhat=1:x:3: bad number 'x'"},
-      {"v.deck --param yhat=1:2:0", "railfreq-sweep: --param yhat=1:2:0: number of values 0 is less than 1"},
-      {"v.deck --param yhat=0:1:3:log", "railfreq-sweep: --param yhat=0:1:3:log: a log range needs both ends > 0"},
-      {"v.deck --param yhat=", "railfreq-sweep: --param yhat=: empty list of values"},
-      {"v.deck --param yhat", "railfreq-sweep: --param yhat: expected NAME=RANGE (e.g. K1=1e5:1e6:10:log)"},
-      {"v.deck --param yhat=1,2 --param YHAT=3", "railfreq-sweep: --param: parameter 'YHAT' given twice (also as 'yhat')"},
-      {"v.deck --param yhat=1,2 --quantity fastest", "railfreq-sweep: unknown quantity 'fastest'"},
-      {"v.deck --param yhat=1,2 --quantity min_damping@-5", "railfreq-sweep: quantity 'min_damping@-5'"},
-      {"v.deck --param yhat=1,2 --shard 3/2", "railfreq-sweep: --shard 3/2: expected i/N"},
+      {"", "railfreq-sweep: error: a DECK is required (or --merge DIR …); see --help"},
+      {"v.deck", "railfreq-sweep: error: at least one --param NAME=RANGE is required; see --help"},
+      {"v.deck --param yhat=1:x:3", "railfreq-sweep: error: --param yhat=1:x:3: bad number 'x'"},
+      {"v.deck --param yhat=1:2:0", "railfreq-sweep: error: --param yhat=1:2:0: number of values 0 is less than 1"},
+      {"v.deck --param yhat=0:1:3:log", "railfreq-sweep: error: --param yhat=0:1:3:log: a log range needs both ends > 0"},
+      {"v.deck --param yhat=", "railfreq-sweep: error: --param yhat=: empty list of values"},
+      {"v.deck --param yhat", "railfreq-sweep: error: --param yhat: expected NAME=RANGE (e.g. K1=1e5:1e6:10:log)"},
+      {"v.deck --param yhat=1,2 --param YHAT=3", "railfreq-sweep: error: --param: parameter 'YHAT' given twice (also as 'yhat')"},
+      {"v.deck --param yhat=1,2 --quantity fastest", "railfreq-sweep: error: unknown quantity 'fastest'"},
+      {"v.deck --param yhat=1,2 --quantity min_damping@-5", "railfreq-sweep: error: quantity 'min_damping@-5'"},
+      {"v.deck --param yhat=1,2 --shard 3/2", "railfreq-sweep: error: --shard 3/2: expected i/N"},
       {"v.deck --param yhat=1,2 --threads 0", "--threads"},
       {"v.deck --param yhat=1,2 --bogus", "--bogus"},
-      {"--merge a b --param yhat=1,2 --out m", "railfreq-sweep: --merge takes only shard directories"},
-      {"v.deck --merge a b --out m", "railfreq-sweep: --merge takes only shard directories"},
-      {"--merge a b", "railfreq-sweep: --merge needs --out DIR for the merged outputs"},
+      {"--merge a b --param yhat=1,2 --out m", "railfreq-sweep: error: --merge takes only shard directories"},
+      {"v.deck --merge a b --out m", "railfreq-sweep: error: --merge takes only shard directories"},
+      {"--merge a b", "railfreq-sweep: error: --merge needs --out DIR for the merged outputs"},
       {"--merge a --out m", "railfreq-sweep: error: cannot read a/results.json"},
   };
   for (const auto& [args, message] : cases) {
@@ -193,7 +193,7 @@ TEST(SweepProgramTest, MergeWhereEveryPointFailedExitsThreeWithTheOutputs) {
   WriteText(s / "b" / "results.json", ShardJson(2, "critical_speed", failed2));
   const ProgramRun r = Sweep("--merge a b --out m", s);
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_EQ(r.err, "railfreq-sweep: every point failed (point 0: error: singular)\n");
+  EXPECT_EQ(r.err, "railfreq-sweep: error: every point failed (point 0: error: singular)\n");
   EXPECT_TRUE(fs::is_regular_file(s / "m" / "results.csv"));
   EXPECT_TRUE(fs::is_regular_file(s / "m" / "heat_map.svg"));
   fs::remove_all(s);
@@ -297,10 +297,10 @@ TEST(SweepProgramTest, OversizedUnknownOrNonFiniteParametersAreUsageErrors) {
   WriteText(s / "p.deck", ParamDeck());
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"p.deck --param lam=0.1:0.3:1000000000",
-       "railfreq-sweep: --param lam=0.1:0.3:1000000000: 1000000000 values would make the sweep "
+       "railfreq-sweep: error: --param lam=0.1:0.3:1000000000: 1000000000 values would make the sweep "
        "exceed its limit of 1000000 points"},
       {"p.deck --param lam=0.1:0.3:1000 --param ky=1e6:2e6:10000",
-       "railfreq-sweep: --param ky=1e6:2e6:10000: 10000 values would make the sweep exceed its "
+       "railfreq-sweep: error: --param ky=1e6:2e6:10000: 10000 values would make the sweep exceed its "
        "limit of 1000000 points (with the --param before it: at most 1000 values here)"},
       {"p.deck --param foo=1,2,3",
        "railfreq-sweep: error: --param foo: 'foo' changes nothing in p.deck: it is not a PARAM "

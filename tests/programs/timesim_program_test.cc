@@ -55,7 +55,7 @@ TEST(TimesimProgramTest, ImplausibleSpeedRampAndDurationsAreUsageErrors) {
   std::ofstream(work / "w.deck") << kWheelset << "DURATION 1\n";
   Timed t = RunTimed("w.deck --speed-ramp 70:1e308 --out o", work);
   EXPECT_EQ(t.run.exit_code, 1) << t.run.err;
-  EXPECT_NE(t.run.err.find("railfreq-timesim: --speed-ramp: 1e+308 m/s is beyond the plausibility limit of 1000 m/s"),
+  EXPECT_NE(t.run.err.find("railfreq-timesim: error: --speed-ramp: 1e+308 m/s is beyond the plausibility limit of 1000 m/s"),
             std::string::npos)
       << t.run.err;
   t = RunTimed("w.deck --duration 1e6 --out o", work);
