@@ -80,8 +80,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         break;
       }
       default: {
+        // A cap of 1e4 values (the sweep's own is 1e6): the cap is checked before any value
+        // is made either way, and a million accepted values cost seconds under the
+        // sanitizers (libFuzzer's 10 s timeout, not a defect).
+        constexpr std::size_t kFuzzMaxValues = 10'000;
         const sweep::ParameterRange range =
-            data[0] % 8 == 6 ? sweep::ParseParameter(text) : sweep::ParseRange("P", text);
+            data[0] % 8 == 6 ? sweep::ParseParameter(text, kFuzzMaxValues)
+                             : sweep::ParseRange("P", text, kFuzzMaxValues);
         if (range.values.empty() || range.values.size() != range.texts.size()) {
           Broken("ParseParameter", text, "no values, or values and texts differ in length");
         }
