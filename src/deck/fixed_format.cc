@@ -118,10 +118,17 @@ std::vector<EditDescriptor> ParseFortranFormat(std::string_view format) {
   auto bad = [&]() {
     return std::invalid_argument("malformed Fortran format '" + std::string(format) + "'");
   };
+  // Repeat counts, widths and decimals of a card format are below 1000 (a card has 80
+  // columns); a longer digit string is malformed, not an int overflow (found by the
+  // fixed_format fuzz target: "I1001211210…").
+  constexpr int kMaxFormatNumber = 999;
   auto read_number = [&](int* value) {
     if (i >= text.size() || !IsDigit(text[i])) return false;
     *value = 0;
-    while (i < text.size() && IsDigit(text[i])) *value = *value * 10 + (text[i++] - '0');
+    while (i < text.size() && IsDigit(text[i])) {
+      *value = *value * 10 + (text[i++] - '0');
+      if (*value > kMaxFormatNumber) throw bad();
+    }
     return true;
   };
   while (i < text.size()) {

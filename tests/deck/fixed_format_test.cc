@@ -46,7 +46,10 @@ TEST(DeckFixedFormatTest, ParsesEditDescriptors) {
   EXPECT_EQ(mixed[5].kind, 'L');
   EXPECT_EQ(mixed[5].width, 6);
   EXPECT_EQ(ParseFortranFormat("8F10.4").size(), 8u);
-  for (const char* bad : {"", "F10", "3Q2", "I", "F10.5,", "2X", "0I2", "F.5"}) {
+  // A number beyond any card format (fuzz: "I1001211210…" overflowed int): malformed.
+  EXPECT_EQ(ParseFortranFormat("999X,I2").size(), 2u);
+  for (const char* bad : {"", "F10", "3Q2", "I", "F10.5,", "2X", "0I2", "F.5", "I1000",
+                          "F10.1001211210", "99999999999I2"}) {
     EXPECT_THROW(ParseFortranFormat(bad), std::invalid_argument) << bad;
   }
 }
