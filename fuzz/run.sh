@@ -10,7 +10,9 @@
 # timeout (for long runs that should collect several defects).
 # Prints executions, exec/s and crashes per target; exits 1 if any target crashed.
 # Environment: FUZZ_BUILD_DIR (default build-asan, preset asan), FUZZ_NICE (default 10),
-# FUZZ_SEED (libFuzzer's -seed: the same mutations in every run; the CI smoke sets 1).
+# FUZZ_SEED (libFuzzer's -seed: the same mutations in every run), FUZZ_RUNS (-runs: at most
+# this many inputs). The CI smoke sets FUZZ_SEED=1 FUZZ_RUNS=8000: a prefix of the mutations
+# a 20 s run with the same seed was seen to pass (README "Fuzzing and sanitizers").
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 targets_all=(full_deck flex_deck lateral_deck half_deck vehicle_deck fixed_format profile
@@ -68,6 +70,7 @@ for t in "${targets[@]}"; do
   opts=(-max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1
         -dict="$build/fuzz/dict/$t.dict" -artifact_prefix="$art/" -max_len=65536)
   if [ -n "${FUZZ_SEED:-}" ]; then opts+=(-seed="$FUZZ_SEED"); fi   # CI: a repeatable smoke
+  if [ -n "${FUZZ_RUNS:-}" ]; then opts+=(-runs="$FUZZ_RUNS"); fi   # at most this many inputs
   if [ "$keep_going" = --keep-going ]; then
     opts+=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1)
   fi
