@@ -96,7 +96,7 @@ studies::SpeedRange ParseSpeedRange(const std::string& text, bool require_step, 
   }
   const bool ok_count = parts.size() == 3 || (!require_step && parts.size() == 2);
   auto fail = [&](const std::string& why) {
-    return std::invalid_argument(fmt::format("error: {} '{}': {} (expected {} in m/s)", what,
+    return std::invalid_argument(fmt::format("{} '{}': {} (expected {} in m/s)", what,
                                              text, why, require_step ? "V1:V2:dV" : "V1:V2[:dV]"));
   };
   if (!ok_count) throw fail("wrong number of fields");

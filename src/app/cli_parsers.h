@@ -31,7 +31,7 @@ double ParseSpeedWithUnit(const std::string& text, const std::string& what);
 
 /// Parses "V1:V2:dV" or, when !require_step, also "V1:V2" (step left at 1 m/s) in m/s:
 /// 0 < V1 < V2 <= analysis::kMaxPlausibleSpeedMps, dV > 0, at most
-/// analysis::kMaxCriticalScanPoints speeds. @throws std::invalid_argument "error: <what> …".
+/// analysis::kMaxCriticalScanPoints speeds. @throws std::invalid_argument "<what> …".
 studies::SpeedRange ParseSpeedRange(const std::string& text, bool require_step,
                                     const std::string& what);
 

@@ -77,9 +77,7 @@ int RunReportingErrors(const std::string& name, const std::function<int()>& body
     return 3;
   } catch (const std::invalid_argument& e) {
     // One form for every usage error: "railfreq-<name>: error: <option>: …".
-    const std::string message = e.what();
-    fmt::print(std::cerr, "railfreq-{}: {}{}\n", name,
-               message.rfind("error: ", 0) == 0 ? "" : "error: ", message);
+    fmt::print(std::cerr, "railfreq-{}: error: {}\n", name, e.what());
     return 1;
   } catch (const std::exception& e) {
     fmt::print(std::cerr, "railfreq-{}: error: {}\n", name, e.what());

@@ -54,7 +54,7 @@ void AddOptions(CLI::App& app, StabilityArgs* a) {
 int Run(const StabilityArgs& a) {
   studies::StabilityOptions options;
   if (a.speed && *a.speed > analysis::kMaxPlausibleSpeedMps) {
-    throw std::invalid_argument(fmt::format("error: --speed: {:g} m/s is above the plausibility "
+    throw std::invalid_argument(fmt::format("--speed: {:g} m/s is above the plausibility "
                                             "limit of {:g} m/s",
                                             *a.speed, analysis::kMaxPlausibleSpeedMps));
   }

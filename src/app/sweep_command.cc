@@ -64,8 +64,7 @@ struct SweepArgs {
 
 int Fail(int code, const std::string& message) {
   // One form for every error: "railfreq-sweep: error: …".
-  fmt::print(std::cerr, "railfreq-sweep: {}{}\n", message.rfind("error: ", 0) == 0 ? "" : "error: ",
-             message);
+  fmt::print(std::cerr, "railfreq-sweep: error: {}\n", message);
   return code;
 }
 
@@ -210,7 +209,7 @@ int SweepCommand(int argc, char** argv) {
     fmt::print(std::cerr, "{}\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    return Fail(1, fmt::format("error: {}", e.what()));
+    return Fail(1, e.what());
   }
 }
 

@@ -25,7 +25,7 @@ linearize::LinearSystem LinearSystemAt(const GeneralVehicle& vehicle, double spe
   if (static_cast<int>(removed.size()) >= s.num_dofs()) {
     // BLOCK alone cannot get here (BuildGeneralVehicle refuses it at the card).
     throw std::invalid_argument(fmt::format(
-        "error: --block-wheelsets: every one of the model's {} DOFs is a wheelset DOF or "
+        "--block-wheelsets: every one of the model's {} DOFs is a wheelset DOF or "
         "blocked: nothing is left to analyse (run without --block-wheelsets)",
         s.num_dofs()));
   }

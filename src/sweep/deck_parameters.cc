@@ -69,7 +69,7 @@ void CheckDeckUsesParameters(const std::filesystem::path& deck,
     std::string list;
     for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
     throw std::invalid_argument(fmt::format(
-        "error: --param {}: '{}' changes nothing in {}: it is not a PARAM the deck uses ({}){}",
+        "--param {}: '{}' changes nothing in {}: it is not a PARAM the deck uses ({}){}",
         parameters[k].name, parameters[k].name, deck.string(),
         names.empty() ? "the deck has no PARAM card" : "its PARAM names: " + list,
         nearest.empty() ? "" : fmt::format("; did you mean '{}'?", nearest)));

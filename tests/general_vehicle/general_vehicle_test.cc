@@ -97,7 +97,7 @@ TEST(GeneralVehicleTest, BlockingTheWheelsetsOfAWheelsetOnlyModelIsAUsageError) 
     LinearSystemAt(gv, 30.0, blocked);
     ADD_FAILURE() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("error: --block-wheelsets: every one of the model's 2 DOFs"),
+    EXPECT_NE(std::string(e.what()).find("--block-wheelsets: every one of the model's 2 DOFs"),
               std::string::npos)
         << e.what();
   }

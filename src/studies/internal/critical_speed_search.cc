@@ -15,7 +15,7 @@ std::optional<SpeedRange> DeckCriticalRange(const general_vehicle::VehicleInputs
 
 void ThrowRangeError(const general_vehicle::VehicleInputs& in, const std::string& option,
                      const std::string& message) {
-  if (!option.empty()) throw std::invalid_argument(fmt::format("error: {}: {}", option, message));
+  if (!option.empty()) throw std::invalid_argument(fmt::format("{}: {}", option, message));
   deck::SourceLocation where = in.critical_step_where;
   if (where.file.empty()) where = {in.deck_file, 1, 1};
   throw deck::DeckError(where, "CRITICAL", "dV", message);

@@ -20,7 +20,7 @@ std::optional<SpeedRange> DeckCriticalRange(const general_vehicle::VehicleInputs
 /// kMinRelativeCriticalTolerance) at the TOLERANCE card, too many speeds or too much memory
 /// (kMaxCriticalScanPoints, kMaxCriticalScanBytes) at the range's origin: `option` names the
 /// command-line option it came from ("--speeds"), empty for the CRITICAL card.
-/// @throws deck::DeckError (deck values) or std::invalid_argument "error: <option>: …".
+/// @throws deck::DeckError (deck values) or std::invalid_argument "<option>: …".
 analysis::CriticalSpeedOptions CriticalSpeedSearch(const general_vehicle::VehicleInputs& in,
                                                    const std::optional<SpeedRange>& range,
                                                    double threshold, int num_dofs,
