@@ -36,8 +36,25 @@ if(RAILFREQ_SANITIZE)
   add_compile_options(-fsanitize=${RAILFREQ_SANITIZE} -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${RAILFREQ_SANITIZE})
+  if(RAILFREQ_SANITIZE MATCHES "undefined")
+    add_compile_options(-fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/sanitizers/ubsan_ignorelist.txt)
+  endif()
 endif()
 option(RAILFREQ_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
+# A sanitizer build at -O1 took ~45 min on 2 cores; at -O0 a file compiles about 3x faster
+# but the numerical code runs many times slower. With this option (preset asan) the test
+# files and the programs are compiled at -O0, the library at the build type's -O1, and the
+# library is a shared one whose inline functions bind inside it
+# (-fvisibility-inlines-hidden): linked statically, the linker kept the -O0 copies of Eigen's
+# inline templates that the test files also emit, and the library's time-domain code ran
+# ~70x slower than in the release build instead of ~10x (README "Fuzzing and sanitizers").
+option(RAILFREQ_FAST_SANITIZER_BUILD "-O0 tests and programs, shared -O1 library" OFF)
+set(RAILFREQ_FAST_BUILD_OPTIONS "")
+set(RAILFREQ_LIBRARY_TYPE "")   # the default: static
+if(RAILFREQ_FAST_SANITIZER_BUILD)
+  set(RAILFREQ_FAST_BUILD_OPTIONS -O0)
+  set(RAILFREQ_LIBRARY_TYPE SHARED)
+endif()
 
 # --- Library -------------------------------------------------------------------
 file(GLOB_RECURSE RAILFREQ_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cc)
@@ -53,7 +70,7 @@ file(READ ${PROJECT_SOURCE_DIR}/inputs/lateral/profiles/MBench_S1002_v3.prw RAIL
 file(READ ${PROJECT_SOURCE_DIR}/inputs/lateral/profiles/MBench_UIC60_v3.prr RAILFREQ_EMBED_RAIL)
 configure_file(${PROJECT_SOURCE_DIR}/src/app/stability_default_deck_data.cc.in
                ${PROJECT_BINARY_DIR}/generated/stability_default_deck_data.cc @ONLY)
-add_library(railfreq ${RAILFREQ_SOURCES}
+add_library(railfreq ${RAILFREQ_LIBRARY_TYPE} ${RAILFREQ_SOURCES}
             ${PROJECT_BINARY_DIR}/generated/stability_default_deck_data.cc)
 add_library(railfreq::railfreq ALIAS railfreq)
 target_include_directories(railfreq PUBLIC ${PROJECT_SOURCE_DIR}/include
@@ -64,6 +81,14 @@ target_link_libraries(railfreq PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nloh
                                        SUNDIALS::sunmatrixdense_shared
                                        SUNDIALS::sunlinsoldense_shared)
 target_compile_options(railfreq PRIVATE ${RAILFREQ_WARNINGS})
+if(RAILFREQ_FAST_SANITIZER_BUILD)
+  target_compile_options(railfreq PRIVATE -fvisibility-inlines-hidden)
+endif()
+if(RAILFREQ_BUILD_FUZZERS)
+  # Coverage feedback for the fuzz targets (fuzz/CMakeLists.txt), which link this library;
+  # the tests and programs of the same build run it too (the sanitizer runtime has the hooks).
+  target_compile_options(railfreq PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 
 # --- Programs: one thin executable per TSC program ---------------------------------
 file(GLOB RAILFREQ_PROGRAMS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/programs/*.cc)
@@ -73,7 +98,7 @@ foreach(program_source ${RAILFREQ_PROGRAMS})
   target_link_libraries(railfreq-${program_name} PRIVATE railfreq::railfreq CLI11::CLI11)
   # The program layer's own headers (src/app/): not part of the public include/ tree.
   target_include_directories(railfreq-${program_name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_compile_options(railfreq-${program_name} PRIVATE ${RAILFREQ_WARNINGS})
+  target_compile_options(railfreq-${program_name} PRIVATE ${RAILFREQ_WARNINGS} ${RAILFREQ_FAST_BUILD_OPTIONS})
   set_target_properties(railfreq-${program_name} PROPERTIES
                         RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   install(TARGETS railfreq-${program_name} RUNTIME DESTINATION bin)
@@ -89,9 +114,13 @@ if(RAILFREQ_BUILD_TESTS)
   add_executable(railfreq_tests ${RAILFREQ_TEST_SOURCES} ${RAILFREQ_TEST_SUPPORT})
   target_include_directories(railfreq_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests
                                                     ${PROJECT_SOURCE_DIR}/src)
+  # SUNDIALS and UMFPACK: tests of the solver wrappers call them directly (needed when the
+  # library is a shared one, as in the asan preset).
   target_link_libraries(railfreq_tests PRIVATE railfreq::railfreq railfreq_umfpack
+                        SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+                        SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
                         GTest::gtest GTest::gtest_main)
-  target_compile_options(railfreq_tests PRIVATE ${RAILFREQ_WARNINGS})
+  target_compile_options(railfreq_tests PRIVATE ${RAILFREQ_WARNINGS} ${RAILFREQ_FAST_BUILD_OPTIONS})
   target_compile_definitions(railfreq_tests PRIVATE
     RAILFREQ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RAILFREQ_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -109,10 +138,15 @@ if(RAILFREQ_BUILD_TESTS)
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/layout/check_layout_test.py)
   # Issue 15: every reproducer of ../shared/robustness ends quickly with its documented exit
   # code and a located message (skipped, code 77, when that folder is not beside the clone).
+  set(RAILFREQ_REPRODUCERS_SANITIZED "")
+  if(RAILFREQ_SANITIZE MATCHES "address")
+    set(RAILFREQ_REPRODUCERS_SANITIZED --sanitized)   # ASan's memory cap, not RLIMIT_AS
+  endif()
   add_test(NAME RobustnessTest.SharedReproducers
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/robustness/run_reproducers.py
                    --bin ${PROJECT_BINARY_DIR}/bin
                    --shared ${PROJECT_SOURCE_DIR}/../shared/robustness
+                   ${RAILFREQ_REPRODUCERS_SANITIZED}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(RobustnessTest.SharedReproducers PROPERTIES SKIP_RETURN_CODE 77
                        TIMEOUT 600)

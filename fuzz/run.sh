@@ -11,7 +11,8 @@
 # Prints executions, exec/s and crashes per target; exits 1 if any target crashed.
 # Environment: FUZZ_BUILD_DIR (default build-asan, preset asan), FUZZ_NICE (default 10),
 # FUZZ_SEED (libFuzzer's -seed: the same mutations in every run), FUZZ_RUNS (-runs: at most
-# this many inputs). The CI smoke sets FUZZ_SEED=1 FUZZ_RUNS=8000: a prefix of the mutations
+# this many inputs), FUZZ_NO_BUILD=1 (run the targets as built: while another build uses the
+# binary dir). The CI smoke sets FUZZ_SEED=1 FUZZ_RUNS=8000: a prefix of the mutations
 # a 20 s run with the same seed was seen to pass (README "Fuzzing and sanitizers").
 set -uo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -36,8 +37,10 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
 fi
 build_targets=()
 for t in "${targets[@]}"; do build_targets+=(--target "${t}_fuzzer"); done
-nice -n "$nice_n" cmake --build "$build" -j2 "${build_targets[@]}" >"$build/fuzz-build.log" 2>&1 ||
-  { tail -30 "$build/fuzz-build.log"; echo "fuzz/run.sh: build failed" >&2; exit 2; }
+if [ -z "${FUZZ_NO_BUILD:-}" ]; then
+  nice -n "$nice_n" cmake --build "$build" -j2 "${build_targets[@]}" >"$build/fuzz-build.log" 2>&1 ||
+    { tail -30 "$build/fuzz-build.log"; echo "fuzz/run.sh: build failed" >&2; exit 2; }
+fi
 python3 "$root/fuzz/make_corpus.py" "$build/fuzz" >/dev/null || exit 2
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:allocator_may_return_null=0}"

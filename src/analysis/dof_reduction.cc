@@ -90,9 +90,11 @@ UndampedSystem WithoutDamping(const linearize::LinearSystem& system) {
   }
   const Eigen::MatrixXd k10 = Select(system.K, q1, q0);
   const Eigen::MatrixXd k01 = Select(system.K, q0, q1);
-  const Eigen::MatrixXd ku0 = Select(system.Ku, q0, AllColumns(system.Ku));
   r.K -= k10 * lu.solve(k01);
-  r.Ku -= k10 * lu.solve(ku0);
+  if (system.Ku.cols() > 0) {   // (a solve with no right-hand side is UB in Eigen 3.4)
+    const Eigen::MatrixXd ku0 = Select(system.Ku, q0, AllColumns(system.Ku));
+    r.Ku -= k10 * lu.solve(ku0);
+  }
   return {r, core::SolveStatus::kSuccess, ""};
 }
 

@@ -13,6 +13,7 @@
 #include "railfreq/analysis/critical_speed.h"
 #include "railfreq/analysis/plausible_speed.h"
 #include "railfreq/deck/field_value.h"
+#include "railfreq/timesim/run_limits.h"
 
 namespace railfreq::app {
 
@@ -173,6 +174,10 @@ std::pair<std::string, double> ParseInitial(const std::string& text) {
   }
   if (pos == 0 || pos != text.size() - e - 1 || !std::isfinite(v)) {
     throw std::invalid_argument(fmt::format("--initial: '{}' is not a number (m or rad)", text.substr(e + 1)));
+  }
+  if (std::abs(v) > timesim::kMaxInitialDisplacement) {
+    throw std::invalid_argument(fmt::format("--initial: {:g} is beyond the plausibility limit of {:g} m or rad for an "
+                                            "initial displacement", v, timesim::kMaxInitialDisplacement));
   }
   return {text.substr(0, e), v};
 }

@@ -455,6 +455,7 @@ class DeckReader {
                           previous->second.ToString());
     }
     defined_in_deck_[name] = name_field.where;
+    deck_.params.push_back(name_field);
     if (overrides_.count(name) != 0) return;  // the override wins
     parameters_[name] = Parameter{card.fields[1].text, name_field.where};
   }

@@ -245,9 +245,11 @@ class Builder {
         // Nothing would be left to analyse or integrate (an empty system has no modes,
         // responses or states): refused at the card that removed the last DOF.
         throw deck::DeckError(b.where, "BLOCK", "",
-                              fmt::format("this BLOCK removes the last of the model's {} DOFs: "
-                                          "nothing is left to analyse (unblock at least one)",
-                                          v.num_dofs()));
+                              fmt::format("this BLOCK removes {}: nothing is left to analyse "
+                                          "(unblock at least one)",
+                                          v.num_dofs() == 1 ? std::string("the model's only DOF")
+                                                            : fmt::format("the last of the model's {} DOFs",
+                                                                          v.num_dofs())));
       }
     }
     BuildLabeling();

@@ -36,8 +36,11 @@ contact::Profile ReadProfile(const ProfileContactSource& source, Item item,
   try {
     profile = contact::ReadProfile(path, kind);
   } catch (const contact::ProfileError& e) {
-    throw error(e.file() + (e.line() > 0 ? ":" + std::to_string(e.line()) : "") + ": " +
-                e.message());
+    // file[:line[:column]] as in ProfileError::what(), inside the deck card's message.
+    std::string where = e.file();
+    if (e.line() > 0) where += ":" + std::to_string(e.line());
+    if (e.line() > 0 && e.column() > 0) where += ":" + std::to_string(e.column());
+    throw error(where + ": " + e.message());
   } catch (const std::invalid_argument& e) {
     throw error(path.string() + ": " + e.what());
   }

@@ -5,6 +5,7 @@
 #include <set>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "general_vehicle/internal/analysis_cards.h"
 #include "general_vehicle/internal/contact_card.h"
@@ -33,6 +34,10 @@ using units::Quantity;
 
 constexpr const char* kGround = kGroundBody;
 constexpr int kMaxAssemblyDepth = 16;
+// Assembly instances one deck may expand to: a bogie-and-car train of 100 vehicles has ~400.
+// Without it, two PLACEs per level over 16 levels made 65 536 instances, and an assembly
+// placed within itself was expanded exponentially before the depth check (fuzzing: 100 s).
+constexpr size_t kMaxPlacements = 10000;
 
 // The vehicle cards, before the element kinds and the top-level cards.
 const std::vector<std::string> kVehicleCards = {"BODY", "WHEELSET", "CONTACT"};
@@ -90,11 +95,14 @@ class VehicleDeckParser {
   VehicleInputs Parse() {
     in_.title = deck_.title;
     in_.deck_file = deck_.file;
+    in_.deck_end = deck_.end;
     in_.units = deck_.units;
     const std::vector<Card> top = SplitAssemblies();
     internal::ReadTopLevelCards(top, &in_);
     Scope root;
-    root.bodies = LocalBodies(top, 0);
+    std::vector<std::string> path;
+    size_t placements = 0;
+    root.bodies = LocalBodies(top, &path, &placements);   // checks the whole PLACE tree first
     root.contacts = LocalContacts(top);
     Expand(top, root, 0);
     CheckReferences();
@@ -157,22 +165,47 @@ class VehicleDeckParser {
   }
 
   // Body names defined by a card list (PLACE instances contribute "inst.name").
-  std::set<std::string> LocalBodies(const std::vector<Card>& cards, int depth) const {
+  // The bodies of `cards` and of the assemblies they place, as names relative to them;
+  // `path` holds the assemblies being expanded (outermost first), `placements` counts the
+  // PLACEs followed. A PLACE cycle, a tree deeper than kMaxAssemblyDepth or larger than
+  // kMaxPlacements is an error at its PLACE card.
+  std::set<std::string> LocalBodies(const std::vector<Card>& cards, std::vector<std::string>* path,
+                                    size_t* placements) const {
     std::set<std::string> names;
-    if (depth > kMaxAssemblyDepth) return names;
     for (const Card& c : cards) {
       if ((c.name == "BODY" || c.name == "WHEELSET") && !c.fields.empty() &&
           c.fields[0].key.empty()) {
         names.insert(Upper(c.fields[0].text));
       } else if (c.name == "PLACE" && c.fields.size() >= 3) {
-        auto it = assemblies_.find(Upper(c.fields[0].text));
+        const std::string assembly = Upper(c.fields[0].text);
+        auto it = assemblies_.find(assembly);
         if (it == assemblies_.end()) continue;
-        for (const std::string& n : LocalBodies(it->second.cards, depth + 1)) {
+        CheckPlacement(c, assembly, *path, ++*placements);
+        path->push_back(assembly);
+        for (const std::string& n : LocalBodies(it->second.cards, path, placements)) {
           names.insert(Upper(c.fields[2].text) + "." + n);
         }
+        path->pop_back();
       }
     }
     return names;
+  }
+  void CheckPlacement(const Card& c, const std::string& assembly, const std::vector<std::string>& path,
+                      size_t placements) const {
+    if (std::find(path.begin(), path.end(), assembly) != path.end()) {
+      throw DeckError(c.fields[0].where, c.name, "assembly",
+                      fmt::format("assembly '{}' is placed within itself ({} -> {})", c.fields[0].text,
+                                  fmt::join(path, " -> "), assembly));
+    }
+    if (static_cast<int>(path.size()) >= kMaxAssemblyDepth) {
+      throw DeckError(c.where, c.name, "",
+                      fmt::format("assemblies nested deeper than the limit of {} levels", kMaxAssemblyDepth));
+    }
+    if (placements > kMaxPlacements) {
+      throw DeckError(c.where, c.name, "",
+                      fmt::format("the deck expands to more than {} assembly instances (the limit)",
+                                  kMaxPlacements));
+    }
   }
   static std::set<std::string> LocalContacts(const std::vector<Card>& cards) {
     std::set<std::string> names;
@@ -457,7 +490,9 @@ class VehicleDeckParser {
     inner.offset = s.offset + Eigen::Vector3d(k.RealOr("X", Quantity::kLengthInches, 0.0),
                                               k.RealOr("Y", Quantity::kLengthInches, 0.0),
                                               k.RealOr("Z", Quantity::kLengthInches, 0.0));
-    inner.bodies = LocalBodies(it->second.cards, depth + 1);
+    std::vector<std::string> path = {Upper(pos[0]->text)};   // (cycles: refused by Parse's pass)
+    size_t placements = 0;
+    inner.bodies = LocalBodies(it->second.cards, &path, &placements);
     inner.contacts = LocalContacts(it->second.cards);
     inner.parent = &s;
     Expand(it->second.cards, inner, depth + 1);

@@ -25,9 +25,10 @@ linearize::LinearSystem LinearSystemAt(const GeneralVehicle& vehicle, double spe
   if (static_cast<int>(removed.size()) >= s.num_dofs()) {
     // BLOCK alone cannot get here (BuildGeneralVehicle refuses it at the card).
     throw std::invalid_argument(fmt::format(
-        "--block-wheelsets: every one of the model's {} DOFs is a wheelset DOF or "
-        "blocked: nothing is left to analyse (run without --block-wheelsets)",
-        s.num_dofs()));
+        "--block-wheelsets: {} a wheelset DOF or blocked: nothing is left to analyse "
+        "(run without --block-wheelsets)",
+        s.num_dofs() == 1 ? std::string("the model's only DOF is")
+                          : fmt::format("every one of the model's {} DOFs is", s.num_dofs())));
   }
   if (!removed.empty()) s = analysis::RemoveDofs(s, removed);
   if (reduction.remove_damping) {

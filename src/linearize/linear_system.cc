@@ -14,9 +14,11 @@ FirstOrderSystem FirstOrderForm(const LinearSystem& s) {
   f.A.bottomLeftCorner(n, n) = -s.K;
   f.A.bottomRightCorner(n, n) = -s.C;
   f.B = Eigen::MatrixXd::Zero(2 * n, m);
-  f.B.bottomRows(n) = s.Ku;
   f.B1 = Eigen::MatrixXd::Zero(2 * n, m);
-  f.B1.bottomRows(n) = s.Cu;
+  if (m > 0) {   // a block of a matrix without columns is UB in Eigen 3.4 (null + offset)
+    f.B.bottomRows(n) = s.Ku;
+    f.B1.bottomRows(n) = s.Cu;
+  }
   return f;
 }
 

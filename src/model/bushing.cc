@@ -90,7 +90,7 @@ void ToBodyAxes(const Vehicle& v, const Attachment& a, const ElementState& s, Re
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d column = rot.d[k].transpose() * d;
     eq += column * ta.jq.row(k);
-    eu += column * ta.ju.row(k);
+    if (ta.ju.cols() > 0) eu += column * ta.ju.row(k);   // (no inputs: see vehicle_motion.cc)
     rate += column * ta.v[k];
   }
   r->w.head<3>() = rot.r.transpose() * d;

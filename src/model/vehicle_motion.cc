@@ -121,8 +121,15 @@ PointMotion Vehicle::Motion(const Attachment& point, const ElementState& s,
     p.jq(2, dof) += w;
     p.d[2] += w * (dofs_[dof].static_value + s.q[dof]);
   }
-  p.v = p.jq * s.qd + p.ju * s.ud;
-  if (with_curvature) p.theta_rate = p.aq * s.qd + p.au * s.ud;
+  // Without prescribed inputs ju and au have no columns: Eigen 3.4 forms a row of such a
+  // 3 x 0 product from a null data pointer plus an offset (UB that UBSan reports), so the
+  // empty products are skipped.
+  p.v = p.jq * s.qd;
+  if (s.ud.size() > 0) p.v += p.ju * s.ud;
+  if (with_curvature) {
+    p.theta_rate = p.aq * s.qd;
+    if (s.ud.size() > 0) p.theta_rate += p.au * s.ud;
+  }
   return p;
 }
 

@@ -14,6 +14,7 @@
 #include "railfreq/general_vehicle/vehicle_system.h"
 #include "railfreq/timesim/run_limits.h"
 #include "railfreq/timesim/vehicle_ode.h"
+#include "studies/internal/critical_speed_search.h"
 
 namespace railfreq::studies {
 namespace {
@@ -137,19 +138,23 @@ analysis::CriticalSpeedResult LinearCriticalSpeeds(const general_vehicle::Vehicl
   CriticalRampComparison& c = *c_out;
   analysis::CriticalSpeedOptions& co = *co_out;
   linearize::LinearSystem& critical_sys = *critical_sys_out;   // at V_c: the critical mode's DOFs and mass matrix
-  co.v_min_mps = o.linear_min_mps.value_or(in.has_critical_range ? in.critical_min_mps : 10.0);
-  co.v_max_mps = o.linear_max_mps.value_or(in.has_critical_range ? in.critical_max_mps : 150.0);
-  co.v_step_mps = o.linear_step_mps.value_or(in.has_critical_range ? in.critical_step_mps : 2.0);
-  std::string why;
-  if (!co.IsValid(&why)) throw std::invalid_argument("critical ramp: linear critical-speed range: " + why);
-  co.damping_threshold = 0.0;
-  co.tolerance_mps = in.tolerance_mps;
-  co.max_frequency_hz = in.max_mode_frequency_hz;
-  const analysis::CriticalSpeedResult lin = analysis::FindCriticalSpeed(
-      [&](double v) { return general_vehicle::LinearSystemAt(gv, v); }, co);
-  if (lin.status == analysis::CriticalSpeedStatus::kNumericalFailure) {
-    throw core::NumericalError(core::SolveStatus::kNoConvergence, lin.message);
-  }
+  SpeedRange range;
+  range.min_mps = o.linear_min_mps.value_or(in.has_critical_range ? in.critical_min_mps : 10.0);
+  range.max_mps = o.linear_max_mps.value_or(in.has_critical_range ? in.critical_max_mps : 150.0);
+  range.step_mps = o.linear_step_mps.value_or(in.has_critical_range ? in.critical_step_mps : 2.0);
+  // Errors of the range at its origin: --critical, else the CRITICAL card (the stability
+  // study's checks: the tolerance, the number of speeds, the memory of the scan).
+  const std::string origin = o.linear_min_mps ? "--critical" : "";
+  co = internal::CriticalSpeedSearch(in, range, 0.0, gv.vehicle.num_dofs(), origin);
+  auto checked = [&](analysis::CriticalSpeedResult r) {
+    if (r.status == analysis::CriticalSpeedStatus::kNumericalFailure) {
+      throw core::NumericalError(core::SolveStatus::kNoConvergence, r.message);
+    }
+    if (r.status == analysis::CriticalSpeedStatus::kInvalidOptions) internal::ThrowRangeError(in, origin, r.message);
+    return r;
+  };
+  const analysis::CriticalSpeedResult lin = checked(analysis::FindCriticalSpeed(
+      [&](double v) { return general_vehicle::LinearSystemAt(gv, v); }, co));
   if (lin.found()) {
     c.linear_critical_mps = lin.critical_speed_mps;
     c.linear_frequency_hz = lin.critical_mode.damped_frequency_hz;
@@ -160,11 +165,8 @@ analysis::CriticalSpeedResult LinearCriticalSpeeds(const general_vehicle::Vehicl
                                      co.v_max_mps, analysis::ToString(lin.status)));
   }
   if (deck_linear) {
-    const analysis::CriticalSpeedResult d = analysis::FindCriticalSpeed(
-        [&](double v) { return general_vehicle::LinearSystemAt(*deck_linear, v); }, co);
-    if (d.status == analysis::CriticalSpeedStatus::kNumericalFailure) {
-      throw core::NumericalError(core::SolveStatus::kNoConvergence, d.message);
-    }
+    const analysis::CriticalSpeedResult d = checked(analysis::FindCriticalSpeed(
+        [&](double v) { return general_vehicle::LinearSystemAt(*deck_linear, v); }, co));
     if (d.found()) {
       c.deck_linear_critical_mps = d.critical_speed_mps;
       c.deck_linear_frequency_hz = d.critical_mode.damped_frequency_hz;

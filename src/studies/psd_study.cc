@@ -93,7 +93,7 @@ std::vector<RidePointSpec> RidePoints(const general_vehicle::VehicleInputs& in, 
   }
   if (car < 0) {
     // Located at the first BODY card (the deck's start without any).
-    const deck::SourceLocation where = in.bodies.empty() ? deck::SourceLocation{in.deck_file, 1, 1} : in.bodies[0].where;
+    const deck::SourceLocation where = in.bodies.empty() ? in.deck_end : in.bodies[0].where;
     throw deck::DeckError(where, "BODY", "ROLE",
                           "railfreq-psd rates car-body points: the deck needs a ROLE=CARBODY body or "
                           "RIDEPOINT cards with BODY=");

@@ -35,7 +35,7 @@ constexpr double kZeroRootTol = 1e-8;
 // ζ for printing: round-off of an undamped system (±1e-15) shown as 0.
 double Zeta(double z) { return std::abs(z) < 5e-7 ? 0.0 : z; }
 
-deck::SourceLocation DeckEnd(const general_vehicle::VehicleInputs& in) { return {in.deck_file, 1, 1}; }
+deck::SourceLocation DeckEnd(const general_vehicle::VehicleInputs& in) { return in.deck_end; }
 
 SpeedModes Classify(const std::vector<analysis::Mode>& modes, const std::vector<int>& track_ids,
                     double speed, const Eigen::MatrixXd& mass,

@@ -155,7 +155,7 @@ double Duration(const general_vehicle::VehicleInputs& in, const TimesimOptions& 
   if (o.duration_s) return *o.duration_s;
   if (in.timesim.duration_s > 0.0) return in.timesim.duration_s;
   if (decay) return 8.0 / decay->mode.damped_frequency_hz;
-  throw deck::DeckError({in.deck_file, 1, 1}, "DURATION", "",
+  throw deck::DeckError(in.deck_end, "DURATION", "",
                         "no duration: give a DURATION card (or --duration)");
 }
 

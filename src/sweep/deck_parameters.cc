@@ -1,8 +1,6 @@
 #include "railfreq/sweep/deck_parameters.h"
 
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <string_view>
 
@@ -39,25 +37,13 @@ deck::Deck ReadWith(const std::filesystem::path& deck, const std::vector<Paramet
 
 }  // namespace
 
-std::vector<std::string> DeckParamNames(const std::filesystem::path& deck) {
-  std::vector<std::string> names;
-  std::ifstream in(deck);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream words(line.substr(0, line.find('$')));
-    std::string card, name;
-    if (words >> card >> name && core::Upper(card) == "PARAM") names.push_back(name);
-  }
-  return names;
-}
-
 void CheckDeckUsesParameters(const std::filesystem::path& deck,
                              const std::vector<ParameterRange>& parameters) {
   for (std::size_t k = 0; k < parameters.size(); ++k) {
-    if (!SameCards(ReadWith(deck, parameters, k, "1"), ReadWith(deck, parameters, k, "2"))) {
-      continue;
-    }
-    const std::vector<std::string> names = DeckParamNames(deck);
+    const deck::Deck one = ReadWith(deck, parameters, k, "1");
+    if (!SameCards(one, ReadWith(deck, parameters, k, "2"))) continue;
+    std::vector<std::string> names;   // as written, INCLUDEs followed
+    for (const deck::Field& f : one.params) names.push_back(f.text);
     std::vector<std::string> upper;   // PARAM names are case-insensitive
     for (const std::string& n : names) upper.push_back(core::Upper(n));
     const std::vector<std::string_view> candidates(upper.begin(), upper.end());

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "support/compare_matrices.h"
@@ -41,6 +42,10 @@ TEST(CliParsersTest, InitialAndSpeedRampAreClearErrors) {
   EXPECT_THROW(ParseInitial("WS.y"), std::invalid_argument);
   EXPECT_THROW(ParseInitial("WS.y=abc"), std::invalid_argument);
   EXPECT_EQ(ParseInitial("WS.y=0.002").second, 0.002);
+  // 1 m or rad is the limit (timesim/run_limits.h): 1e300 used to reach the integrator.
+  EXPECT_EQ(ParseInitial("WS.y=-1").second, -1.0);
+  EXPECT_THAT([] { ParseInitial("WS.y=1e300"); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("plausibility limit of 1 m or rad")));
   EXPECT_THROW(ParseSpeedRamp("40"), std::invalid_argument);
   EXPECT_EQ(ParseSpeedRamp("36km/h:20").first, 10.0);
   std::optional<double> t;

@@ -226,6 +226,18 @@ TEST(DeckReaderTest, ParamOverridesWinOverTheDeck) {
   const Deck deck = ParseDeck("PARAM KS 1\nK1 &ks\nK2 &new\n", "d", ".", options);
   EXPECT_EQ(deck.cards[0].fields[0].text, "9");
   EXPECT_EQ(deck.cards[1].fields[0].text, "3");
+  // Deck::params: the deck's PARAM names as written, overridden or not; NEW is not a card.
+  ASSERT_EQ(deck.params.size(), 1u);
+  EXPECT_EQ(deck.params[0].text, "KS");
+  EXPECT_EQ(deck.params[0].where.ToString(), "d:1:7");
+}
+
+TEST(DeckReaderTest, ParamNamesAreListedInTheOrderRead) {
+  const Deck deck = ParseDeck("PARAM kY 1\nK1 &ky\nPARAM lam &KY\n", "d");
+  ASSERT_EQ(deck.params.size(), 2u);
+  EXPECT_EQ(deck.params[0].text, "kY");
+  EXPECT_EQ(deck.params[1].text, "lam");
+  EXPECT_EQ(deck.params[1].where.ToString(), "d:3:7");
 }
 
 TEST(DeckReaderTest, LineMustStartWithACardName) {

@@ -81,6 +81,14 @@ TEST(GeneralVehicleTest, BlockingEveryDofIsALocatedErrorAtTheLastBlock) {
   const GeneralVehicle one = BuildGeneralVehicle(ParseVehicleDeck(
       deck.substr(0, deck.rfind("BLOCK ws yaw")), "one.deck"));
   EXPECT_EQ(LinearSystemAt(one, 30.0).num_dofs(), 1);
+  // A one-DOF model: "the model's only DOF", not "the last of the model's 1 DOFs".
+  const std::string single = "UNITS SI\nBODY car MASS=1000 IXX=1 IYY=1 IZZ=1 DOF=y\n"
+                             "SPRING k A=GROUND B=car KY=1e5\nBLOCK car y\n";
+  const std::string only =
+      testing::DeckErrorOf([&] { BuildGeneralVehicle(ParseVehicleDeck(single, "s.deck")); });
+  EXPECT_NE(only.find("s.deck:4:1: error: BLOCK: this BLOCK removes the model's only DOF: nothing is left"),
+            std::string::npos)
+      << only;
 }
 
 // Robustness #1: --block-wheelsets on a vehicle of wheelsets only leaves no DOF.

@@ -385,14 +385,41 @@ TEST(VehicleDeckTest, ImplausibleElementCoefficientsAreLocatedErrors) {
       {"ROD r A=GROUND B=a K=1e20\n", "d.deck:3:20: error: ROD K: "},
   };
   for (const auto& [card, message] : cases) {
-    const std::string error =
-        testing::DeckErrorOf([&] { ParseVehicleDeck(head + card, "d.deck"); });
+    const std::string text = head + card;   // (a structured binding is not captured in C++17)
+    const std::string error = testing::DeckErrorOf([&] { ParseVehicleDeck(text, "d.deck"); });
     EXPECT_EQ(error.rfind(message, 0), 0u) << card << error;
   }
   EXPECT_EQ(testing::DeckErrorOf([&] {
               ParseVehicleDeck(head + "SPRING s A=GROUND B=a KY=1e-6 KZ=1e12 KX=0\n", "d.deck");
             }),
             "<no error>");
+}
+
+// Fuzzing (vehicle_deck, 2026-12-21): an assembly that PLACEs itself was expanded
+// exponentially (two PLACEs per level) before the depth check, and took 100 s to refuse.
+// Now a PLACE cycle is an error at once, and so is a PLACE tree of more than 10 000 instances.
+TEST(VehicleDeckTest, PlaceCyclesAndExplodingPlaceTreesAreLocatedErrors) {
+  const std::string head = "UNITS SI\nBODY car MASS=1 IXX=1 IYY=1 IZZ=1\n";
+  const std::string cycle = head +
+                            "ASSEMBLY a\nBODY b MASS=1 IXX=1 IYY=1 IZZ=1\nPLACE a AS x\nPLACE a AS y\nEND\n"
+                            "PLACE a AS one\n";
+  EXPECT_EQ(testing::DeckErrorOf([&] { ParseVehicleDeck(cycle, "c.deck"); }),
+            "c.deck:5:7: error: PLACE assembly: assembly 'a' is placed within itself (A -> A)");
+  // Indirect: a places b places a.
+  const std::string indirect = head + "ASSEMBLY a\nPLACE b AS q\nEND\nASSEMBLY b\nPLACE a AS r\nEND\nPLACE a AS s\n";
+  EXPECT_EQ(testing::DeckErrorOf([&] { ParseVehicleDeck(indirect, "c.deck"); }),
+            "c.deck:7:7: error: PLACE assembly: assembly 'a' is placed within itself (A -> B -> A)");
+  // 14 levels of two PLACEs each: 2^15 - 2 = 32 766 instances, no cycle.
+  std::string tree = head + "ASSEMBLY l14\nBODY b MASS=1 IXX=1 IYY=1 IZZ=1\nEND\n";
+  for (int level = 13; level >= 0; --level) {
+    tree += "ASSEMBLY l" + std::to_string(level) + "\nPLACE l" + std::to_string(level + 1) + " AS p\nPLACE l" +
+            std::to_string(level + 1) + " AS q\nEND\n";
+  }
+  tree += "PLACE l0 AS top\n";
+  const std::string big = testing::DeckErrorOf([&] { ParseVehicleDeck(tree, "t.deck"); });
+  EXPECT_NE(big.find("error: PLACE: the deck expands to more than 10000 assembly instances (the limit)"),
+            std::string::npos)
+      << big;
 }
 
 // Every NAME=value and table value is checked after its conversion to SI (units/si_magnitude.h,
@@ -407,8 +434,8 @@ TEST(VehicleDeckTest, ValuesBeyondTheSiMagnitudeLimitsAreLocatedErrors) {
       {"BUMPSTOP s A=GROUND B=a AXIS=y 0.025 0 0.03 1e-310\n", "d.deck:3:45: error: BUMPSTOP value 5: "},
   };
   for (const auto& [card, message] : cases) {
-    const std::string error =
-        testing::DeckErrorOf([&] { ParseVehicleDeck(head + card, "d.deck"); });
+    const std::string text = head + card;   // (a structured binding is not captured in C++17)
+    const std::string error = testing::DeckErrorOf([&] { ParseVehicleDeck(text, "d.deck"); });
     EXPECT_EQ(error.rfind(message, 0), 0u) << card << error;
     EXPECT_NE(error.find("limit of 1e"), std::string::npos) << error;
   }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/program_run.h"
+#include "support/suspended_wheelset.h"
 
 namespace railfreq {
 namespace {
@@ -19,9 +20,7 @@ using testing::Slurp;
 
 const std::string kDeck =
     "UNITS SI\nSPEED 40\nPSD ERRI:high\nPSDFREQ 0.5 40 100\n"
-    "CONTACT cone TYPE=CONICAL LAMBDA=0.2 R0=0.46 L=0.75 F11=7.0e6 F22=6.0e6 F23=0 F33=0\n"
-    "WHEELSET ws MASS=1813 IXX=800 IYY=100 IZZ=1120 CONTACT=cone SPIN=100 DOF=y+yaw\n"
-    "SPRING ky A=GROUND B=ws KY=2.0e6\nSPRING kpsi A=GROUND B=ws KYAW=4.0e6\n"
+    + testing::suspended_wheelset::DeckCards("", "", "100", " F23=0 F33=0") +
     "RIDEPOINT axle BODY=ws X=0 Z=0.46\n";
 
 TEST(PsdProgramTest, OverridesAreUsedAndEveryFileIsWritten) {

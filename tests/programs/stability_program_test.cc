@@ -110,9 +110,7 @@ TEST(StabilityProgramTest, BlockedWheelsetsGiveCarBodyAndBogieModesOnly) {
 std::string WheelsetDeck(const std::string& critical, const std::string& tolerance,
                          const std::string& extra = "", const std::string& speed = "50") {
   return "UNITS SI\nSPEED " + speed + "\n" + critical + "\n" + tolerance +
-         "\nCONTACT cone TYPE=CONICAL LAMBDA=0.2 R0=0.46 L=0.75 F11=7.0e6 F22=6.0e6\n"
-         "WHEELSET ws MASS=1813 IXX=800 IYY=100 IZZ=1120 CONTACT=cone SPIN=0 DOF=y+yaw\n"
-         "SPRING ky A=GROUND B=ws KY=2.0e6\nSPRING kpsi A=GROUND B=ws KYAW=4.0e6\n" + extra;
+         "\n" + testing::suspended_wheelset::DeckCards() + extra;
 }
 
 testing::ProgramRun RunOnDeck(const fs::path& work, const std::string& deck,

@@ -14,6 +14,7 @@
 
 #include "railfreq/studies/stability_quantity.h"
 #include "support/program_run.h"
+#include "support/suspended_wheelset.h"
 
 namespace railfreq {
 namespace {
@@ -284,9 +285,7 @@ TEST(SweepProgramTest, RealEvaluatorDeckErrorAtTheFirstPointExitsTwo) {
 std::string ParamDeck(const std::string& tolerance = "0.01") {
   return "TITLE SUSPENDED WHEELSET WITH PARAMS\nUNITS SI\nSPEED 50\nCRITICAL 10 120 1\n"
          "TOLERANCE " + tolerance + "\nPARAM lam 0.2\nPARAM ky 2.0e6\n"
-         "CONTACT cone TYPE=CONICAL LAMBDA=&lam R0=0.46 L=0.75 F11=7.0e6 F22=6.0e6\n"
-         "WHEELSET ws MASS=1813 IXX=800 IYY=100 IZZ=1120 CONTACT=cone SPIN=0 DOF=y+yaw\n"
-         "SPRING ky A=GROUND B=ws KY=&ky\nSPRING kpsi A=GROUND B=ws KYAW=4.0e6\n";
+         + testing::suspended_wheelset::DeckCards("&lam", "&ky");
 }
 
 // Robustness #10 (1e9 values allocated for 25 s before the point cap), #17 (an unknown name
@@ -315,6 +314,19 @@ TEST(SweepProgramTest, OversizedUnknownOrNonFiniteParametersAreUsageErrors) {
     EXPECT_NE(r.err.find(message), std::string::npos) << args << "\nstderr: " << r.err;
     EXPECT_EQ(Written(s), std::vector<std::string>{"p.deck"}) << args;
   }
+  fs::remove_all(s);
+}
+
+// The list of PARAM names in the message follows INCLUDEs (it read the top-level file only).
+TEST(SweepProgramTest, AnUnusedParameterListsThePARAMsOfIncludedFilesToo) {
+  const fs::path s = Scratch("robust_include_params");
+  std::string deck = ParamDeck();
+  deck.replace(deck.find("PARAM ky 2.0e6\n"), 15, "INCLUDE k.inc\n");
+  WriteText(s / "p.deck", deck);
+  WriteText(s / "k.inc", "PARAM ky 2.0e6\n");
+  const ProgramRun r = Sweep("p.deck --param kx=1,2", s);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("(its PARAM names: lam, ky); did you mean 'ky'?"), std::string::npos) << r.err;
   fs::remove_all(s);
 }
 

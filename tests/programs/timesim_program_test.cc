@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "support/program_run.h"
+#include "support/suspended_wheelset.h"
 
 namespace railfreq {
 namespace {
@@ -19,10 +20,7 @@ using testing::Slurp;
 
 // The suspended wheelset of inputs/stability (closed-form critical speed 64.84 m/s).
 const std::string kWheelset =
-    "UNITS SI\nSPEED 50\nCRITICAL 10 120 1\n"
-    "CONTACT cone TYPE=CONICAL LAMBDA=0.2 R0=0.46 L=0.75 F11=7.0e6 F22=6.0e6\n"
-    "WHEELSET ws MASS=1813 IXX=800 IYY=100 IZZ=1120 CONTACT=cone SPIN=0 DOF=y+yaw\n"
-    "SPRING ky A=GROUND B=ws KY=2.0e6\nSPRING kpsi A=GROUND B=ws KYAW=4.0e6\n";
+    "UNITS SI\nSPEED 50\nCRITICAL 10 120 1\n" + testing::suspended_wheelset::DeckCards();
 
 struct Timed {
   testing::ProgramRun run;

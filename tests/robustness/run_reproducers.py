@@ -3,7 +3,7 @@
 the documented outcome: exit code, a message that names the card/option, and a time bound.
 
 usage: python3 tests/robustness/run_reproducers.py [--bin build/bin] [--shared DIR]
-           [--markdown FILE]
+           [--markdown FILE] [--sanitized]
 Run from the project root. Exit 0 when every case meets its expectation, 1 otherwise, 77
 (skipped) when the reproducer folder is absent. Memory is capped at 3 GB per case
 (RLIMIT_AS) and every case at 20 s, so a regression shows up as a failure, not as a hang.
@@ -24,11 +24,17 @@ SLOW_S = 2.0          # reported as slow in the table
 MEMORY_CAP = 3 << 30  # bytes of address space per case
 
 
+SANITIZED = False     # --sanitized: ASan binaries (their shadow memory needs terabytes of
+                      # address space, so the cap is ASan's hard_rss_limit_mb, not RLIMIT_AS)
+
+
 def cap_memory():
-    resource.setrlimit(resource.RLIMIT_AS, (MEMORY_CAP, MEMORY_CAP))
+    if not SANITIZED:
+        resource.setrlimit(resource.RLIMIT_AS, (MEMORY_CAP, MEMORY_CAP))
 
 
-def run(argv, cwd, timeout=TIME_LIMIT_S, stdin=None):
+def run(argv, cwd, timeout=None, stdin=None):
+    timeout = timeout or TIME_LIMIT_S
     start = time.monotonic()
     try:
         p = subprocess.run(argv, cwd=cwd, stdin=stdin, stdout=subprocess.PIPE,
@@ -154,7 +160,20 @@ def main():
     ap.add_argument("--bin", default="build/bin")
     ap.add_argument("--shared", default="../shared/robustness")
     ap.add_argument("--markdown")
+    ap.add_argument("--sanitized", action="store_true",
+                    help="the programs are an ASan build (ctest --preset asan)")
     a = ap.parse_args()
+    if a.sanitized:
+        global SANITIZED, TIME_LIMIT_S
+        SANITIZED = True
+        # ASan + UBSan run the numerical code ~10x slower (the interrupt case computes for
+        # ~3 s in a release build before it writes): the time bound, not the goal, scales.
+        TIME_LIMIT_S *= 8
+        # The same 3 GB, enforced by ASan; a refused allocation throws std::bad_alloc as it
+        # does under RLIMIT_AS (allocator_may_return_null), instead of aborting.
+        os.environ["ASAN_OPTIONS"] = (os.environ.get("ASAN_OPTIONS", "") +
+                                      f":hard_rss_limit_mb={MEMORY_CAP >> 20}"
+                                      ":allocator_may_return_null=1").lstrip(":")
     B, I, R = os.path.abspath(a.bin), os.path.abspath("inputs"), os.path.abspath(a.shared)
     if not os.path.isdir(R):
         print(f"skipped: no reproducer folder {R}")

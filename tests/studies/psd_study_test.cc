@@ -18,6 +18,7 @@
 #include "support/compare_matrices.h"
 #include "support/deck_error.h"
 #include "support/program_run.h"
+#include "support/suspended_wheelset.h"
 
 namespace railfreq::studies {
 namespace {
@@ -116,9 +117,7 @@ TEST(PsdPresetTest, LateralResponseEqualsTheHandDerivedSuspendedWheelset) {
                f22 = 6e6, ky = 2e6, kpsi = 4e6, v = 40;
   const std::string deck =
       "UNITS SI\nSPEED 40\nPSD ERRI:high\nPSDFREQ 0.5 40 300\n"
-      "CONTACT cone TYPE=CONICAL LAMBDA=0.2 R0=0.46 L=0.75 F11=7.0e6 F22=6.0e6 F23=0 F33=0\n"
-      "WHEELSET ws MASS=1813 IXX=800 IYY=100 IZZ=1120 CONTACT=cone SPIN=100 DOF=y+yaw\n"
-      "SPRING ky A=GROUND B=ws KY=2.0e6\nSPRING kpsi A=GROUND B=ws KYAW=4.0e6\n"
+      + testing::suspended_wheelset::DeckCards("", "", "100", " F23=0 F33=0") +
       "RIDEPOINT axle BODY=ws X=0 Z=0.46\n";
   const PsdRun run = RunDeck(deck);
   ASSERT_EQ(run.applied.size(), 2u);   // alignment, cross-level (no vertical DOF)

@@ -16,6 +16,7 @@
 #include "railfreq/tsc/lateral/lateral_deck.h"
 #include "railfreq/tsc/lateral/lateral_program.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
+#include "support/deck_error.h"
 #include "support/suspended_wheelset.h"
 
 namespace railfreq::studies {
@@ -95,6 +96,14 @@ TEST(StabilityPresetTest, SuspendedWheelsetDeckFindsTheHurwitzCriticalSpeed) {
   EXPECT_NEAR(run.critical->critical_speed_mps, v_hurwitz, 1e-3 * v_hurwitz);   // 0.1 %
   EXPECT_NEAR(run.critical->critical_speed_mps, v_hurwitz, 0.01);               // the tolerance
   EXPECT_EQ(run.critical_label, "wheelset 1 kinematic (hunting)");
+}
+
+// A vehicle with contact and no SPEED card: reported where a missing card is, at the last
+// line of the deck (as the schema's "missing required card"), not at line 1.
+TEST(StabilityPresetTest, NoDesignSpeedIsReportedAtTheEndOfTheDeck) {
+  const std::string deck = "UNITS SI\nCRITICAL 10 120 1\n" + testing::suspended_wheelset::DeckCards();
+  EXPECT_EQ(testing::DeckErrorOf([&] { RunStability(general_vehicle::ParseVehicleDeck(deck, "w.deck"), {}); }),
+            "w.deck:6:1: error: SPEED: no design speed: give a SPEED card or --speed");
 }
 
 // Wheelsets blocked, dampers removed: the in-phase bounce of the car body (32 t on 4 air

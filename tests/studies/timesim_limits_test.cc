@@ -80,8 +80,20 @@ TEST(TimesimLimitsTest, ImplausibleSpeedsOfTheCommandLineAreRefused) {
   EXPECT_EQ(OptionError("", s), "--speed: 1001 m/s is beyond the plausibility limit of 1000 m/s");
 }
 
+TEST(TimesimLimitsTest, InitialDisplacementsBeyondOneMetreOrRadianAreLocated) {
+  // Before: INITIAL ws.y 1e300 (or --initial ws.y=1e300) overflowed the first step: exit 3
+  // from the integrator instead of an input error. The same check holds for STATIC.
+  EXPECT_EQ(DeckError("DURATION 1\nINITIAL ws.y 1e300\n"),
+            "t.deck:7:14: error: INITIAL value 2: 1e+300 m is beyond the plausibility limit of 1 m for "
+            "an initial displacement");
+  EXPECT_EQ(DeckError("DURATION 1\nINITIAL ws.y 0.001 ws.yaw -2\n"),
+            "t.deck:7:27: error: INITIAL value 4: -2 rad is beyond the plausibility limit of 1 rad for "
+            "an initial displacement");
+  EXPECT_EQ(DeckError("DURATION 1\nSTATIC ws.y 5\n").substr(0, 34), "t.deck:7:13: error: STATIC value 2");
+}
+
 TEST(TimesimLimitsTest, NoDurationIsADeckError) {
-  EXPECT_EQ(DeckError(""), "t.deck:1:1: error: DURATION: no duration: give a DURATION card (or --duration)");
+  EXPECT_EQ(DeckError(""), "t.deck:5:1: error: DURATION: no duration: give a DURATION card (or --duration)");
 }
 
 TEST(TimesimLimitsTest, RampCardErrorsAreLocated) {
@@ -90,6 +102,25 @@ TEST(TimesimLimitsTest, RampCardErrorsAreLocated) {
             "t.deck:6:6: error: RAMP VMAX: 1e50 (1e+50 m/s) is beyond the plausibility limit of 1000 m/s");
   EXPECT_NE(DeckError("RAMP VMAX=60 VUP=60\n").find("t.deck:6:14: error: RAMP VUP: VUP (60) must be below VMAX"),
             std::string::npos);
+}
+
+TEST(TimesimLimitsTest, RampLinearRangeErrorsAreLocatedAtTheirOrigin) {
+  // Before: "critical ramp: linear critical-speed range: …" without a location, and a scan
+  // too large for memory became a warning. Now the stability study's checks, at the card
+  // (the deck reader's own check of CRITICAL comes first)…
+  EXPECT_EQ(DeckError("CRITICAL 10 120 1e-4\nRAMP VMAX=60 VMIN=20 VUP=50\n"),
+            "t.deck:6:17: error: CRITICAL dV: the step dV = 0.0001 m/s gives 1.1e+06 speeds from V1 to "
+            "V2, above the limit of 100000 speeds: use a coarser step");
+  EXPECT_NE(DeckError("CRITICAL 10 120 1\nTOLERANCE 1e-14\nRAMP VMAX=60 VMIN=20 VUP=50\n")
+                .find("t.deck:7:11: error: TOLERANCE value: 1e-14 m/s is below what double precision"),
+            std::string::npos);
+  // … or at the option.
+  TimesimOptions o;
+  o.ramp.linear_min_mps = 10.0;
+  o.ramp.linear_max_mps = 120.0;
+  o.ramp.linear_step_mps = 1e-4;
+  EXPECT_EQ(OptionError("RAMP VMAX=60 VMIN=20 VUP=50\n", o).rfind("--critical: the step 0.0001 m/s gives", 0), 0u)
+      << OptionError("RAMP VMAX=60 VMIN=20 VUP=50\n", o);
 }
 
 TEST(TimesimLimitsTest, RampRecordsBeyondTheLimitNameTheRampCard) {

@@ -9,6 +9,8 @@
 /// Routh–Hurwitz boundary a3 a2 a1 = a1² a4 + a3² a0 of a4 s⁴ + … + a0; with x = 1/V²,
 /// a3 = P3 √x, a1 = P1 √x, a2 = A2 + A B x, it is linear in x.
 #include <cmath>
+#include <sstream>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -35,6 +37,25 @@ inline double HurwitzCriticalSpeed() {
   const double a4 = kMass * kYawInertia;
   const double x = (p1 * p1 * a4 + p3 * p3 * a0 - p3 * p1 * a2) / (p3 * p1 * a * b);
   return 1.0 / std::sqrt(x);
+}
+
+/// The wheelset's cards of a UNITS SI general deck, four lines (CONTACT cone, WHEELSET ws,
+/// SPRING ky, SPRING kpsi) made from the constants above, so that a deck and the closed form
+/// cannot drift apart. `lambda` and `ky` may be &PARAM references; `spin` is the WHEELSET's
+/// SPIN= (0: no spin creep); `contact_extra` adds fields to the CONTACT card (" F23=0").
+inline std::string DeckCards(const std::string& lambda = "", const std::string& ky = "",
+                             const std::string& spin = "0", const std::string& contact_extra = "") {
+  std::ostringstream d;
+  d.precision(17);
+  d << "CONTACT cone TYPE=CONICAL LAMBDA=";
+  if (lambda.empty()) d << kLambda; else d << lambda;
+  d << " R0=" << kR0 << " L=" << kL << " F11=" << kF11 << " F22=" << kF22 << contact_extra << "\n"
+    << "WHEELSET ws MASS=" << kMass << " IXX=800 IYY=100 IZZ=" << kYawInertia
+    << " CONTACT=cone SPIN=" << spin << " DOF=y+yaw\n"
+    << "SPRING ky A=GROUND B=ws KY=";
+  if (ky.empty()) d << kKy; else d << ky;
+  d << "\nSPRING kpsi A=GROUND B=ws KYAW=" << kKpsi << "\n";
+  return d.str();
 }
 
 }  // namespace railfreq::testing::suspended_wheelset

@@ -125,6 +125,9 @@ struct VehicleTimesimInput {
 struct VehicleInputs {
   std::string title;
   std::string deck_file;
+  /// Where an error about the deck as a whole ("no SPEED card") is reported: the last line
+  /// of the top-level file, column 1, as the schema's missing cards (deck::Deck::end).
+  deck::SourceLocation deck_end;
   units::UnitSystem units = units::UnitSystem::kSi;
   double gravity_mps2 = 9.81;                 ///< GRAVITY
   /// EQUILIBRIUM ON|OFF (--no-gravity): build the vehicle at its static equilibrium under

@@ -9,15 +9,11 @@
 
 namespace railfreq::sweep {
 
-/// The names of the PARAM cards of the deck file itself (not of its INCLUDEs), as written,
-/// in deck order: for messages.
-std::vector<std::string> DeckParamNames(const std::filesystem::path& deck);
-
 /// Each parameter must change the deck: read with deck::ReadDeck (INCLUDEs followed) once
 /// with the value "1" and once with "2" for it (the other parameters at their first
 /// values), some card must differ. A PARAM that no field references counts as unused.
-/// @throws std::invalid_argument "error: --param NAME: …" naming the deck's PARAM names and
-///         the nearest one (deck::SuggestName); deck::DeckError if the deck does not read.
+/// @throws std::invalid_argument "error: --param NAME: …" naming the PARAM names of the deck
+///         and its INCLUDEs (deck::Deck::params) and the nearest one (deck::SuggestName); deck::DeckError if the deck does not read.
 void CheckDeckUsesParameters(const std::filesystem::path& deck,
                              const std::vector<ParameterRange>& parameters);
 

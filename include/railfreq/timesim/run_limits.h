@@ -20,6 +20,12 @@ constexpr double kMaxSpeedMps = analysis::kMaxPlausibleSpeedMps;
 /// (SHIFT AMPLITUDE=) puts the track beside the vehicle.
 constexpr double kMaxShiftAmplitudeM = 0.1;
 
+/// 1 m or 1 rad: the largest initial displacement (INITIAL, STATIC, --initial). A hunting
+/// wheelset reaches ~10 mm, a car body on its secondary springs ~0.2 m; beyond 1 m or 1 rad
+/// the start is not a vehicle on a track (1e300 overflowed the first step and ended in an
+/// integrator failure, exit 3, instead of an input error).
+constexpr double kMaxInitialDisplacement = 1.0;
+
 /// 1e6 m (or rad, m/s, rad/s): a state component beyond this (in an accepted step or a
 /// trial state of CVODE's Newton iteration) is a blow-up, not vehicle motion: a hunting
 /// wheelset without flange contact reaches ~1 m, a wheel's spin rate ~650 rad/s at 300 m/s.

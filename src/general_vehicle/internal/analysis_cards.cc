@@ -249,6 +249,16 @@ class TopLevelReader {
       const bool rotation = axis == "roll" || axis == "pitch" || axis == "yaw";
       const double si =
           rotation ? *v : units::ToSi(Quantity::kLengthInches, in_.units, *v, in_.gravity_mps2);
+      if (!(std::abs(si) <= timesim::kMaxInitialDisplacement)) {
+        throw DeckError(value.where, c.name, fmt::format("value {}", i + 2),
+                        fmt::format("{:g} {} is beyond the plausibility limit of {:g} {} for an initial "
+                                    "displacement", *v, rotation ? "rad" : units::DeckUnitName(Quantity::kLengthInches, in_.units),
+                                    rotation ? timesim::kMaxInitialDisplacement
+                                             : units::FromSi(Quantity::kLengthInches, in_.units,
+                                                             timesim::kMaxInitialDisplacement,
+                                                             in_.gravity_mps2),
+                                    rotation ? "rad" : units::DeckUnitName(Quantity::kLengthInches, in_.units)));
+      }
       out->push_back({name.text, si, name.where});
     }
   }

@@ -17,7 +17,7 @@ void ThrowRangeError(const general_vehicle::VehicleInputs& in, const std::string
                      const std::string& message) {
   if (!option.empty()) throw std::invalid_argument(fmt::format("{}: {}", option, message));
   deck::SourceLocation where = in.critical_step_where;
-  if (where.file.empty()) where = {in.deck_file, 1, 1};
+  if (where.file.empty()) where = in.deck_end;
   throw deck::DeckError(where, "CRITICAL", "dV", message);
 }
 
@@ -41,7 +41,7 @@ analysis::CriticalSpeedOptions CriticalSpeedSearch(const general_vehicle::Vehicl
         "least {:g} m/s ({:g} x the highest speed)",
         o.tolerance_mps, o.v_max_mps, min_tolerance, analysis::kMinRelativeCriticalTolerance);
     deck::SourceLocation where = in.tolerance_where;
-    if (where.file.empty()) where = {in.deck_file, 1, 1};
+    if (where.file.empty()) where = in.deck_end;
     throw deck::DeckError(where, "TOLERANCE", "value", why);
   }
   const double points = analysis::CriticalScanPointCount(o);

@@ -794,18 +794,18 @@ TEST(LateralDeckTest, UnreadableOrMalformedProfileIsLocatedAtItsCard) {
                                          "RPROF lateral_crown_rail.txt\n")),
             "d:49:7: error: WPROF path: cannot read the wheel profile: " +
                 DataPath("no_such_wheel.txt") + ": cannot open: No such file or directory");
-  // A malformed file: the profile reader's message with the file and line inside it.
+  // A malformed file: the profile reader's message with the file, line and column (of "abc") inside it.
   const std::string bad = ProfileError(ProfileDeck("", "WPROF lateral_cone20_wheel.txt\n"
                                                        "RPROF   lateral_bad_profile.txt\n"));
   EXPECT_EQ(bad.rfind("d:50:9: error: RPROF path: cannot read the rail profile: " +
-                          DataPath("lateral_bad_profile.txt") + ":3: ",
+                          DataPath("lateral_bad_profile.txt") + ":3:5: ",
                       0),
             0u)
       << bad;
   // The left-side cards too.
   const std::string left = ProfileError(ProfileDeck("RPROFL lateral_bad_profile.txt\n"));
   EXPECT_EQ(left.rfind("d:51:8: error: RPROFL path: cannot read the rail profile: " +
-                           DataPath("lateral_bad_profile.txt") + ":3: ",
+                           DataPath("lateral_bad_profile.txt") + ":3:5: ",
                        0),
             0u)
       << left;
