@@ -114,7 +114,11 @@ TrackSpec ParseTrackSpec(const std::string& text) {
     if (args.size() != 2 && args.size() != 3) Fail(text, "POWER:C:n[:n|omega]", form_text);
     spec.c = Number(text, "a number C >= 0", args[0]);
     if (spec.c < 0.0) Fail(text, "a number C >= 0", args[0]);
-    spec.exponent = Number(text, "an exponent n", args[1]);
+    // Measured track PSDs fall as n^-2..n^-4; an exponent of 2.1e49 made n^-k over the
+    // wavelengths 1 mm..10 km 0 or inf and the realisation NaN (fuzzing, track_spectrum,
+    // 2026-12-21). A large C overflows as a numerical error of the run (psd_limits_test).
+    spec.exponent = Number(text, "an exponent n with |n| <= 10", args[1]);
+    if (std::abs(spec.exponent) > 10.0) Fail(text, "an exponent n with |n| <= 10", args[1]);
     if (args.size() == 3) {
       const std::string u = Lower(args[2]);
       if (u == "n") {

@@ -11,6 +11,7 @@
 
 #include "railfreq/core/text.h"
 #include "railfreq/deck/field_value.h"
+#include "railfreq/units/si_magnitude.h"
 
 namespace railfreq::sweep {
 namespace {
@@ -51,6 +52,13 @@ bool IsParamName(const std::string& name) {
 double Number(const std::string& name, const std::string& range, const std::string& text) {
   const std::optional<double> v = deck::ParseReal(text);
   if (!v || !std::isfinite(*v)) Fail(name, range, fmt::format("bad number '{}'", text));
+  // The deck's own bound on a value (units/si_magnitude.h): a swept value beyond it would be
+  // refused in the deck anyway, and a:b:n interpolates (a (m − k) + b k) / m, which
+  // overflowed to inf for b = 1e308 (fuzzing, cli_values, 2026-12-21).
+  if (std::abs(*v) > units::kMaxSiMagnitude) {
+    Fail(name, range, fmt::format("{} is beyond the limit of {:g} on the magnitude of a deck value", text,
+                                  units::kMaxSiMagnitude));
+  }
   return *v;
 }
 

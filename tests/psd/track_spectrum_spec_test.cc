@@ -160,6 +160,9 @@ TEST(TrackSpectrumSpec, ParseErrorMessages) {
             "track spec 'POWER:abc:2': expected a number C >= 0, got 'abc'");
   EXPECT_EQ(ParseError("POWER:-1:2"),
             "track spec 'POWER:-1:2': expected a number C >= 0, got '-1'");
+  // Fuzzing (2026-12-21): POWER:2:2.1e49 made the realisation NaN; |n| <= 10 (tracks: 2..4).
+  EXPECT_EQ(ParseError("POWER:2:2.1e49"),
+            "track spec 'POWER:2:2.1e49': expected an exponent n with |n| <= 10, got '2.1e49'");
   EXPECT_EQ(ParseError("POWER:1:2:f"),
             "track spec 'POWER:1:2:f': expected the PSD variable n (per cycle/m) or omega (per "
             "rad/m), got 'f'");

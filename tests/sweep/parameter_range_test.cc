@@ -77,6 +77,13 @@ TEST(ParameterRangeTest, ErrorsNameTheParameterAndTheText) {
   EXPECT_EQ(RangeError("K1", "1:x:5"), "--param K1=1:x:5: bad number 'x'");
   EXPECT_EQ(RangeError("K1", "1:1e999:5"), "--param K1=1:1e999:5: bad number '1e999'");
   EXPECT_EQ(RangeError("K1", "1,abc"), "--param K1=1,abc: bad number 'abc'");
+  // Fuzzing (cli_values, 2026-12-21): 0:1e308:4 interpolated b k = 2e308 = inf. A value beyond
+  // the deck's magnitude bound 1e100 is refused, in a range and in a list.
+  EXPECT_EQ(RangeError("K1", "0:01e308:4"),
+            "--param K1=0:01e308:4: 01e308 is beyond the limit of 1e+100 on the magnitude of a deck value");
+  EXPECT_EQ(RangeError("K1", "1,-2e100"),
+            "--param K1=1,-2e100: -2e100 is beyond the limit of 1e+100 on the magnitude of a deck value");
+  EXPECT_EQ(ParseRange("K1", "0:1e100:3").values.back(), 1e100);
   EXPECT_EQ(RangeError("K1", "1:2:0"), "--param K1=1:2:0: number of values 0 is less than 1");
   EXPECT_EQ(RangeError("K1", "1:2:-3"), "--param K1=1:2:-3: number of values -3 is less than 1");
   EXPECT_EQ(RangeError("K1", "1:2:2.5"),
