@@ -62,6 +62,11 @@ Profile::Profile(std::vector<double> y_m, std::vector<double> z_m,
           "{}: y must be strictly increasing, but y[{}] = {} m follows y[{}] = {} m",
           Label(name_), i, y_[i], i - 1, y_[i - 1]));
     }
+    if (i > 0 && !(y_[i] - y_[i - 1] >= kMinProfileStepM)) {
+      throw std::invalid_argument(fmt::format(
+          "{}: y[{}] = {} m lies only {} m after y[{}] = {} m, closer than {} m",
+          Label(name_), i, y_[i], y_[i] - y_[i - 1], i - 1, y_[i - 1], kMinProfileStepM));
+    }
   }
   const std::size_t n = y_.size();
   std::vector<double> h(n - 1), s(n - 1);
@@ -185,6 +190,16 @@ VisiblePart VisibleProfilePart(const std::vector<double>& y_in, const std::vecto
     std::reverse(out.y_m.begin(), out.y_m.end());
     std::reverse(out.z_m.begin(), out.z_m.end());
     std::reverse(out.index.begin(), out.index.end());
+  }
+  for (std::size_t k = 1; k < out.y_m.size(); ++k) {
+    const double step = out.y_m[k] - out.y_m[k - 1];
+    if (step >= kMinProfileStepM) continue;
+    throw ProfileShapeError(
+        fmt::format("the point y = {:g} mm lies only {:g} mm in y from its neighbour y = {:g} mm, "
+                    "closer than {:g} mm: the slope between them is not defined to double "
+                    "precision (a rounding artefact or a corrupt file?)",
+                    out.y_m[k] * 1e3, step * 1e3, out.y_m[k - 1] * 1e3, kMinProfileStepM * 1e3),
+        out.index[k], -1);
   }
   // The dropped points must be hidden behind the kept curve.
   const Profile kept(out.y_m, out.z_m, ProfileInterpolation::kLinear);

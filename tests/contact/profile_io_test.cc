@@ -98,6 +98,27 @@ TEST(ProfileIoTest, NonFiniteValuesAreLocatedWithTheirColumn) {
   EXPECT_EQ(ErrorOf("1 2\n3 1e999\n"), "w.dat:2:3: error: z value \"1e999\" is not a finite number");
 }
 
+TEST(ProfileIoTest, StepBelowDoublePrecisionIsLocatedAtItsLine) {
+  // The fuzz find profile_nan_height_denormal_y: y = -4.37e-307 m next to y = 0 gave a NaN
+  // height (chord slope overflowing). Refused at the second point's line, with both values.
+  const std::string text = "0 0\n-4.37e-304 0.001\n-1 0.05\n-2 0.1\n";
+  const ProfilePoints points = ParseTwoColumnProfile(text, "w.dat");
+  try {
+    MakeProfile(points, ProfileKind::kWheel);
+    ADD_FAILURE() << "no error";
+  } catch (const ProfileError& e) {
+    const std::string m = e.what();
+    EXPECT_TRUE(Contains(m, "w.dat:")) << m;
+    EXPECT_TRUE(e.line() == 1 || e.line() == 2) << m;  // one of the two points
+    EXPECT_TRUE(Contains(m, "closer than 1e-07 mm")) << m;
+    EXPECT_TRUE(Contains(m, "-4.37e-304 mm")) << m;
+  }
+  // 1e-6 mm (a file's last decimal) is a step, not an error.
+  EXPECT_NO_THROW(MakeProfile(ParseTwoColumnProfile("-2 0.1\n-1 0.05\n0 0\n0.000001 0\n",
+                                                    "w.dat"),
+                              ProfileKind::kWheel));
+}
+
 // A SIMPACK wheel file with the given units.len.f and points.
 std::string Simpack(const std::string& len_f, const std::string& points) {
   return "header.begin\n  version = 1\n  type = 1\nheader.end\nspline.begin\n  units.len.f = " +

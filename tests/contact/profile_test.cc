@@ -97,6 +97,11 @@ TEST(ProfileTest, RejectsBadKnotsAndOutOfRange) {
   EXPECT_THROW(Profile({0.0, 1.0}, {0.0}), std::invalid_argument);
   EXPECT_THROW(Profile({0.0, 0.0, 1.0}, {0.0, 1.0, 2.0}), std::invalid_argument);
   EXPECT_THROW(Profile({0.0, NAN}, {0.0, 1.0}), std::invalid_argument);
+  // Knots closer than kMinProfileStepM: the chord slope 1/4e-307 overflows (the fuzz find
+  // fuzz/regressions/profile/profile_nan_height_denormal_y gave a NaN height from it).
+  EXPECT_THROW(Profile({-4.37e-307, 0.0, 0.01}, {0.0, 1e-3, 2e-3}), std::invalid_argument);
+  EXPECT_THROW(Profile({0.0, 0.5e-10, 0.01}, {0.0, 0.0, 1e-3}), std::invalid_argument);
+  EXPECT_NO_THROW(Profile({0.0, 1e-9, 0.01}, {0.0, 1e-6, 1e-3}));  // 1 nm: a file's resolution
   const Profile p({0.0, 1.0}, {0.0, 1.0});
   EXPECT_THROW(p.Height(1.0 + 1e-12), std::out_of_range);
   EXPECT_THROW(p.Height(-1e-12), std::out_of_range);

@@ -50,12 +50,18 @@ struct ProfileSample {
   double second_derivative = 0.0;   ///< d²z/dy², 1/m
 };
 
+/// Smallest step y_{k+1} − y_k between knots, m (0.1 nm). Files give coordinates to at most
+/// 1e-6 mm (1 nm); a smaller step is a rounding artefact or a corrupt file, and its chord
+/// slope (Δz/Δy up to 0.5 m / 1e-300 m) overflows the cubic coefficients to inf and NaN.
+inline constexpr double kMinProfileStepM = 1e-10;
+
 class Profile {
  public:
   /// An empty profile (no knots); only assignment and empty() are meaningful.
   Profile() = default;
 
-  /// @param y_m, z_m   knots in metres, same length ≥ 2, y strictly increasing, all finite.
+  /// @param y_m, z_m   knots in metres, same length ≥ 2, all finite, y increasing by at least
+  ///                   kMinProfileStepM from knot to knot.
   /// @param name       for messages, e.g. the file name.
   /// @throws std::invalid_argument otherwise (naming the offending index).
   Profile(std::vector<double> y_m, std::vector<double> z_m,
@@ -130,7 +136,8 @@ class ProfileShapeError : public std::invalid_argument {
 
 /// @throws ProfileShapeError if a dropped point is not hidden (the curve is not a function
 ///         of y where it can be touched), if the extreme point lies on a vertical segment,
-///         if fewer than 2 points remain, or on non-finite input.
+///         if fewer than 2 points remain, if two kept points lie closer than
+///         kMinProfileStepM in y, or on non-finite input.
 VisiblePart VisibleProfilePart(const std::vector<double>& y_m, const std::vector<double>& z_m,
                                bool rail);
 

@@ -95,7 +95,6 @@ const std::vector<std::string> kLateralLines = {
     "ATAG 0 0 0 0 0 0 1 0 1 0 0 0 0 0 0",       // 47
     "PRINT T",                                  // 48
 };
-constexpr int kLastLine = 48;
 
 // The reference deck with the lines of the cards in `replace` replaced (line numbers kept;
 // "$" drops a card), plus `extra` lines at the end (line 49 on).
