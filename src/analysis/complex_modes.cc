@@ -117,9 +117,11 @@ ModesResult Reduced(const linearize::LinearSystem& s) {
     result.message = "eigenvalue iteration (real Schur) did not converge";
     return result;
   }
+  // eigenvectors() assembles the whole complex matrix from the real Schur vectors: once.
+  const Eigen::MatrixXcd vectors = es.eigenvectors();
   for (int k = 0; k < ns; ++k) {
     Eigen::VectorXcd shape = Eigen::VectorXcd::Zero(n);
-    const Eigen::VectorXcd v = es.eigenvectors().col(k);
+    const auto v = vectors.col(k);
     for (int i = 0; i < n1; ++i) shape[massive[i]] = v[i];
     for (int i = 0; i < n0; ++i) shape[massless[i]] = v[2 * n1 + i];
     result.modes.push_back(MakeMode(es.eigenvalues()[k], shape, s));

@@ -1,6 +1,7 @@
 #include "app/stability_command.h"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -18,6 +19,7 @@
 #include "railfreq/analysis/plausible_speed.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/core/atomic_output.h"
+#include "railfreq/core/phase_timings.h"
 #include "railfreq/report/stability_report.h"
 #include "railfreq/studies/stability_report_builder.h"
 #include "railfreq/studies/stability_study.h"
@@ -52,6 +54,8 @@ void AddOptions(CLI::App& app, StabilityArgs* a) {
 }
 
 int Run(const StabilityArgs& a) {
+  const auto start = std::chrono::steady_clock::now();
+  core::PhaseTimings read_timing;
   studies::StabilityOptions options;
   if (a.speed && *a.speed > analysis::kMaxPlausibleSpeedMps) {
     throw std::invalid_argument(fmt::format("--speed: {:g} m/s is above the plausibility "
@@ -67,14 +71,17 @@ int Run(const StabilityArgs& a) {
   const bool embedded = a.deck.empty();
   const std::string stem = embedded ? std::string(kStabilityDefaultDeckName)
                                     : std::filesystem::path(a.deck).stem().string();
-  general_vehicle::VehicleInputs inputs =
-      embedded ? ReadStabilityDefaultDeck() : general_vehicle::ReadVehicleDeck(a.deck);
+  general_vehicle::VehicleInputs inputs = read_timing.Time("setup", [&] {
+    return embedded ? ReadStabilityDefaultDeck() : general_vehicle::ReadVehicleDeck(a.deck);
+  });
   if (a.no_gravity) inputs.static_equilibrium = false;
   if (options.critical && !a.critical.empty() &&
       std::count(a.critical.begin(), a.critical.end(), ':') == 1) {
     options.critical->step_mps = inputs.has_critical_range ? inputs.critical_step_mps : 1.0;
   }
-  const studies::StabilityRun run = studies::RunStability(inputs, options);
+  studies::StabilityRun run = studies::RunStability(inputs, options);
+  run.timings.Add("setup", read_timing.Seconds("setup"));
+  core::ScopedPhase output_phase(&run.timings, "output");
   studies::PrintStabilityReport(std::cout, run);
   for (const std::string& w : run.warnings) {
     fmt::print(std::cerr, "railfreq-stability: warning: {}\n", w);
@@ -89,11 +96,15 @@ int Run(const StabilityArgs& a) {
       fmt::print(std::cout, "  {:<92} {:>8} {:>12} {:>10}\n", row[0], row[1], row[2], row[3]);
     }
   }
-  std::vector<core::OutputFile> files = studies::StabilityOutputFiles(run);
   std::string report_path = a.report;
   if (report_path.empty() && (embedded || !a.time_domain.empty())) report_path = (dir / "stability_report.html").string();
   std::vector<core::StandaloneFile> report_file;
   if (!report_path.empty()) report_file.push_back({report_path, report::RenderStabilityReportHtml(html)});
+  // results.json's timings_s: "output" up to here (report, plots and CSV are built below,
+  // the writing after); "total" from the start of the run.
+  output_phase.Stop();
+  run.timings.Add("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  std::vector<core::OutputFile> files = studies::StabilityOutputFiles(run);
   core::WriteOutputFiles(files, dir, report_file);   // all or nothing: the directory and the report
   fmt::print(std::cout, "\nSUMMARY: {} modes, {} real roots at {:.4g} m/s; {} speeds swept; "
                         "outputs in {}/{}\n",

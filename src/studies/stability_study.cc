@@ -147,7 +147,7 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
   StabilityRun run;
   run.inputs = inputs;
   run.options = options;
-  run.model = general_vehicle::BuildGeneralVehicle(inputs);
+  run.model = run.timings.Time("setup", [&] { return general_vehicle::BuildGeneralVehicle(inputs); });
   run.warnings = run.model.linearisation_notes;   // what the linearisation makes of FRICTION, DAMPER
   run.threshold = options.threshold.value_or(inputs.damping_threshold);
   const bool has_contact = !run.model.wheelset_dofs.empty() && !options.block_wheelsets;
@@ -161,7 +161,10 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
     throw deck::DeckError(DeckEnd(inputs), "SPEED", "",
                           "no design speed: give a SPEED card or --speed");
   }
-  run.system = general_vehicle::LinearSystemAt(run.model, run.design_speed_mps, options.Reduction());
+  run.system = run.timings.Time("linearisation", [&] {
+    return general_vehicle::LinearSystemAt(run.model, run.design_speed_mps, options.Reduction());
+  });
+  core::ScopedPhase eigen_phase(&run.timings, "eigen");
   const analysis::ModeLabeling labeling = general_vehicle::LabelingFor(run.model, run.system);
   const analysis::ModesResult modes = analysis::ComputeModes(run.system);
   if (!modes.ok()) {
@@ -170,6 +173,7 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
                                                run.design_speed_mps, modes.message));
   }
   run.design = Classify(modes.modes, {}, run.design_speed_mps, run.system.M, labeling);
+  eigen_phase.Stop();
   if (options.block_wheelsets) {
     run.notes.push_back(
         "Wheelsets blocked (their DOFs eliminated, the limit of very stiff springs to the "
@@ -211,7 +215,9 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
     }
     return res;
   };
-  run.critical = search(*run.critical_range, critical_origin);
+  run.critical = run.timings.Time("critical_speed",
+                                  [&] { return search(*run.critical_range, critical_origin); });
+  core::ScopedPhase sweep_phase(&run.timings, "sweep");
   const auto same = [](const SpeedRange& a, const SpeedRange& b) {
     return a.min_mps == b.min_mps && a.max_mps == b.max_mps && a.step_mps == b.step_mps;
   };
@@ -238,6 +244,7 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
       t.damping_ratio.push_back(m.mode.damping_ratio);
     }
   }
+  sweep_phase.Stop();   // before `return run`: the run may be moved out before destructors
   const analysis::CriticalSpeedResult& c = *run.critical;
   if (c.found() || c.status == analysis::CriticalSpeedStatus::kBelowThresholdAtMinimum) {
     run.critical_label = analysis::LabelMode(c.critical_mode, run.system.M, labeling);
@@ -432,6 +439,9 @@ std::vector<core::OutputFile> StabilityOutputFiles(const StabilityRun& run) {
   j["equilibrium"] = EquilibriumJson(run.inputs, run.model);
   j["notes"] = run.notes;
   j["warnings"] = run.warnings;
+  json timings = json::object();
+  for (const auto& [phase, seconds] : run.timings.phases()) timings[phase] = seconds;
+  j["timings_s"] = timings;
   files.push_back({"results.json", j.dump(1, ' ', false, json::error_handler_t::replace) + "\n"});
 
   // modes.csv: the design speed.

@@ -24,6 +24,7 @@
 #include "railfreq/general_vehicle/vehicle_inputs.h"
 #include "railfreq/general_vehicle/vehicle_system.h"
 #include "railfreq/core/atomic_output.h"
+#include "railfreq/core/phase_timings.h"
 #include "railfreq/report/svg_plot.h"
 #include "railfreq/studies/speed_range.h"
 
@@ -76,6 +77,12 @@ struct StabilityRun {
   std::string critical_label;
   std::vector<std::string> notes;                  ///< what was done and why (printed, reported)
   std::vector<std::string> warnings;
+  /// Wall seconds per phase (results.json `timings_s`): RunStability records "setup"
+  /// (building the vehicle: contact tables, static equilibrium), "linearisation" and
+  /// "eigen" (the design speed, modes labelled), "critical_speed" (scan, tracking and
+  /// refinement) and "sweep" (labelling the sweep; a separate scan if its range differs);
+  /// the program adds the deck reading to "setup", and "output" and "total".
+  core::PhaseTimings timings;
 };
 
 /// @throws deck::DeckError when no speed is given anywhere or a range is invalid (at the
