@@ -55,15 +55,19 @@ std::vector<double> Shares(const Mode& mode, const Eigen::MatrixXd& mass, const 
         "mode labels: mass matrix is {}x{} for a shape of {} components", mass.rows(),
         mass.cols(), mode.shape.size()));
   }
-  const Eigen::VectorXcd m_phi = mass.cast<std::complex<double>>() * mode.shape;
+  // M φ as two real products (no complex copy of M: this runs for every mode at every
+  // sweep speed).
+  const Eigen::VectorXd m_re = mass * mode.shape.real();
+  const Eigen::VectorXd m_im = mass * mode.shape.imag();
   const Eigen::Index n = mode.shape.size();
   std::vector<double> e(static_cast<std::size_t>(n), 0.0);
   double total = 0.0, scale = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) {
-    if ((mass.row(i).array() == 0.0).all()) continue;  // massless DOF
-    e[i] = (std::conj(mode.shape(i)) * m_phi(i)).real();
+    if ((mass.col(i).array() == 0.0).all()) continue;  // massless DOF (M symmetric)
+    const std::complex<double> m_phi_i(m_re(i), m_im(i));
+    e[i] = (std::conj(mode.shape(i)) * m_phi_i).real();
     total += e[i];
-    scale += std::abs(std::conj(mode.shape(i)) * m_phi(i));
+    scale += std::abs(std::conj(mode.shape(i)) * m_phi_i);
   }
   if (!(total > 1e-14 * scale) || !std::isfinite(total)) {
     std::fill(e.begin(), e.end(), 0.0);

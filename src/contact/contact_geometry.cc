@@ -165,19 +165,26 @@ std::optional<ContactGeometry::WheelOverRail> ContactGeometry::Locate(Side side,
                                                                       double wheel_y_m,
                                                                       double y_m, double z_m,
                                                                       double roll_rad) const {
+  std::size_t segments[2] = {0, 0};
+  return Locate(side, wheel_y_m, y_m, z_m, std::cos(roll_rad), std::sin(roll_rad), segments);
+}
+
+std::optional<ContactGeometry::WheelOverRail> ContactGeometry::Locate(
+    Side side, double wheel_y_m, double y_m, double z_m, double cos_roll, double sin_roll,
+    std::size_t segments[2]) const {
   const Profile& w = wheel(side);
   if (!w.Contains(wheel_y_m)) return std::nullopt;
   const int i = Index(side);
   const double sg = SideSign(side);
   const double yw = sg * (wheel_offset_[i] + wheel_y_m);
-  const double zw = -nominal_radius_m(side) + w.Height(wheel_y_m);
-  const double c = std::cos(roll_rad), s = std::sin(roll_rad);
+  const double zw = -nominal_radius_m(side) + w.Evaluate(wheel_y_m, &segments[0]).z_m;
+  const double c = cos_roll, s = sin_roll;
   WheelOverRail out;
   out.track_y_m = y_m + c * yw - s * zw;
   out.wheel_z_m = z_m + s * yw + c * zw;
   out.rail_y_m = sg * out.track_y_m - rail_offset_[i];
   if (!rail_[i].Contains(out.rail_y_m)) return std::nullopt;
-  out.rail_z_m = rail_[i].Height(out.rail_y_m) - rail_top_z_[i];
+  out.rail_z_m = rail_[i].Evaluate(out.rail_y_m, &segments[1]).z_m - rail_top_z_[i];
   return out;
 }
 
@@ -188,16 +195,17 @@ class GapFunction {
  public:
   /// y: lateral displacement of the axle centre.
   GapFunction(const ContactGeometry& g, Side side, double y, double roll)
-      : g_(g), side_(side), y_(y), roll_(roll) {}
+      : g_(g), side_(side), y_(y), cos_(std::cos(roll)), sin_(std::sin(roll)) {}
   double operator()(double s) const {
-    const auto p = g_.Locate(side_, s, y_, 0.0, roll_);
+    const auto p = g_.Locate(side_, s, y_, 0.0, cos_, sin_, segments_);
     return p ? p->wheel_z_m - p->rail_z_m : kInf;
   }
 
  private:
   const ContactGeometry& g_;
   Side side_;
-  double y_, roll_;
+  double y_, cos_, sin_;
+  mutable std::size_t segments_[2] = {0, 0};  // profile intervals of the last call
 };
 
 /// Refines a sampled minimum at index k of (s, g): golden-section/parabolic search over the

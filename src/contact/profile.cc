@@ -100,14 +100,26 @@ Profile::Profile(std::vector<double> y_m, std::vector<double> z_m,
 }
 
 ProfileSample Profile::Evaluate(double y_m) const {
+  std::size_t segment = 0;
+  return Evaluate(y_m, &segment);
+}
+
+ProfileSample Profile::Evaluate(double y_m, std::size_t* segment) const {
   if (!Contains(y_m)) {
     throw std::out_of_range(fmt::format("{}: y = {} m is outside [{}, {}] m", Label(name_), y_m,
                                         empty() ? 0.0 : y_.front(),
                                         empty() ? 0.0 : y_.back()));
   }
-  std::size_t k = static_cast<std::size_t>(std::upper_bound(y_.begin(), y_.end(), y_m) -
-                                           y_.begin());
-  k = std::min(k == 0 ? 0 : k - 1, y_.size() - 2);
+  // The interval k of the binary search below: y_k ≤ y < y_{k+1}, the last one for y_max.
+  const std::size_t last = y_.size() - 2;
+  std::size_t k = *segment;
+  const bool hint_holds =
+      k <= last && y_[k] <= y_m && (y_m < y_[k + 1] || (k == last && y_m == y_[k + 1]));
+  if (!hint_holds) {
+    k = static_cast<std::size_t>(std::upper_bound(y_.begin(), y_.end(), y_m) - y_.begin());
+    k = std::min(k == 0 ? 0 : k - 1, last);
+  }
+  *segment = k;
   const double h = y_[k + 1] - y_[k];
   const double t = y_m - y_[k];
   const double s = (z_[k + 1] - z_[k]) / h;

@@ -225,6 +225,12 @@ class ContactGeometry {
   };
   std::optional<WheelOverRail> Locate(Side side, double wheel_y_m, double y_m, double z_m,
                                       double roll_rad) const;
+  /// Locate with cos φ, sin φ given and the profile intervals of the previous call kept in
+  /// segments[0] (wheel) and segments[1] (rail): the same result bit for bit, for sampling
+  /// a gap along the wheel.
+  std::optional<WheelOverRail> Locate(Side side, double wheel_y_m, double y_m, double z_m,
+                                      double cos_roll, double sin_roll,
+                                      std::size_t segments[2]) const;
 
  private:
   static int Index(Side side) { return side == Side::kLeft ? 0 : 1; }

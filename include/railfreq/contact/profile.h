@@ -81,6 +81,10 @@ class Profile {
   /// z, z', z'' at y (one-sided at knots: the interval to the right, the last one at y_max).
   /// @throws std::out_of_range if !Contains(y).
   ProfileSample Evaluate(double y_m) const;
+  /// The same, bit for bit, with the knot interval of the previous call in *segment (any
+  /// value on the first call): sampling along y costs O(1) per point instead of a binary
+  /// search. *segment is updated to the interval used.
+  ProfileSample Evaluate(double y_m, std::size_t* segment) const;
   double Height(double y_m) const { return Evaluate(y_m).z_m; }
   double Slope(double y_m) const { return Evaluate(y_m).slope; }
   /// κ (see the file comment), 1/m.
