@@ -154,6 +154,11 @@ ModesResult Generalized(const linearize::LinearSystem& s) {
 
 }  // namespace
 
+Mode ModeFromEigenpair(std::complex<double> eigenvalue, Eigen::VectorXcd shape,
+                       const linearize::LinearSystem& system) {
+  return MakeMode(eigenvalue, std::move(shape), system);
+}
+
 ModesResult ComputeModes(const linearize::LinearSystem& system, EigenMethod method) {
   if (!system.M.allFinite() || !system.C.allFinite() || !system.K.allFinite()) {
     return {core::SolveStatus::kInvalidInput, "non-finite matrix coefficient", {}};

@@ -39,6 +39,11 @@ struct ModesResult {
   bool ok() const { return status == core::SolveStatus::kSuccess; }
 };
 
+/// The Mode of an eigenpair (λ, φ) of `system`: frequencies and ζ from λ, φ scaled so its
+/// largest component is 1, the dominant DOF as ComputeModes finds it.
+Mode ModeFromEigenpair(std::complex<double> eigenvalue, Eigen::VectorXcd shape,
+                       const linearize::LinearSystem& system);
+
 /// status kInvalidInput for a non-finite coefficient or a system with no DOF.
 ModesResult ComputeModes(const linearize::LinearSystem& system, EigenMethod method = EigenMethod::kReduced);
 
