@@ -7,6 +7,7 @@
 #include <sstream>
 #include <utility>
 
+#include "railfreq/analysis/eigenpair_newton.h"
 #include "railfreq/analysis/mode_tracking.h"
 #include "railfreq/core/solve_status.h"
 
@@ -178,6 +179,238 @@ const char* ToString(CriticalSpeedStatus status) {
   return "unknown";
 }
 
+namespace {
+
+// kTrack's secant refinement stops when |ζ − ζ*| is below this.
+constexpr double kSecantZetaTol = 1e-12;
+// kTrack: tracks farther than this from ζ* at both ends of a step are not MAC-checked.
+constexpr double kTrackZetaMargin = 0.1;
+// kTrack: eigenvalues closer than this (relative) count as one repeated root.
+constexpr double kRepeatedRootGap = 0.02;
+
+// Gives the oscillatory modes of successive scan speeds their track ids (MatchModes).
+class Tracker {
+ public:
+  ScanPoint Add(const Evaluation& e, double v) {
+    const std::vector<Mode> osc = Select(e);
+    std::vector<int> ids(osc.size(), -1);
+    const std::vector<int> match = MatchModes(previous_osc_, osc);
+    for (size_t i = 0; i < match.size(); ++i) {
+      if (match[i] >= 0) ids[match[i]] = previous_ids_[i];
+    }
+    for (int& id : ids) {
+      if (id < 0) id = next_track_id_++;
+    }
+    ScanPoint point;
+    point.speed_mps = v;
+    point.modes = e.all;
+    point.track_ids.assign(e.all.size(), -1);
+    for (size_t k = 0; k < ids.size(); ++k) point.track_ids[e.oscillatory[k]] = ids[k];
+    previous_osc_ = osc;
+    previous_ids_ = ids;
+    return point;
+  }
+  const std::vector<Mode>& previous() const { return previous_osc_; }
+
+ private:
+  int next_track_id_ = 0;
+  std::vector<Mode> previous_osc_;
+  std::vector<int> previous_ids_;
+};
+
+// The first speed gives the system's size: the scan's memory is checked before the rest is
+// computed. False (result set to kInvalidOptions) if too large.
+bool ScanFits(const Evaluation& e, const CriticalSpeedOptions& options, CriticalSpeedResult* result) {
+  if (e.all.empty()) return true;
+  const double bytes = CriticalScanBytes(options, static_cast<int>(e.all.front().shape.size()));
+  if (bytes <= kMaxCriticalScanBytes) return true;
+  std::ostringstream os;
+  os << "the scan of " << CriticalScanPointCount(options) << " speeds would keep about "
+     << bytes / 1e9 << " GB of mode shapes (" << e.all.front().shape.size()
+     << " DOFs), above the limit of " << kMaxCriticalScanBytes / 1e9
+     << " GB: use a coarser step";
+  result->status = CriticalSpeedStatus::kInvalidOptions;
+  result->message = os.str();
+  return false;
+}
+
+// (1)+(2) at the uniform speeds. False on failure (result's status and message set).
+bool ScanUniform(const LinearSystemBuilder& builder, const CriticalSpeedOptions& options,
+                 CriticalSpeedResult* result) {
+  Tracker tracker;
+  for (double v : ScanSpeeds(options)) {
+    const Evaluation e = Evaluate(builder, v, options);
+    if (!e.ok) {
+      result->status = CriticalSpeedStatus::kNumericalFailure;
+      result->message = e.message;
+      return false;
+    }
+    if (result->scan.empty() && !ScanFits(e, options, result)) return false;
+    result->scan.push_back(tracker.Add(e, v));
+  }
+  return true;
+}
+
+// kTrack's adaptive scan (critical_speed.h). False on failure.
+bool ScanAdaptive(const LinearSystemBuilder& builder, const CriticalSpeedOptions& o,
+                  CriticalSpeedResult* result) {
+  Tracker tracker;
+  const double h_min = o.v_step_mps;
+  const double h_max = std::max(h_min, kMaxTrackStepFraction * (o.v_max_mps - o.v_min_mps));
+  auto fail = [&](const std::string& message) {
+    result->status = CriticalSpeedStatus::kNumericalFailure;
+    result->message = message;
+    return false;
+  };
+  double v = o.v_min_mps;
+  {
+    const Evaluation e = Evaluate(builder, v, o);
+    if (!e.ok) return fail(e.message);
+    if (!ScanFits(e, o, result)) return false;
+    result->scan.push_back(tracker.Add(e, v));
+  }
+  double h = h_min;
+  // At most every uniform speed, each tried at most log2(h_max/h_min) + 1 times.
+  const double max_evaluations =
+      CriticalScanPointCount(o) * (std::log2(std::max(1.0, h_max / h_min)) + 2.0);
+  int evaluations = 0;
+  bool rejected = false;
+  while (v < o.v_max_mps) {
+    if (++evaluations > max_evaluations) {
+      return fail("adaptive critical-speed scan: more evaluations than the uniform scan's bound");
+    }
+    const double vn = v + h >= o.v_max_mps - 1e-9 * h_min ? o.v_max_mps : v + h;
+    const double step = vn - v;
+    const Evaluation e = Evaluate(builder, vn, o);
+    if (!e.ok) return fail(e.message);
+    const std::vector<Mode> osc = Select(e);
+    const std::vector<Mode>& prev = tracker.previous();
+    const std::vector<int> match = MatchModes(prev, osc);
+    if (step > h_min * (1.0 + 1e-9)) {
+      // A low MAC is doubted only for an isolated eigenvalue: a (nearly) repeated root of a
+      // symmetric vehicle (front and rear bogie) spans a plane in which the shapes turn
+      // from speed to speed at any step, while its roots keep nearly the same ζ.
+      auto isolated = [&](size_t i) {
+        for (size_t k = 0; k < prev.size(); ++k) {
+          if (k != i && std::abs(prev[k].eigenvalue - prev[i].eigenvalue) <
+                            kRepeatedRootGap * std::abs(prev[i].eigenvalue)) {
+            return false;
+          }
+        }
+        return true;
+      };
+      // ... and only for a mode near the threshold: far from it (|ζ − ζ*| > kTrackZetaMargin
+      // at both ends) a swapped identity cannot hide a crossing in this step.
+      auto near_threshold = [&](const Mode& m) {
+        return std::abs(m.damping_ratio - o.damping_threshold) <= kTrackZetaMargin;
+      };
+      bool doubtful = false;
+      for (size_t i = 0; i < match.size() && !doubtful; ++i) {
+        doubtful = match[i] < 0 ||
+                   ((near_threshold(prev[i]) || near_threshold(osc[match[i]])) &&
+                    ModalAssuranceCriterion(prev[i].shape, osc[match[i]].shape) < kMinTrackMac &&
+                    isolated(i));
+      }
+      if (doubtful) {
+        h = std::max(h_min, 0.5 * step);
+        rejected = true;
+        continue;
+      }
+    }
+    // Next step: doubled (kept after a rejection), but at most half way to ζ* at the rate
+    // of any track approaching it.
+    double h_next = std::min(rejected ? step : 2.0 * step, h_max);
+    rejected = false;
+    for (size_t i = 0; i < match.size(); ++i) {
+      if (match[i] < 0) continue;
+      const double z0 = prev[i].damping_ratio - o.damping_threshold;
+      const double z1 = osc[match[i]].damping_ratio - o.damping_threshold;
+      const double rate = (z1 - z0) / step;
+      if ((z0 > 0.0) == (z1 > 0.0) && rate * z1 < 0.0) {
+        h_next = std::min(h_next, 0.5 * std::abs(z1) / std::abs(rate));
+      }
+    }
+    h = std::max(h_min, h_next);
+    result->scan.push_back(tracker.Add(e, vn));
+    v = vn;
+  }
+  return true;
+}
+
+// kTrack's refinement of one sign change (critical_speed.h). False when Newton or the check
+// fails: the caller then bisects.
+bool RefineBySecant(const LinearSystemBuilder& builder, const CriticalSpeedOptions& o, double lo,
+                    double hi, Mode lo_mode, Mode hi_mode, ThresholdCrossing* crossing) {
+  const double zs = o.damping_threshold;
+  double g_lo = lo_mode.damping_ratio - zs, g_hi = hi_mode.damping_ratio - zs;
+  if (!((g_lo > 0.0) != (g_hi > 0.0))) return false;
+  const double goal = 1e-3 * o.tolerance_mps;
+  int side = 0;   // Illinois: the end kept twice in a row has its g halved
+  double best_v = 0.5 * (lo + hi), best_g = std::numeric_limits<double>::infinity();
+  Mode best_mode = lo_mode;
+  for (int it = 0; it < 60 && hi - lo > goal; ++it) {
+    double x = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+    const double t = (x - lo) / (hi - lo);
+    const std::complex<double> guess = (1.0 - t) * lo_mode.eigenvalue + t * hi_mode.eigenvalue;
+    const Mode& near = t < 0.5 ? lo_mode : hi_mode;
+    const EigenpairNewtonResult r = RefineEigenpair(builder(x), guess, near.shape);
+    if (!r.ok() || ModalAssuranceCriterion(r.mode.shape, near.shape) < kMinTrackMac) return false;
+    const double g = r.mode.damping_ratio - zs;
+    if (std::abs(g) < std::abs(best_g)) {
+      best_v = x;
+      best_g = g;
+      best_mode = r.mode;
+    }
+    // ζ to 1e-12 is ~1e-9 m/s at the rates ζ changes with speed (~1e-3 per m/s).
+    if (std::abs(g) <= kSecantZetaTol) break;
+    if ((g > 0.0) == (g_lo > 0.0)) {
+      lo = x;
+      g_lo = g;
+      lo_mode = r.mode;
+      if (side == -1) g_hi *= 0.5;
+      side = -1;
+    } else {
+      hi = x;
+      g_hi = g;
+      hi_mode = r.mode;
+      if (side == 1) g_lo *= 0.5;
+      side = 1;
+    }
+  }
+  // The mode at the crossing, checked against the full decomposition.
+  const Evaluation e = Evaluate(builder, best_v, o);
+  if (!e.ok) return false;
+  const std::vector<Mode> osc = Select(e);
+  const int j = MatchModes({best_mode}, osc)[0];
+  if (j < 0 || std::abs(osc[j].eigenvalue - best_mode.eigenvalue) >
+                   1e-8 * std::abs(best_mode.eigenvalue)) {
+    return false;
+  }
+  crossing->speed_mps = best_v;
+  crossing->mode = osc[j];
+  return true;
+}
+
+}  // namespace
+
+const char* ToString(CriticalSpeedMethod method) {
+  return method == CriticalSpeedMethod::kTrack ? "track" : "scan";
+}
+
+CriticalSpeedResult ScanModes(const LinearSystemBuilder& builder,
+                              const CriticalSpeedOptions& options) {
+  CriticalSpeedResult result;
+  std::string why;
+  if (!options.IsValid(&why)) {
+    result.status = CriticalSpeedStatus::kInvalidOptions;
+    result.message = why;
+    return result;
+  }
+  if (ScanUniform(builder, options, &result)) result.status = CriticalSpeedStatus::kNotFoundInRange;
+  return result;
+}
+
 CriticalSpeedResult FindCriticalSpeed(const LinearSystemBuilder& builder,
                                       const CriticalSpeedOptions& options) {
   CriticalSpeedResult result;
@@ -194,47 +427,12 @@ CriticalSpeedResult FindCriticalSpeed(const LinearSystemBuilder& builder,
   };
 
   // (1)+(2) Scan and track.
-  int next_track_id = 0;
-  std::vector<Mode> previous_osc;
-  std::vector<int> previous_ids;
-  for (double v : ScanSpeeds(options)) {
-    const Evaluation e = Evaluate(builder, v, options);
-    if (!e.ok) return fail(e.message);
-    if (result.scan.empty() && !e.all.empty()) {
-      // The first speed gives the system's size: the scan's memory is checked before the
-      // rest is computed.
-      const double bytes = CriticalScanBytes(options, static_cast<int>(e.all.front().shape.size()));
-      if (bytes > kMaxCriticalScanBytes) {
-        std::ostringstream os;
-        os << "the scan of " << CriticalScanPointCount(options) << " speeds would keep about "
-           << bytes / 1e9 << " GB of mode shapes (" << e.all.front().shape.size()
-           << " DOFs), above the limit of " << kMaxCriticalScanBytes / 1e9
-           << " GB: use a coarser step";
-        result.status = CriticalSpeedStatus::kInvalidOptions;
-        result.message = os.str();
-        return result;
-      }
-    }
-    const std::vector<Mode> osc = Select(e);
-    std::vector<int> ids(osc.size(), -1);
-    const std::vector<int> match = MatchModes(previous_osc, osc);
-    for (size_t i = 0; i < match.size(); ++i) {
-      if (match[i] >= 0) ids[match[i]] = previous_ids[i];
-    }
-    for (int& id : ids) {
-      if (id < 0) id = next_track_id++;
-    }
-    ScanPoint point;
-    point.speed_mps = v;
-    point.modes = e.all;
-    point.track_ids.assign(e.all.size(), -1);
-    for (size_t k = 0; k < ids.size(); ++k) point.track_ids[e.oscillatory[k]] = ids[k];
-    result.scan.push_back(std::move(point));
-    previous_osc = osc;
-    previous_ids = ids;
+  const bool track = options.method == CriticalSpeedMethod::kTrack;
+  if (!(track ? ScanAdaptive(builder, options, &result) : ScanUniform(builder, options, &result))) {
+    return result;
   }
 
-  // (3) Bracket each sign change of ζ − ζ* of each track, then bisect.
+  // (3) Bracket each sign change of ζ − ζ* of each track, then refine.
   const double threshold = options.damping_threshold;
   for (size_t s = 0; s + 1 < result.scan.size(); ++s) {
     const ScanPoint& a = result.scan[s];
@@ -255,6 +453,11 @@ CriticalSpeedResult FindCriticalSpeed(const LinearSystemBuilder& builder,
       crossing.track_id = id;
       crossing.direction =
           above_a ? CrossingDirection::kDestabilising : CrossingDirection::kRestabilising;
+      if (track && RefineBySecant(builder, options, a.speed_mps, b.speed_mps, a.modes[k],
+                                  *it->second, &crossing)) {
+        result.crossings.push_back(std::move(crossing));
+        continue;
+      }
       std::string message;
       if (!Refine(builder, options, a.speed_mps, b.speed_mps, a.modes[k], &crossing, &message)) {
         return fail(message);

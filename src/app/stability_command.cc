@@ -28,7 +28,7 @@ namespace railfreq::app {
 namespace {
 
 struct StabilityArgs {
-  std::string deck, out_dir, speeds, critical, report, time_domain;
+  std::string deck, out_dir, speeds, critical, report, time_domain, critical_method = "track";
   std::optional<double> speed, threshold;
   bool undamped = false, block = false, no_gravity = false;
 };
@@ -50,6 +50,10 @@ void AddOptions(CLI::App& app, StabilityArgs* a) {
   app.add_option("--time-domain", a->time_domain,
                  "results.json of a railfreq-timesim --critical-ramp run: the report gains the nonlinear "
                  "critical speed against the linear one");
+  app.add_option("--critical-method", a->critical_method,
+                 "track (default): adaptive scan and secant refinement on the tracked "
+                 "eigenvalue; scan: the uniform scan with bisection (README: critical-speed methods)")
+      ->check(CLI::IsMember({"track", "scan"}));
   app.add_option("--out,-o", a->out_dir, "output directory (default ./<deck-stem>.out)");
 }
 
@@ -66,6 +70,8 @@ int Run(const StabilityArgs& a) {
   options.threshold = a.threshold;
   options.undamped = a.undamped;
   options.block_wheelsets = a.block;
+  options.critical_method = a.critical_method == "scan" ? analysis::CriticalSpeedMethod::kScan
+                                                        : analysis::CriticalSpeedMethod::kTrack;
   if (!a.speeds.empty()) options.sweep = ParseSpeedRange(a.speeds, true, "--speeds");
   if (!a.critical.empty()) options.critical = ParseSpeedRange(a.critical, false, "--critical");
   const bool embedded = a.deck.empty();

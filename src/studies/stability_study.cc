@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "railfreq/analysis/mode_labels.h"
+#include "railfreq/analysis/mode_tracking.h"
 #include "railfreq/core/numerical_error.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/report/svg_plot.h"
@@ -203,10 +204,12 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
   // Where each range came from, for its errors: the option, or "" for the CRITICAL card.
   const std::string critical_origin = options.critical ? "--critical" : options.sweep ? "--speeds" : "";
   const std::string sweep_origin = options.sweep ? "--speeds" : critical_origin;
-  auto search = [&](const SpeedRange& r, const std::string& origin) {
-    const analysis::CriticalSpeedOptions o =
+  auto search = [&](const SpeedRange& r, const std::string& origin, bool scan_only) {
+    analysis::CriticalSpeedOptions o =
         internal::CriticalSpeedSearch(inputs, r, run.threshold, run.system.num_dofs(), origin);
-    analysis::CriticalSpeedResult res = analysis::FindCriticalSpeed(builder, o);
+    o.method = options.critical_method;
+    analysis::CriticalSpeedResult res =
+        scan_only ? analysis::ScanModes(builder, o) : analysis::FindCriticalSpeed(builder, o);
     if (res.status == analysis::CriticalSpeedStatus::kNumericalFailure) {
       throw core::NumericalError(core::SolveStatus::kNoConvergence, res.message);
     }
@@ -215,15 +218,45 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
     }
     return res;
   };
-  run.critical = run.timings.Time("critical_speed",
-                                  [&] { return search(*run.critical_range, critical_origin); });
+  run.critical = run.timings.Time(
+      "critical_speed", [&] { return search(*run.critical_range, critical_origin, false); });
   core::ScopedPhase sweep_phase(&run.timings, "sweep");
   const auto same = [](const SpeedRange& a, const SpeedRange& b) {
     return a.min_mps == b.min_mps && a.max_mps == b.max_mps && a.step_mps == b.step_mps;
   };
+  // kScan's critical-speed scan is the uniform sweep itself; kTrack's scan is adaptive, so
+  // the plots get a uniform scan of their own (without refinement).
+  const bool share = options.critical_method == analysis::CriticalSpeedMethod::kScan &&
+                     same(*run.sweep_range, *run.critical_range);
   const analysis::CriticalSpeedResult sweep_result =
-      same(*run.sweep_range, *run.critical_range) ? *run.critical
-                                                  : search(*run.sweep_range, sweep_origin);
+      share ? *run.critical
+            : search(*run.sweep_range, sweep_origin,
+                     options.critical_method == analysis::CriticalSpeedMethod::kTrack);
+  if (!share) {
+    // The crossings' track ids refer to the critical-speed scan: renumber them as the sweep's
+    // tracks (the sweep mode at the nearest sweep speed, matched by MAC).
+    auto sweep_track = [&](double v, const analysis::Mode& mode) {
+      const analysis::ScanPoint* nearest = nullptr;
+      for (const analysis::ScanPoint& p : sweep_result.scan) {
+        if (!nearest || std::abs(p.speed_mps - v) < std::abs(nearest->speed_mps - v)) nearest = &p;
+      }
+      if (nearest == nullptr) return -1;
+      std::vector<analysis::Mode> tracked;
+      std::vector<int> ids;
+      for (size_t k = 0; k < nearest->modes.size(); ++k) {
+        if (nearest->track_ids[k] < 0) continue;
+        tracked.push_back(nearest->modes[k]);
+        ids.push_back(nearest->track_ids[k]);
+      }
+      const int j = analysis::MatchModes({mode}, tracked)[0];
+      return j < 0 ? -1 : ids[j];
+    };
+    for (analysis::ThresholdCrossing& x : run.critical->crossings) x.track_id = sweep_track(x.speed_mps, x.mode);
+    if (run.critical->critical_track_id >= 0) {
+      run.critical->critical_track_id =
+          sweep_track(run.critical->critical_speed_mps, run.critical->critical_mode);
+    }
+  }
   std::map<int, size_t> track_index;
   for (const analysis::ScanPoint& p : sweep_result.scan) {
     run.sweep.push_back(Classify(p.modes, p.track_ids, p.speed_mps, run.system.M, labeling));
@@ -356,7 +389,8 @@ std::vector<core::OutputFile> StabilityOutputFiles(const StabilityRun& run) {
   j["design_speed_mps"] = run.design_speed_mps;
   j["threshold"] = run.threshold;
   j["options"] = {{"undamped", run.options.undamped},
-                  {"block_wheelsets", run.options.block_wheelsets}};
+                  {"block_wheelsets", run.options.block_wheelsets},
+                  {"critical_method", analysis::ToString(run.options.critical_method)}};
   j["num_dofs"] = run.system.num_dofs();
   json modes = json::array(), roots = json::array();
   for (const LabelledMode& m : run.design.modes) modes.push_back(ModeJson(m));

@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include "railfreq/analysis/complex_modes.h"
+#include "railfreq/analysis/mode_tracking.h"
 #include "railfreq/linearize/linearize.h"
 #include "railfreq/model/linear_spring_damper.h"
 #include "railfreq/model/rotational_spring_damper.h"
@@ -26,6 +27,7 @@
 #include "railfreq/model/wheelset_contact.h"
 #include "support/compare_matrices.h"
 #include "support/suspended_wheelset.h"
+#include "support/standard_vehicles.h"
 
 namespace railfreq::analysis {
 namespace {
@@ -269,6 +271,82 @@ TEST(CriticalSpeedTest, TooManySpeedsOrTooMuchScanMemoryIsRefusedBeforeTheScan) 
   EXPECT_EQ(calls, 0);
   // 58 DOFs (the Manchester car): 2·58·(16·58 + 128) bytes = 122 kB a speed.
   EXPECT_DOUBLE_EQ(CriticalScanBytes(Scan(0.5, 100.0, 1.0), 58), 101.0 * 116.0 * 1056.0);
+}
+
+}  // namespace
+}  // namespace railfreq::analysis
+
+namespace railfreq::analysis {
+namespace {
+
+CriticalSpeedOptions Track(CriticalSpeedOptions o) {
+  o.method = CriticalSpeedMethod::kTrack;
+  return o;
+}
+
+TEST(CriticalSpeedTrackTest, SuspendedWheelsetMatchesHurwitzToTheSecantPrecision) {
+  const double v_crit = HurwitzCriticalSpeed();
+  const CriticalSpeedResult r = FindCriticalSpeed(WheelsetBuilder(), Track(Scan(1.0, 150.0, 1.0)));
+  ASSERT_EQ(r.status, CriticalSpeedStatus::kFound) << ToString(r.status) << ": " << r.message;
+  // The secant refinement converges to |ζ| ≤ 1e-12, far inside the 0.01 m/s tolerance.
+  EXPECT_NEAR(r.critical_speed_mps, v_crit, 1e-4);
+  // The reported mode is ComputeModes' at that speed (the check of the Newton pair), whose
+  // Re λ carries the real Schur form's error, ~1e-8 of |λ| here.
+  EXPECT_NEAR(r.critical_mode.damping_ratio, 0.0, 1e-7);
+  const Eigen::Matrix<double, 5, 1> q = WheelsetQuartic(v_crit);
+  EXPECT_TRUE(testing::CompareRelative(r.critical_mode.eigenvalue.imag(), std::sqrt(q(1) / q(3)),
+                                       1e-6));
+  ASSERT_EQ(r.crossings.size(), 1u);
+  EXPECT_LT(r.scan.size(), 60u);   // adaptive: fewer than the 150 uniform speeds
+}
+
+TEST(CriticalSpeedTrackTest, FindsBothCrossingsOfTheDipToTheirClosedForms) {
+  const CriticalSpeedResult r = FindCriticalSpeed(DipBuilder(0.01), Track(Scan(0.5, 60.0, 1.5)));
+  ASSERT_TRUE(r.found()) << r.message;
+  ASSERT_EQ(r.crossings.size(), 2u);
+  EXPECT_NEAR(r.crossings[0].speed_mps, 20.0, 1e-6);
+  EXPECT_NEAR(r.crossings[1].speed_mps, 40.0, 1e-6);
+  EXPECT_EQ(r.crossings[1].direction, CrossingDirection::kRestabilising);
+  const CriticalSpeedResult r1 =
+      FindCriticalSpeed(DipBuilder(0.01), Track(Scan(0.5, 60.0, 1.5, 0.01)));
+  ASSERT_TRUE(r1.found()) << r1.message;
+  ASSERT_EQ(r1.crossings.size(), 2u);
+  EXPECT_NEAR(r1.crossings[0].speed_mps, 30.0 - std::sqrt(140.0), 1e-6);
+  EXPECT_NEAR(r1.crossings[1].speed_mps, 30.0 + std::sqrt(140.0), 1e-6);
+  // Stable over the range, and unstable at the minimum: the same statuses as kScan.
+  EXPECT_EQ(FindCriticalSpeed(DipBuilder(0.01), Track(Scan(41.0, 90.0, 2.0))).status,
+            CriticalSpeedStatus::kNotFoundInRange);
+  EXPECT_EQ(FindCriticalSpeed(DipBuilder(0.01), Track(Scan(25.0, 35.0, 1.0))).status,
+            CriticalSpeedStatus::kBelowThresholdAtMinimum);
+}
+
+TEST(CriticalSpeedTrackTest, ManchesterVehicleAgreesWithTheUniformScanInFewerDecompositions) {
+  const testing::GeneralVehicleModel v = testing::ManchesterVehicle1();
+  int calls = 0;
+  const LinearSystemBuilder builder = [&](double speed) {
+    ++calls;
+    return linearize::Linearize(v.vehicle, linearize::LinearizeOptions::AtSpeed(speed));
+  };
+  CriticalSpeedOptions o = Scan(5.0, 120.0, 1.0);
+  o.max_frequency_hz = 30.0;   // the deck's FMAX
+  const CriticalSpeedResult scan = FindCriticalSpeed(builder, o);
+  const int scan_calls = calls;
+  calls = 0;
+  const CriticalSpeedResult track = FindCriticalSpeed(builder, Track(o));
+  ASSERT_TRUE(scan.found()) << scan.message;
+  ASSERT_TRUE(track.found()) << track.message;
+  // The bisection's answer is the mid-point of a bracket ≤ 0.01 m/s around the root.
+  EXPECT_NEAR(track.critical_speed_mps, scan.critical_speed_mps, 0.5 * kSpeedTol);
+  EXPECT_NEAR(track.critical_mode.damped_frequency_hz, scan.critical_mode.damped_frequency_hz, 1e-3);
+  EXPECT_GT(ModalAssuranceCriterion(track.critical_mode.shape, scan.critical_mode.shape), 0.999);
+  ASSERT_EQ(track.crossings.size(), scan.crossings.size());
+  for (size_t i = 0; i < scan.crossings.size(); ++i) {
+    EXPECT_NEAR(track.crossings[i].speed_mps, scan.crossings[i].speed_mps, 0.5 * kSpeedTol) << i;
+    EXPECT_EQ(track.crossings[i].direction, scan.crossings[i].direction) << i;
+  }
+  EXPECT_LT(2 * calls, scan_calls) << calls << " vs " << scan_calls;
+  RecordProperty("scan_builder_calls", scan_calls);
+  RecordProperty("track_builder_calls", calls);
 }
 
 }  // namespace

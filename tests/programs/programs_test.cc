@@ -57,6 +57,16 @@ TEST_P(DeckRegressionTest, RunsAndMatchesCommittedOutputs) {
   ASSERT_TRUE(fs::exists(ref_dir / "results.json")) << "no reference outputs in " << ref_dir;
   auto got = nlohmann::json::parse(Slurp(work / "result" / "results.json"));
   auto ref = nlohmann::json::parse(Slurp(ref_dir / "results.json"));
+  // Wall times differ from run to run: checked for shape, not compared.
+  if (got.contains("timings_s")) {
+    ASSERT_TRUE(got["timings_s"].is_object());
+    EXPECT_TRUE(got["timings_s"].contains("total"));
+    for (const auto& [phase, seconds] : got["timings_s"].items()) {
+      EXPECT_TRUE(seconds.is_number() && seconds.get<double>() >= 0.0) << phase;
+    }
+  }
+  got.erase("timings_s");
+  ref.erase("timings_s");
   EXPECT_TRUE(SameNumbers(got, ref, "results"));
   // Every reference CSV and SVG is produced again.
   for (const auto& entry : fs::directory_iterator(ref_dir)) {

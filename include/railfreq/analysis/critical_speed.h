@@ -52,7 +52,36 @@ double CriticalScanPointCount(const CriticalSpeedOptions& options);
 ///   speeds × 2n × (16 n + 128).
 double CriticalScanBytes(const CriticalSpeedOptions& options, int num_dofs);
 
+/// How FindCriticalSpeed scans and refines (both find every crossing the other finds when
+/// no dip of ζ below ζ* is narrower than the scan step; issue 16 compares them).
+enum class CriticalSpeedMethod {
+  /// Uniform scan at v_step_mps, bisection with a full ComputeModes per step (the method
+  /// described above).
+  kScan,
+  /// Adaptive scan and secant refinement (README "critical-speed methods"):
+  ///  - steps from v_step_mps up to kMaxTrackStepFraction·(v_max − v_min), doubled after
+  ///    each accepted step but never more than half the distance to the threshold at the
+  ///    current rate, |ζ_k − ζ*| / (2 |Δζ_k/ΔV|), of any track approaching it; a step whose
+  ///    tracking is doubtful (a mode left unmatched, or a match whose MAC is below
+  ///    kMinTrackMac while the step is above v_step_mps) is halved and redone;
+  ///  - each sign change is refined by the Illinois variant of regula falsi on ζ_k(V) − ζ*,
+  ///    each trial speed's eigenpair by RefineEigenpair (Newton, from the interpolated
+  ///    eigenvalue and the nearer bracket end's shape), to below 1e-3·tolerance_mps; the
+  ///    mode at the crossing is then checked against a full ComputeModes (its eigenvalue to
+  ///    1e-8 relative). Where Newton fails or the check does not hold, kScan's bisection is
+  ///    used for that crossing.
+  ///  The scan points kept (CriticalSpeedResult::scan) are the adaptive ones.
+  kTrack,
+};
+const char* ToString(CriticalSpeedMethod method);   ///< "scan", "track"
+
+/// kTrack: the largest step as a fraction of the range, and the MAC below which a match
+/// over a step longer than v_step_mps is doubted.
+constexpr double kMaxTrackStepFraction = 0.125;
+constexpr double kMinTrackMac = 0.9;
+
 struct CriticalSpeedOptions {
+  CriticalSpeedMethod method = CriticalSpeedMethod::kScan;
   double v_min_mps = 1.0;            ///< lowest scan speed (m/s), ≥ 0
   double v_max_mps = 100.0;          ///< highest scan speed (m/s), > v_min_mps
   double v_step_mps = 1.0;           ///< scan step Δv (m/s), > 0
@@ -124,5 +153,10 @@ struct CriticalSpeedResult {
 /// after the first speed, whose system gives the size); exceptions of `builder` propagate.
 CriticalSpeedResult FindCriticalSpeed(const LinearSystemBuilder& builder,
                                       const CriticalSpeedOptions& options);
+
+/// Steps (1) and (2) of kScan alone: the uniform scan with MAC tracking, no refinement
+/// (for damping-vs-speed plots). status kFound/kNotFoundInRange are not set: kNotFoundInRange
+/// on success, or kNumericalFailure / kInvalidOptions as FindCriticalSpeed.
+CriticalSpeedResult ScanModes(const LinearSystemBuilder& builder, const CriticalSpeedOptions& options);
 
 }  // namespace railfreq::analysis

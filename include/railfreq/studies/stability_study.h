@@ -37,6 +37,9 @@ struct StabilityOptions {
   std::optional<double> threshold;                 ///< --threshold (else the deck's THRESHOLD)
   bool undamped = false;                           ///< --undamped
   bool block_wheelsets = false;                    ///< --block-wheelsets
+  /// --critical-method: kTrack (default) finds the critical speed by its adaptive scan and
+  /// the sweep plots get their own uniform scan (ScanModes); kScan shares one uniform scan.
+  analysis::CriticalSpeedMethod critical_method = analysis::CriticalSpeedMethod::kTrack;
   /// The reduction of the linear system these options ask for.
   general_vehicle::SystemReduction Reduction() const { return {block_wheelsets, undamped}; }
 };
