@@ -14,3 +14,5 @@ for n in (6, 60, 300):
     d = runs[f"BM_FrequencyResponse/dense/{n}"]; s = runs[f"BM_FrequencyResponse/sparse/{n}"]
     print(f"n = {n:4d}: dense {d:9.3f} ms, sparse {s:9.3f} ms, sparse/dense = {s/d:6.3f}")
 PY
+# Issue 16, goal 1: the critical speed, old (scan) and new (track) method side by side.
+bash bench/critical_speed.sh

@@ -52,6 +52,7 @@ struct SweepArgs {
   std::string deck;
   std::vector<std::string> params;
   std::string quantity_text = "critical_speed";
+  std::string critical_method = "track";
   int threads = 0;
   std::string shard_text = "1/1";
   double boundary_value = 0.0;
@@ -112,6 +113,8 @@ int Sweep(const SweepArgs& a) {
     ranges = sweep::ParseParameters(a.params);   // the point limit before any value is made
     quantity = studies::StabilityQuantity::Parse(a.quantity_text);
     quantity.gravity = !a.no_gravity;
+    quantity.method = a.critical_method == "scan" ? analysis::CriticalSpeedMethod::kScan
+                                                  : analysis::CriticalSpeedMethod::kTrack;
     shard = sweep::Shard::Parse(a.shard_text);
     plan_or.emplace(ranges, shard);
   } catch (const std::invalid_argument& e) {
@@ -183,6 +186,10 @@ int SweepCommand(int argc, char** argv) {
   auto* quantity_option = app.add_option(
       "--quantity,-q", a.quantity_text, "critical_speed (m/s, default) or min_damping@V (V in m/s)");
   app.add_flag("--no-gravity", a.no_gravity, "no gravity and no preload at every point (as EQUILIBRIUM OFF)");
+  app.add_option("--critical-method", a.critical_method,
+                 "track (default) or scan: how each critical speed is found (railfreq-stability "
+                 "--help)")
+      ->check(CLI::IsMember({"track", "scan"}));
   auto* threads_option =
       app.add_option("--threads,-j", a.threads, "worker threads (default: hardware concurrency)")
           ->check(PositiveFinite());

@@ -75,9 +75,10 @@ StabilityQuantityValue EvaluateStabilityQuantity(
       out.mode_label = analysis::LabelMode(*least, s.M, general_vehicle::LabelingFor(gv, s));
       return out;
     }
-    const analysis::CriticalSpeedOptions o =
+    analysis::CriticalSpeedOptions o =
         internal::CriticalSpeedSearch(in, internal::DeckCriticalRange(in), in.damping_threshold,
                                       gv.vehicle.num_dofs());
+    o.method = quantity.method;
     const analysis::CriticalSpeedResult r = analysis::FindCriticalSpeed(
         [&](double v) { return general_vehicle::LinearSystemAt(gv, v); }, o);
     switch (r.status) {

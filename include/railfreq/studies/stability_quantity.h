@@ -13,6 +13,8 @@
 #include <cmath>
 #include <string>
 
+#include "railfreq/analysis/critical_speed.h"
+
 namespace railfreq::studies {
 
 struct StabilityQuantity {
@@ -21,6 +23,8 @@ struct StabilityQuantity {
   double speed_mps = 0.0;   ///< for kMinDamping
   /// false (--no-gravity): every point without gravity (VehicleInputs::static_equilibrium).
   bool gravity = true;
+  /// How the critical speed is found (--critical-method; critical_speed.h).
+  analysis::CriticalSpeedMethod method = analysis::CriticalSpeedMethod::kTrack;
   /// Parses "critical_speed" or "min_damping@V" (V in m/s, > 0).
   /// @throws std::invalid_argument with a message naming the text.
   static StabilityQuantity Parse(const std::string& text);
