@@ -1,6 +1,9 @@
 #include "railfreq/analysis/critical_speed.h"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -146,6 +149,7 @@ bool CriticalSpeedOptions::IsValid(std::string* why) const {
     return fail("damping_threshold must be in (-1, 1)");
   }
   if (!(tolerance_mps > 0.0)) return fail("tolerance_mps must be > 0");
+  if (threads < 1 || threads > 1024) return fail("threads must be in [1, 1024]");
   if (tolerance_mps < kMinRelativeCriticalTolerance * v_max_mps) {
     std::ostringstream os;
     os << "the tolerance " << tolerance_mps << " m/s is below what double precision resolves at "
@@ -234,19 +238,58 @@ bool ScanFits(const Evaluation& e, const CriticalSpeedOptions& options, Critical
   return false;
 }
 
+// Evaluations at speeds[first..] on `threads` threads, each speed by whichever thread takes
+// it next; stops early after a failure. The builder's exceptions are rethrown (the one of the
+// lowest speed index).
+std::vector<Evaluation> EvaluateAll(const LinearSystemBuilder& builder,
+                                    const std::vector<double>& speeds, size_t first,
+                                    const CriticalSpeedOptions& o) {
+  std::vector<Evaluation> out(speeds.size());
+  std::vector<std::exception_ptr> errors(speeds.size());
+  std::atomic<size_t> next{first};
+  std::atomic<bool> stop{false};
+  auto work = [&] {
+    for (size_t i = next++; i < speeds.size() && !stop; i = next++) {
+      try {
+        out[i] = Evaluate(builder, speeds[i], o);
+        if (!out[i].ok) stop = true;
+      } catch (...) {
+        errors[i] = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  const int extra = std::max(0, std::min<int>(o.threads, static_cast<int>(speeds.size() - first)) - 1);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < extra; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  for (size_t i = first; i < speeds.size(); ++i) {
+    if (errors[i]) std::rethrow_exception(errors[i]);
+    if (!out[i].ok) break;
+  }
+  return out;
+}
+
 // (1)+(2) at the uniform speeds. False on failure (result's status and message set).
 bool ScanUniform(const LinearSystemBuilder& builder, const CriticalSpeedOptions& options,
                  CriticalSpeedResult* result) {
+  const std::vector<double> speeds = ScanSpeeds(options);
+  // The first speed alone: its size bounds the scan's memory before the rest is computed.
+  Evaluation first = Evaluate(builder, speeds[0], options);
+  auto failed = [&](const Evaluation& e) {
+    result->status = CriticalSpeedStatus::kNumericalFailure;
+    result->message = e.message;
+    return false;
+  };
+  if (!first.ok) return failed(first);
+  if (!ScanFits(first, options, result)) return false;
+  std::vector<Evaluation> all = EvaluateAll(builder, speeds, 1, options);
+  all[0] = std::move(first);
   Tracker tracker;
-  for (double v : ScanSpeeds(options)) {
-    const Evaluation e = Evaluate(builder, v, options);
-    if (!e.ok) {
-      result->status = CriticalSpeedStatus::kNumericalFailure;
-      result->message = e.message;
-      return false;
-    }
-    if (result->scan.empty() && !ScanFits(e, options, result)) return false;
-    result->scan.push_back(tracker.Add(e, v));
+  for (size_t i = 0; i < speeds.size(); ++i) {
+    if (!all[i].ok) return failed(all[i]);
+    result->scan.push_back(tracker.Add(all[i], speeds[i]));
   }
   return true;
 }

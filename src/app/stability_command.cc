@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -30,6 +31,7 @@ namespace {
 struct StabilityArgs {
   std::string deck, out_dir, speeds, critical, report, time_domain, critical_method = "track";
   std::optional<double> speed, threshold;
+  int threads = 0;
   bool undamped = false, block = false, no_gravity = false;
 };
 
@@ -54,6 +56,10 @@ void AddOptions(CLI::App& app, StabilityArgs* a) {
                  "track (default): adaptive scan and secant refinement on the tracked "
                  "eigenvalue; scan: the uniform scan with bisection (README: critical-speed methods)")
       ->check(CLI::IsMember({"track", "scan"}));
+  app.add_option("--threads,-j", a->threads,
+                 "threads of the speed sweep of the plots (default: the hardware's, at most 8); "
+                 "results do not depend on it")
+      ->check(CLI::Range(1, 64));
   app.add_option("--out,-o", a->out_dir, "output directory (default ./<deck-stem>.out)");
 }
 
@@ -70,6 +76,9 @@ int Run(const StabilityArgs& a) {
   options.threshold = a.threshold;
   options.undamped = a.undamped;
   options.block_wheelsets = a.block;
+  options.threads = a.threads > 0
+                        ? a.threads
+                        : static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
   options.critical_method = a.critical_method == "scan" ? analysis::CriticalSpeedMethod::kScan
                                                         : analysis::CriticalSpeedMethod::kTrack;
   if (!a.speeds.empty()) options.sweep = ParseSpeedRange(a.speeds, true, "--speeds");

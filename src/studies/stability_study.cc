@@ -208,6 +208,7 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
     analysis::CriticalSpeedOptions o =
         internal::CriticalSpeedSearch(inputs, r, run.threshold, run.system.num_dofs(), origin);
     o.method = options.critical_method;
+    if (scan_only) o.threads = std::max(1, options.threads);
     analysis::CriticalSpeedResult res =
         scan_only ? analysis::ScanModes(builder, o) : analysis::FindCriticalSpeed(builder, o);
     if (res.status == analysis::CriticalSpeedStatus::kNumericalFailure) {

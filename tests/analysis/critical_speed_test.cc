@@ -351,3 +351,45 @@ TEST(CriticalSpeedTrackTest, ManchesterVehicleAgreesWithTheUniformScanInFewerDec
 
 }  // namespace
 }  // namespace railfreq::analysis
+
+namespace railfreq::analysis {
+namespace {
+
+TEST(CriticalSpeedThreadsTest, AnyThreadCountGivesTheSameScanBitForBit) {
+  CriticalSpeedOptions o = Scan(1.0, 150.0, 1.0);
+  const CriticalSpeedResult one = FindCriticalSpeed(WheelsetBuilder(), o);
+  o.threads = 3;
+  const CriticalSpeedResult three = FindCriticalSpeed(WheelsetBuilder(), o);
+  const CriticalSpeedResult scan3 = ScanModes(WheelsetBuilder(), o);
+  ASSERT_TRUE(one.found() && three.found()) << one.message << three.message;
+  EXPECT_EQ(one.critical_speed_mps, three.critical_speed_mps);
+  ASSERT_EQ(one.scan.size(), three.scan.size());
+  ASSERT_EQ(one.scan.size(), scan3.scan.size());
+  for (size_t i = 0; i < one.scan.size(); ++i) {
+    ASSERT_EQ(one.scan[i].modes.size(), three.scan[i].modes.size());
+    EXPECT_EQ(one.scan[i].track_ids, three.scan[i].track_ids);
+    EXPECT_EQ(one.scan[i].track_ids, scan3.scan[i].track_ids);
+    for (size_t k = 0; k < one.scan[i].modes.size(); ++k) {
+      EXPECT_EQ(one.scan[i].modes[k].eigenvalue, three.scan[i].modes[k].eigenvalue);
+      EXPECT_EQ(one.scan[i].modes[k].eigenvalue, scan3.scan[i].modes[k].eigenvalue);
+    }
+  }
+  EXPECT_EQ(scan3.status, CriticalSpeedStatus::kNotFoundInRange);
+  EXPECT_TRUE(scan3.crossings.empty());
+}
+
+TEST(CriticalSpeedThreadsTest, AWorkerThreadsBuilderExceptionReachesTheCaller) {
+  CriticalSpeedOptions o = Scan(1.0, 50.0, 1.0);
+  o.threads = 4;
+  const LinearSystemBuilder inner = WheelsetBuilder();
+  const LinearSystemBuilder builder = [&](double v) {
+    if (v > 30.5) throw std::invalid_argument("no system above 30 m/s");
+    return inner(v);
+  };
+  EXPECT_THROW(ScanModes(builder, o), std::invalid_argument);
+  o.threads = 0;
+  EXPECT_EQ(ScanModes(builder, o).status, CriticalSpeedStatus::kInvalidOptions);
+}
+
+}  // namespace
+}  // namespace railfreq::analysis

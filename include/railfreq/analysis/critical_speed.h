@@ -98,6 +98,10 @@ struct CriticalSpeedOptions {
   /// leave out the high-frequency wheelset modes on the contact stiffness (~200 Hz), which
   /// have almost no damping at any speed and so would sit below any positive threshold.
   double max_frequency_hz = std::numeric_limits<double>::infinity();
+  /// Threads computing the modes of the uniform scan (kScan's scan and ScanModes), ≥ 1; the
+  /// speeds are split among them and the tracking done in order afterwards, so the result is
+  /// the same for any count. The builder must then be safe to call concurrently.
+  int threads = 1;
   /// True if the options are usable (finite, ordered, at most kMaxCriticalScanPoints speeds,
   /// the tolerance resolvable); otherwise false with the reason in *why (if not null).
   bool IsValid(std::string* why) const;
