@@ -435,6 +435,17 @@ bool RefineBySecant(const LinearSystemBuilder& builder, const CriticalSpeedOptio
   return true;
 }
 
+// A result with status kInvalidOptions if the options are not usable, else kNotFoundInRange.
+CriticalSpeedResult Start(const CriticalSpeedOptions& options) {
+  CriticalSpeedResult result;
+  std::string why;
+  if (!options.IsValid(&why)) {
+    result.status = CriticalSpeedStatus::kInvalidOptions;
+    result.message = why;
+  }
+  return result;
+}
+
 }  // namespace
 
 const char* ToString(CriticalSpeedMethod method) {
@@ -443,26 +454,16 @@ const char* ToString(CriticalSpeedMethod method) {
 
 CriticalSpeedResult ScanModes(const LinearSystemBuilder& builder,
                               const CriticalSpeedOptions& options) {
-  CriticalSpeedResult result;
-  std::string why;
-  if (!options.IsValid(&why)) {
-    result.status = CriticalSpeedStatus::kInvalidOptions;
-    result.message = why;
-    return result;
-  }
+  CriticalSpeedResult result = Start(options);
+  if (result.status == CriticalSpeedStatus::kInvalidOptions) return result;
   if (ScanUniform(builder, options, &result)) result.status = CriticalSpeedStatus::kNotFoundInRange;
   return result;
 }
 
 CriticalSpeedResult FindCriticalSpeed(const LinearSystemBuilder& builder,
                                       const CriticalSpeedOptions& options) {
-  CriticalSpeedResult result;
-  std::string why;
-  if (!options.IsValid(&why)) {
-    result.status = CriticalSpeedStatus::kInvalidOptions;
-    result.message = why;
-    return result;
-  }
+  CriticalSpeedResult result = Start(options);
+  if (result.status == CriticalSpeedStatus::kInvalidOptions) return result;
   auto fail = [&](const std::string& message) {
     result.status = CriticalSpeedStatus::kNumericalFailure;
     result.message = message;
