@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds and runs the benchmarks, then prints sparse/dense time ratios from the same run.
+# Builds and runs the benchmarks, then prints the time ratios measured in the same run
+# (frequency response back-ends; the critical speed by track and scan: bench/critical_speed.sh).
 # Needs libbenchmark-dev (apt-get install libbenchmark-dev).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,9 +11,15 @@ cmake --build --preset release --target railfreq_bench >/dev/null
 python3 - <<'PY'
 import json
 runs = {b["name"]: b["real_time"] for b in json.load(open("build/bench.json"))["benchmarks"]}
+print("Frequency response, banded chains, 50 frequencies (ms):")
 for n in (6, 60, 300):
     d = runs[f"BM_FrequencyResponse/dense/{n}"]; s = runs[f"BM_FrequencyResponse/sparse/{n}"]
-    print(f"n = {n:4d}: dense {d:9.3f} ms, sparse {s:9.3f} ms, sparse/dense = {s/d:6.3f}")
+    h = runs[f"BM_FrequencyResponse/schur/{n}"]
+    print(f"  n = {n:4d}: dense LU {d:9.3f}, sparse {s:9.3f}, schur {h:9.3f}; "
+          f"sparse/dense = {s/d:6.3f}, dense/schur = {d/h:6.2f}")
+lu = runs["BM_Dense100At2000/lu"]; sc = runs["BM_Dense100At2000/schur"]
+print(f"Goal 3, dense 100-DOF system at 2000 frequencies: per-frequency LU {lu:.1f} ms, "
+      f"real-Schur sweep {sc:.1f} ms, ratio {lu/sc:.1f}")
 PY
 # Issue 16, goal 1: the critical speed, old (scan) and new (track) method side by side.
 bash bench/critical_speed.sh

@@ -7,6 +7,8 @@
 #include <Eigen/LU>
 #include <fmt/format.h>
 
+#include "analysis/internal/state_matrix.h"
+
 namespace railfreq::analysis {
 namespace {
 
@@ -57,60 +59,18 @@ void KeepUpperHalf(std::vector<Mode>* modes) {
 ModesResult Reduced(const linearize::LinearSystem& s) {
   ModesResult result;
   const int n = s.num_dofs();
-  std::vector<int> massive, massless;
-  for (int i = 0; i < n; ++i) {
-    (s.M.row(i).cwiseAbs().maxCoeff() > 0.0 ? massive : massless).push_back(i);
-  }
-  const int n1 = static_cast<int>(massive.size());
-  const int n0 = static_cast<int>(massless.size());
-  auto block = [](const Eigen::MatrixXd& x, const std::vector<int>& r, const std::vector<int>& c) {
-    Eigen::MatrixXd b(r.size(), c.size());
-    for (size_t i = 0; i < r.size(); ++i)
-      for (size_t j = 0; j < c.size(); ++j) b(i, j) = x(r[i], c[j]);
-    return b;
-  };
-  const Eigen::MatrixXd m11 = block(s.M, massive, massive);
-  Eigen::FullPivLU<Eigen::MatrixXd> m_lu(m11);
-  if (n1 > 0 && !m_lu.isInvertible()) {
-    result.status = core::SolveStatus::kSingular;
-    result.message = "mass matrix of the DOFs with mass is singular";
+  const internal::StateMatrix state = internal::MakeStateMatrix(s, false);
+  if (!state.ok()) {
+    result.status = state.status;
+    result.message = state.message;
     return result;
   }
-  // State x = [q1; q̇1; q0]; ẋ = S x.
-  Eigen::MatrixXd c11 = block(s.C, massive, massive), c10 = block(s.C, massive, massless),
-                  c01 = block(s.C, massless, massive), c00 = block(s.C, massless, massless);
-  Eigen::MatrixXd k11 = block(s.K, massive, massive), k10 = block(s.K, massive, massless),
-                  k01 = block(s.K, massless, massive), k00 = block(s.K, massless, massless);
-  // q̇0 = P1 q1 + P2 q̇1 + P0 q0.
-  Eigen::MatrixXd p1 = Eigen::MatrixXd::Zero(n0, n1), p2 = Eigen::MatrixXd::Zero(n0, n1),
-                  p0 = Eigen::MatrixXd::Zero(n0, n0);
-  if (n0 > 0) {
-    Eigen::FullPivLU<Eigen::MatrixXd> c_lu(c00);
-    if (!c_lu.isInvertible()) {
-      result.status = core::SolveStatus::kSingular;
-      result.message = "a massless DOF has no damping coupling (C00 singular): it is not a "
-                       "first-order state";
-      return result;
-    }
-    p1 = -c_lu.solve(k01);
-    p2 = -c_lu.solve(c01);
-    p0 = -c_lu.solve(k00);
-  }
+  const std::vector<int>& massive = state.massive;
+  const std::vector<int>& massless = state.massless;
+  const int n1 = static_cast<int>(massive.size());
+  const int n0 = static_cast<int>(massless.size());
   const int ns = 2 * n1 + n0;
-  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(ns, ns);
-  S.block(0, n1, n1, n1).setIdentity();
-  // M11 q̈1 = −K11 q1 − C11 q̇1 − K10 q0 − C10 q̇0.
-  const Eigen::MatrixXd f1 = -k11 - c10 * p1, f2 = -c11 - c10 * p2, f0 = -k10 - c10 * p0;
-  if (n1 > 0) {
-    S.block(n1, 0, n1, n1) = m_lu.solve(f1);
-    S.block(n1, n1, n1, n1) = m_lu.solve(f2);
-    if (n0 > 0) S.block(n1, 2 * n1, n1, n0) = m_lu.solve(f0);
-  }
-  if (n0 > 0) {
-    S.block(2 * n1, 0, n0, n1) = p1;
-    S.block(2 * n1, n1, n0, n1) = p2;
-    S.block(2 * n1, 2 * n1, n0, n0) = p0;
-  }
+  const Eigen::MatrixXd& S = state.S;
   Eigen::EigenSolver<Eigen::MatrixXd> es(S, true);
   if (es.info() != Eigen::Success) {
     result.status = core::SolveStatus::kNoConvergence;

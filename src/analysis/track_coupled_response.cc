@@ -79,7 +79,7 @@ CoupledFrequencyResponse SolveCoupledFrequencyResponse(const linearize::LinearSy
     }
     rhs.tail(nc) = sigma * v;
     Eigen::VectorXcd x;
-    if (options.backend == SolverBackend::kDense) {
+    if (options.backend != SolverBackend::kSparse) {   // kSchur: LU here (the track's G(ω))
       Eigen::PartialPivLU<Eigen::MatrixXcd> lu(a);
       const double rcond = lu.rcond();
       if (!(rcond >= options.min_rcond)) {

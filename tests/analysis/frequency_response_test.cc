@@ -129,3 +129,103 @@ TEST(FrequencyResponseTest, RejectsWrongInputSize) {
 
 }  // namespace
 }  // namespace railfreq::analysis
+
+namespace railfreq::analysis {
+namespace {
+
+// max |a − b| / max |b| per column, the worst column.
+double WorstColumnError(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b) {
+  double worst = 0.0;
+  for (Eigen::Index k = 0; k < b.cols(); ++k) {
+    worst = std::max(worst, (a.col(k) - b.col(k)).cwiseAbs().maxCoeff() / b.col(k).cwiseAbs().maxCoeff());
+  }
+  return worst;
+}
+
+linearize::LinearSystem DenseSystem(int n, int inputs) {
+  linearize::LinearSystem s;
+  std::srand(7);
+  const Eigen::MatrixXd a = Eigen::MatrixXd::Random(n, n), b = Eigen::MatrixXd::Random(n, n),
+                        c = Eigen::MatrixXd::Random(n, n);
+  s.M = a * a.transpose() + n * Eigen::MatrixXd::Identity(n, n);
+  s.K = 1e4 * (b * b.transpose() + n * Eigen::MatrixXd::Identity(n, n));
+  s.C = 10.0 * (c * c.transpose());
+  s.Ku = Eigen::MatrixXd::Random(n, inputs);
+  s.Cu = Eigen::MatrixXd::Random(n, inputs);
+  for (int j = 0; j < inputs; ++j) s.input_x_m.push_back(2.0 * j);
+  return s;
+}
+
+TEST(FrequencyResponseSchurTest, DenseHundredDofSystemAgreesWithPerFrequencyLu) {
+  const linearize::LinearSystem s = DenseSystem(100, 2);
+  std::vector<double> f;
+  for (int i = 0; i < 400; ++i) f.push_back(0.05 + 0.025 * i);   // through the resonances
+  auto inputs = [&](double fr) { return TrackInputPhasors(s, fr, 25.0); };
+  const auto schur = SolveFrequencyResponse(s, f, inputs, {SolverBackend::kSchur});
+  const auto lu = SolveFrequencyResponse(s, f, inputs, {SolverBackend::kDense});
+  ASSERT_TRUE(schur.ok() && lu.ok()) << schur.message << lu.message;
+  EXPECT_LT(WorstColumnError(schur.q, lu.q), 1e-10);
+  EXPECT_EQ(schur.lu_fallbacks, 0);   // the reduction serves every frequency here
+  EXPECT_EQ(lu.lu_fallbacks, 0);
+}
+
+TEST(FrequencyResponseSchurTest, MasslessDofsAndSeveralCasesAgreeWithLu) {
+  // Two masses joined through a series spring–damper node (massless, a first-order state),
+  // the base input at mass 1; two input cases.
+  linearize::LinearSystem s;
+  s.M = Eigen::Vector3d(10.0, 5.0, 0.0).asDiagonal();
+  s.K = Eigen::Matrix3d{{3e4, 0, -1e4}, {0, 1e4, 0}, {-1e4, 0, 1e4}};
+  s.C = Eigen::Matrix3d{{20, -5, 0}, {-5, 5, 0}, {0, 0, 0}};
+  s.C(1, 1) += 40.0;  // damper between node and mass 2
+  s.C(2, 2) = 40.0;
+  s.C(1, 2) = s.C(2, 1) = -40.0;
+  s.Ku = Eigen::MatrixXd::Zero(3, 1);
+  s.Ku(0, 0) = 2e4;
+  s.Cu = Eigen::MatrixXd::Zero(3, 1);
+  s.Cu(0, 0) = 15.0;
+  s.input_x_m = {0.0};
+  std::vector<double> f;
+  for (int i = 1; i <= 300; ++i) f.push_back(0.03 * i);
+  const std::vector<InputAmplitudes> cases = {[](double) { return Eigen::VectorXcd::Ones(1); },
+                                              [](double fr) {
+                                                return Eigen::VectorXcd::Constant(1, std::polar(2.0, fr));
+                                              }};
+  const auto schur = SolveFrequencyResponses(s, f, cases, {SolverBackend::kSchur});
+  const auto lu = SolveFrequencyResponses(s, f, cases, {SolverBackend::kDense});
+  for (int c = 0; c < 2; ++c) {
+    ASSERT_TRUE(schur[c].ok() && lu[c].ok()) << schur[c].message << lu[c].message;
+    EXPECT_LT(WorstColumnError(schur[c].q, lu[c].q), 1e-10) << c;
+    EXPECT_EQ(schur[c].lu_fallbacks, 0);
+  }
+}
+
+TEST(FrequencyResponseSchurTest, FallsBackToLuWhenTheReductionIsIllConditioned) {
+  // A mass matrix with reciprocal condition ~1e-16 (below min_rcond): M11⁻¹ would carry no
+  // digits, so every frequency is solved by LU, with LU's numbers.
+  linearize::LinearSystem s = DenseSystem(6, 1);
+  s.M = Eigen::MatrixXd::Identity(6, 6);
+  s.M(5, 5) = 1e-16;
+  s.M(4, 5) = s.M(5, 4) = 0.0;
+  std::vector<double> f;
+  for (int i = 1; i <= kSchurMinFrequencies; ++i) f.push_back(0.05 * i);
+  auto inputs = [](double) { return Eigen::VectorXcd::Ones(1); };
+  const auto schur = SolveFrequencyResponse(s, f, inputs, {SolverBackend::kSchur});
+  const auto lu = SolveFrequencyResponse(s, f, inputs, {SolverBackend::kDense});
+  ASSERT_TRUE(schur.ok() && lu.ok()) << schur.message << lu.message;
+  EXPECT_EQ(schur.lu_fallbacks, kSchurMinFrequencies);
+  // The same well-conditioned system by the reduction: no fallback.
+  const linearize::LinearSystem good = DenseSystem(6, 1);
+  EXPECT_EQ(SolveFrequencyResponse(good, f, inputs, {SolverBackend::kSchur}).lu_fallbacks, 0);
+  // Too few frequencies to earn the reduction back: LU, counted.
+  EXPECT_EQ(SolveFrequencyResponse(good, {1.0, 2.0}, inputs, {SolverBackend::kSchur}).lu_fallbacks, 2);
+  EXPECT_EQ(WorstColumnError(schur.q, lu.q), 0.0);
+  // A singular system is still reported by the LU path, not as NaN.
+  linearize::LinearSystem free = DenseSystem(4, 1);
+  free.K.setZero();
+  free.C.setZero();
+  const auto at_zero = SolveFrequencyResponse(free, {0.0}, inputs, {SolverBackend::kSchur});
+  EXPECT_EQ(at_zero.status, core::SolveStatus::kSingular) << at_zero.message;
+}
+
+}  // namespace
+}  // namespace railfreq::analysis
