@@ -11,7 +11,8 @@ cmake --build --preset release --target railfreq_bench >/dev/null
 python3 - <<'PY'
 import json
 runs = {b["name"]: b["real_time"] for b in json.load(open("build/bench.json"))["benchmarks"]}
-print("Frequency response, banded chains, 50 frequencies (ms):")
+print("Frequency response, banded chains, 50 frequencies (ms; below 100 frequencies the")
+print("default kSchur back-end solves by LU, so 'schur' is LU there):")
 for n in (6, 60, 300):
     d = runs[f"BM_FrequencyResponse/dense/{n}"]; s = runs[f"BM_FrequencyResponse/sparse/{n}"]
     h = runs[f"BM_FrequencyResponse/schur/{n}"]
