@@ -196,9 +196,13 @@ constexpr double kRepeatedRootGap = 0.02;
 class Tracker {
  public:
   ScanPoint Add(const Evaluation& e, double v) {
-    const std::vector<Mode> osc = Select(e);
-    std::vector<int> ids(osc.size(), -1);
+    std::vector<Mode> osc = Select(e);
     const std::vector<int> match = MatchModes(previous_osc_, osc);
+    return Add(e, v, std::move(osc), match);
+  }
+  /// With osc = Select(e) and match = MatchModes(previous(), osc) already at hand.
+  ScanPoint Add(const Evaluation& e, double v, std::vector<Mode> osc, const std::vector<int>& match) {
+    std::vector<int> ids(osc.size(), -1);
     for (size_t i = 0; i < match.size(); ++i) {
       if (match[i] >= 0) ids[match[i]] = previous_ids_[i];
     }
@@ -210,8 +214,8 @@ class Tracker {
     point.modes = e.all;
     point.track_ids.assign(e.all.size(), -1);
     for (size_t k = 0; k < ids.size(); ++k) point.track_ids[e.oscillatory[k]] = ids[k];
-    previous_osc_ = osc;
-    previous_ids_ = ids;
+    previous_osc_ = std::move(osc);
+    previous_ids_ = std::move(ids);
     return point;
   }
   const std::vector<Mode>& previous() const { return previous_osc_; }
@@ -326,7 +330,7 @@ bool ScanAdaptive(const LinearSystemBuilder& builder, const CriticalSpeedOptions
     const double step = vn - v;
     const Evaluation e = Evaluate(builder, vn, o);
     if (!e.ok) return fail(e.message);
-    const std::vector<Mode> osc = Select(e);
+    std::vector<Mode> osc = Select(e);
     const std::vector<Mode>& prev = tracker.previous();
     const std::vector<int> match = MatchModes(prev, osc);
     if (step > h_min * (1.0 + 1e-9)) {
@@ -374,7 +378,7 @@ bool ScanAdaptive(const LinearSystemBuilder& builder, const CriticalSpeedOptions
       }
     }
     h = std::max(h_min, h_next);
-    result->scan.push_back(tracker.Add(e, vn));
+    result->scan.push_back(tracker.Add(e, vn, std::move(osc), match));
     v = vn;
   }
   return true;

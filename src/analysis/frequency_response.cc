@@ -102,8 +102,7 @@ class SchurSweep {
              Eigen::MatrixXd* qi) const {
     const Eigen::Index N = t_.rows();
     const Eigen::Index cases = fr.cols();
-    const Eigen::MatrixXd c_re = ut_g_ * fr, c_im = ut_g_ * fi;
-    Eigen::MatrixXd cr = c_re, ci = c_im, yr(N, cases), yi(N, cases);
+    Eigen::MatrixXd cr = ut_g_ * fr, ci = ut_g_ * fi, yr(N, cases), yi(N, cases);
     for (Eigen::Index k = 0; k < cases; ++k) {
       if (!TriangularSolve(w, cr.col(k).data(), ci.col(k).data(), yr.col(k).data(), yi.col(k).data())) {
         return false;
@@ -128,26 +127,41 @@ class SchurSweep {
   Eigen::MatrixXd t_, ut_g_, u_q_;
 };
 
-// The residual r = b − (K − ω²M + iωC) q, real and imaginary parts, and its componentwise
-// (Oettli–Prager) backward error max_i |r|_i / (|A| |q| + |b|)_i with |A| bounded by
-// |K| + ω²|M| + ω|C| (the bound makes the estimate at most 3× optimistic).
-double Residual(const linearize::LinearSystem& s, const AbsMatrices& abs, double w,
-                const Eigen::MatrixXd& qr, const Eigen::MatrixXd& qi, const Eigen::MatrixXd& br,
-                const Eigen::MatrixXd& bi, Eigen::MatrixXd* rr, Eigen::MatrixXd* ri) {
-  *rr = br - s.K * qr + (w * w) * (s.M * qr) + w * (s.C * qi);
-  *ri = bi - s.K * qi + (w * w) * (s.M * qi) - w * (s.C * qr);
+// The residual r = b − (K − ω²M + iωC) q, real and imaginary parts, column j at
+// ω = w[j], and per column its componentwise (Oettli–Prager) backward error
+// max_i |r|_i / max((|A| |q| + |b|)_i, floor) with |A| bounded by |K| + ω²|M| + ω|C| (the
+// bound makes the estimate at most 3× optimistic); +∞ for a column with a non-finite q or a
+// residual in a row whose scale is 0. Products with K, M, C are over all columns at once.
+Eigen::VectorXd Residual(const linearize::LinearSystem& s, const AbsMatrices& abs,
+                         const std::vector<double>& w, const Eigen::MatrixXd& qr,
+                         const Eigen::MatrixXd& qi, const Eigen::MatrixXd& br,
+                         const Eigen::MatrixXd& bi, Eigen::MatrixXd* rr, Eigen::MatrixXd* ri) {
+  const Eigen::MatrixXd kr = s.K * qr, ki = s.K * qi, mr = s.M * qr, mi = s.M * qi,
+                        cr = s.C * qr, ci = s.C * qi;
   const Eigen::MatrixXd aq = (qr.array().square() + qi.array().square()).sqrt().matrix();
-  const Eigen::MatrixXd ab = (br.array().square() + bi.array().square()).sqrt().matrix();
-  const Eigen::MatrixXd scale = abs.k * aq + (w * w) * (abs.m * aq) + w * (abs.c * aq) + ab;
-  // max e²/scale² (squares: no hypot per entry; |r|, scale ≪ 1e150 for any finite system
-  // whose products above did not overflow).
-  const Eigen::ArrayXXd e2 = rr->array().square() + ri->array().square();
-  Eigen::ArrayXXd s2(scale.rows(), scale.cols());
-  for (Eigen::Index j = 0; j < scale.cols(); ++j) {
-    s2.col(j) = scale.col(j).array().max(kBackwardErrorFloor * scale.col(j).maxCoeff()).square();
+  const Eigen::MatrixXd ka = abs.k * aq, ma = abs.m * aq, ca = abs.c * aq;
+  rr->resize(qr.rows(), qr.cols());
+  ri->resize(qr.rows(), qr.cols());
+  Eigen::VectorXd error(qr.cols());
+  for (Eigen::Index j = 0; j < qr.cols(); ++j) {
+    const double wj = w[j];
+    rr->col(j) = br.col(j) - kr.col(j) + (wj * wj) * mr.col(j) + wj * ci.col(j);
+    ri->col(j) = bi.col(j) - ki.col(j) + (wj * wj) * mi.col(j) - wj * cr.col(j);
+    if (!(qr.col(j).allFinite() && qi.col(j).allFinite())) {
+      error[j] = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    const Eigen::ArrayXd scale = (ka.col(j) + (wj * wj) * ma.col(j) + wj * ca.col(j)).array() +
+                                 (br.col(j).array().square() + bi.col(j).array().square()).sqrt();
+    // max e²/scale² (squares: no hypot per entry; |r|, scale ≪ 1e150 for any finite system
+    // whose products above did not overflow).
+    const Eigen::ArrayXd e2 = rr->col(j).array().square() + ri->col(j).array().square();
+    const Eigen::ArrayXd s2 = scale.max(kBackwardErrorFloor * scale.maxCoeff()).square();
+    error[j] = ((s2 == 0.0) && (e2 > 0.0)).any()
+                   ? std::numeric_limits<double>::infinity()
+                   : std::sqrt((e2 / s2.max(std::numeric_limits<double>::min())).maxCoeff());
   }
-  if (((s2 == 0.0) && (e2 > 0.0)).any()) return std::numeric_limits<double>::infinity();
-  return std::sqrt((e2 / s2.max(std::numeric_limits<double>::min())).maxCoeff());
+  return error;
 }
 
 bool SchurSweep::TriangularSolve(double w, double* cr_data, double* ci_data, double* yr,
@@ -200,27 +214,13 @@ void SchurSweep::SolveBlock(const linearize::LinearSystem& s, const AbsMatrices&
                             yi.col(j).data());
   }
   Eigen::MatrixXd qr = u_q_ * yr, qi = u_q_ * yi;
-  // Residuals and backward errors of the block: products with K, M, C, combined per column.
-  const Eigen::MatrixXd kr = s.K * qr, ki = s.K * qi, mr = s.M * qr, mi = s.M * qi,
-                        c_r = s.C * qr, c_i = s.C * qi;
-  const Eigen::MatrixXd aq = (qr.array().square() + qi.array().square()).sqrt().matrix();
-  const Eigen::MatrixXd ka = abs.k * aq, ma = abs.m * aq, ca = abs.c * aq;
+  std::vector<double> w_of_column(cols);
+  for (Eigen::Index j = 0; j < cols; ++j) w_of_column[j] = w[j / cases];
+  Eigen::MatrixXd rr, ri;
+  const Eigen::VectorXd error = Residual(s, abs, w_of_column, qr, qi, br, bi, &rr, &ri);
   solved->assign(w.size(), 1);
   for (Eigen::Index j = 0; j < cols; ++j) {
-    const double wj = w[j / cases];
-    bool pass = ok[j] && qr.col(j).allFinite() && qi.col(j).allFinite();
-    if (pass) {
-      const Eigen::ArrayXd rr = br.col(j) - kr.col(j) + (wj * wj) * mr.col(j) + wj * c_i.col(j);
-      const Eigen::ArrayXd ri = bi.col(j) - ki.col(j) + (wj * wj) * mi.col(j) - wj * c_r.col(j);
-      const Eigen::ArrayXd scale = (ka.col(j) + (wj * wj) * ma.col(j) + wj * ca.col(j)).array() +
-                                   (br.col(j).array().square() + bi.col(j).array().square()).sqrt();
-      const Eigen::ArrayXd e2 = rr.square() + ri.square();
-      const Eigen::ArrayXd s2 = scale.max(kBackwardErrorFloor * scale.maxCoeff()).square();
-      pass = !((s2 == 0.0) && (e2 > 0.0)).any() &&
-             std::sqrt((e2 / s2.max(std::numeric_limits<double>::min())).maxCoeff()) <=
-                 kSchurBackwardErrorTol;
-    }
-    if (!pass) (*solved)[j / cases] = 0;
+    if (!ok[j] || !(error[j] <= kSchurBackwardErrorTol)) (*solved)[j / cases] = 0;
   }
   q->resize(qr.rows(), cols);
   q->real() = qr;
@@ -229,14 +229,18 @@ void SchurSweep::SolveBlock(const linearize::LinearSystem& s, const AbsMatrices&
   for (size_t k = 0; k < w.size(); ++k) {
     if ((*solved)[k]) continue;
     const Eigen::Index j0 = static_cast<Eigen::Index>(k) * cases;
-    const Eigen::MatrixXd fr = br.middleCols(j0, cases), fi = bi.middleCols(j0, cases);
-    Eigen::MatrixXd xr = qr.middleCols(j0, cases), xi = qi.middleCols(j0, cases), rr, ri, dr, di;
+    Eigen::MatrixXd xr = qr.middleCols(j0, cases), xi = qi.middleCols(j0, cases), dr, di;
     if (!(xr.allFinite() && xi.allFinite())) continue;
-    Residual(s, abs, w[k], xr, xi, fr, fi, &rr, &ri);
-    if (!Solve(w[k], rr, ri, &dr, &di) || !dr.allFinite() || !di.allFinite()) continue;
+    if (!Solve(w[k], rr.middleCols(j0, cases), ri.middleCols(j0, cases), &dr, &di)) continue;
     xr += dr;
     xi += di;
-    if (Residual(s, abs, w[k], xr, xi, fr, fi, &rr, &ri) > kSchurBackwardErrorTol) continue;
+    Eigen::MatrixXd r2r, r2i;
+    const std::vector<double> wk(cases, w[k]);
+    if (!(Residual(s, abs, wk, xr, xi, br.middleCols(j0, cases), bi.middleCols(j0, cases), &r2r,
+                   &r2i)
+              .maxCoeff() <= kSchurBackwardErrorTol)) {
+      continue;
+    }
     q->middleCols(j0, cases).real() = xr;
     q->middleCols(j0, cases).imag() = xi;
     (*solved)[k] = 1;

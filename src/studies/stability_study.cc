@@ -225,14 +225,13 @@ StabilityRun RunStability(const general_vehicle::VehicleInputs& inputs, const St
   const auto same = [](const SpeedRange& a, const SpeedRange& b) {
     return a.min_mps == b.min_mps && a.max_mps == b.max_mps && a.step_mps == b.step_mps;
   };
-  // kScan's critical-speed scan is the uniform sweep itself; kTrack's scan is adaptive, so
-  // the plots get a uniform scan of their own (without refinement).
+  // kScan's critical-speed scan over the same range is the uniform sweep itself; otherwise
+  // (kTrack's scan is adaptive, or the ranges differ) the plots get a uniform scan of their
+  // own, without refinement (only its scan is used).
   const bool share = options.critical_method == analysis::CriticalSpeedMethod::kScan &&
                      same(*run.sweep_range, *run.critical_range);
   const analysis::CriticalSpeedResult sweep_result =
-      share ? *run.critical
-            : search(*run.sweep_range, sweep_origin,
-                     options.critical_method == analysis::CriticalSpeedMethod::kTrack);
+      share ? *run.critical : search(*run.sweep_range, sweep_origin, true);
   if (!share) {
     // The crossings' track ids refer to the critical-speed scan: renumber them as the sweep's
     // tracks (the sweep mode at the nearest sweep speed, matched by MAC).

@@ -40,8 +40,9 @@ struct StabilityOptions {
   /// --critical-method: kTrack (default) finds the critical speed by its adaptive scan and
   /// the sweep plots get their own uniform scan (ScanModes); kScan shares one uniform scan.
   analysis::CriticalSpeedMethod critical_method = analysis::CriticalSpeedMethod::kTrack;
-  /// --threads: threads of the uniform sweep scan of the plots (kTrack's; kScan's one scan
-  /// stays on one thread, as the baseline it is). Results do not depend on it.
+  /// --threads: threads of the plots' own uniform sweep scan (kTrack, or ranges that differ;
+  /// kScan's shared scan stays on one thread, as the baseline it is). Results do not depend
+  /// on it.
   int threads = 1;
   /// The reduction of the linear system these options ask for.
   general_vehicle::SystemReduction Reduction() const { return {block_wheelsets, undamped}; }

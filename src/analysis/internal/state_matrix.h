@@ -1,7 +1,7 @@
 #pragma once
 /// The first-order state form of M q̈ + C q̇ + K q = f with massless DOFs (zero rows of M,
 /// e.g. series-damper nodes) as first-order states, shared by ComputeModes (kReduced) and
-/// the Hessenberg frequency sweep:
+/// the real-Schur frequency sweep (frequency_response.h, kSchur):
 ///   q = [q1 (with mass); q0 (massless)],  x = [q1; q̇1; q0],  ẋ = S x + G f,
 ///   q̇0 = −C00⁻¹(C01 q̇1 + K01 q1 + K00 q0 − f0),
 ///   M11 q̈1 = f1 − K11 q1 − C11 q̇1 − K10 q0 − C10 q̇0.
