@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -112,6 +114,149 @@ ModesResult Generalized(const linearize::LinearSystem& s) {
   return result;
 }
 
+bool InBand(const Mode& m, double min_hz, double max_hz) {
+  return m.damped_frequency_hz > min_hz && m.damped_frequency_hz <= max_hz;
+}
+
+// ComputeModes' checks of the input; empty when the system is usable.
+std::optional<ModesResult> Unusable(const linearize::LinearSystem& system) {
+  if (!system.M.allFinite() || !system.C.allFinite() || !system.K.allFinite()) {
+    return ModesResult{core::SolveStatus::kInvalidInput, "non-finite matrix coefficient", {}};
+  }
+  if (system.num_dofs() == 0) {
+    // Eigen's solvers do not accept an empty matrix (they crash on it).
+    return ModesResult{core::SolveStatus::kInvalidInput, "the system has no DOF (every DOF removed)", {}};
+  }
+  return std::nullopt;
+}
+
+// The eigenvalues of a real quasi-triangular T (1×1 and 2×2 diagonal blocks): for a block
+// [a b; c d], λ = d + p ± i √|p² + b c|, p = (a − d)/2 (scaled by the block's largest entry
+// against overflow).
+std::vector<Complex> QuasiTriangularEigenvalues(const Eigen::MatrixXd& t) {
+  std::vector<Complex> out;
+  const Eigen::Index n = t.rows();
+  for (Eigen::Index i = 0; i < n;) {
+    if (i == n - 1 || t(i + 1, i) == 0.0) {
+      out.emplace_back(t(i, i), 0.0);
+      ++i;
+      continue;
+    }
+    const double p = 0.5 * (t(i, i) - t(i + 1, i + 1));
+    const double big = std::max({std::abs(p), std::abs(t(i + 1, i)), std::abs(t(i, i + 1))});
+    const double p0 = p / big, b0 = t(i, i + 1) / big, c0 = t(i + 1, i) / big;
+    const double z = big * std::sqrt(std::abs(p0 * p0 + b0 * c0));
+    out.emplace_back(t(i + 1, i + 1) + p, z);
+    out.emplace_back(t(i + 1, i + 1) + p, -z);
+    i += 2;
+  }
+  return out;
+}
+
+// Solves (H − σ I) y = b for an upper Hessenberg H by Gaussian elimination with partial
+// pivoting (each column has one subdiagonal entry: O(N²)); a zero pivot is replaced by
+// ε‖H‖, as LAPACK's inverse iteration (zlaein) does, so y is finite.
+class ShiftedHessenbergLu {
+ public:
+  /// For n × n matrices H with Frobenius norm h_norm.
+  ShiftedHessenbergLu(Eigen::Index n, double h_norm)
+      : n_(n), tiny_(std::numeric_limits<double>::epsilon() * std::max(h_norm, 1e-300)),
+        a_(static_cast<size_t>(n * n)), swapped_(static_cast<size_t>(n)),
+        multiplier_(static_cast<size_t>(n)) {}
+  /// Factors H − σ I (H n × n), reusing the storage.
+  void Factor(const Eigen::MatrixXd& h, Complex sigma) {
+    // Row-major, plain loops: the eliminations are row operations on short rows, where
+    // Eigen's expression overhead per segment dominates. Entries left of the subdiagonal
+    // are never read.
+    for (Eigen::Index i = 0; i < n_; ++i) {
+      for (Eigen::Index j = std::max<Eigen::Index>(0, i - 1); j < n_; ++j) a_[i * n_ + j] = h(i, j);
+      a_[i * n_ + i] -= sigma;
+    }
+    for (Eigen::Index k = 0; k + 1 < n_; ++k) {
+      Complex* rk = &a_[k * n_];
+      Complex* rn = &a_[(k + 1) * n_];
+      swapped_[k] = std::norm(rn[k]) > std::norm(rk[k]);
+      if (swapped_[k]) std::swap_ranges(rk + k, rk + n_, rn + k);
+      if (rk[k] == 0.0) rk[k] = tiny_;
+      const Complex l = rn[k] / rk[k];
+      multiplier_[k] = l;
+      for (Eigen::Index j = k + 1; j < n_; ++j) rn[j] -= l * rk[j];
+    }
+    if (n_ > 0 && a_[n_ * n_ - 1] == 0.0) a_[n_ * n_ - 1] = tiny_;
+  }
+  Eigen::VectorXcd Solve(Eigen::VectorXcd b) const {
+    for (Eigen::Index k = 0; k + 1 < n_; ++k) {
+      if (swapped_[k]) std::swap(b[k], b[k + 1]);
+      b[k + 1] -= multiplier_[k] * b[k];
+    }
+    for (Eigen::Index i = n_ - 1; i >= 0; --i) {
+      const Complex* ri = &a_[i * n_];
+      Complex sum = b[i];
+      for (Eigen::Index j = i + 1; j < n_; ++j) sum -= ri[j] * b[j];
+      b[i] = sum / ri[i];
+    }
+    return b;
+  }
+
+ private:
+  Eigen::Index n_;
+  double tiny_;              // the pivot that replaces an exact zero: ε ‖H‖_F
+  std::vector<Complex> a_;   // row-major n_ × n_: U above the diagonal, on return
+  std::vector<bool> swapped_;
+  std::vector<Complex> multiplier_;
+};
+
+// The eigenvectors of S = Q H Qᵀ for the eigenvalues λ_k by one inverse-iteration step on
+// H from fixed starts (different per mode k, so that the shapes of a repeated root differ),
+// each as the q part of ComputeModes' state x = [q1; q̇1; q0]; false if a residual
+// ‖S x − λ x‖ exceeds kBandShapeResidualTol ‖S‖_F ‖x‖ (or is not finite).
+// `hess` is that of S / scale, h its matrixH().
+bool InverseIterationShapes(const internal::StateMatrix& state,
+                            const Eigen::HessenbergDecomposition<Eigen::MatrixXd>& hess,
+                            const Eigen::MatrixXd& h, double scale,
+                            const std::vector<Complex>& lambdas, int num_dofs,
+                            std::vector<Eigen::VectorXcd>* shapes) {
+  const Eigen::Index ns = h.rows(), m = static_cast<Eigen::Index>(lambdas.size());
+  Eigen::MatrixXcd x(ns, m);
+  ShiftedHessenbergLu lu(ns, h.norm());
+  for (Eigen::Index k = 0; k < m; ++k) {
+    lu.Factor(h, lambdas[k] / scale);
+    Eigen::VectorXcd y(ns);
+    for (Eigen::Index i = 0; i < ns; ++i) {
+      y[i] = Complex(std::sin(1.0 + 2.3 * i + 0.61 * k), std::cos(0.7 + 1.9 * i + 0.37 * k));
+    }
+    // One step: λ_k is exact to round-off, so y's error is ~ that round-off over the gap
+    // to the next eigenvalue; the residual test below holds it to account.
+    y = lu.Solve(y);
+    const double norm = y.norm();
+    if (!std::isfinite(norm) || !(norm > 0.0)) return false;
+    y /= norm;
+    x.col(k) = y;
+  }
+  // x = Q y for all modes at once (Q as blocked Householder reflectors, real and imaginary
+  // parts separately).
+  Eigen::MatrixXd re = x.real(), im = x.imag();
+  re.applyOnTheLeft(hess.matrixQ());
+  im.applyOnTheLeft(hess.matrixQ());
+  const Eigen::MatrixXd s_re = state.S * re, s_im = state.S * im;
+  x.real() = re;
+  x.imag() = im;
+  Eigen::MatrixXcd sx(ns, m);
+  sx.real() = s_re;
+  sx.imag() = s_im;
+  const double s_norm = state.S.norm();
+  const int n1 = static_cast<int>(state.massive.size());
+  shapes->assign(static_cast<size_t>(m), Eigen::VectorXcd::Zero(num_dofs));
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const double residual = (sx.col(k) - lambdas[k] * x.col(k)).norm();
+    if (!(residual <= kBandShapeResidualTol * s_norm * x.col(k).norm())) return false;
+    Eigen::VectorXcd& shape = (*shapes)[k];
+    for (int i = 0; i < n1; ++i) shape[state.massive[i]] = x(i, k);
+    for (size_t i = 0; i < state.massless.size(); ++i) shape[state.massless[i]] = x(2 * n1 + i, k);
+  }
+  return true;
+}
+
 }  // namespace
 
 Mode ModeFromEigenpair(std::complex<double> eigenvalue, Eigen::VectorXcd shape,
@@ -120,14 +265,53 @@ Mode ModeFromEigenpair(std::complex<double> eigenvalue, Eigen::VectorXcd shape,
 }
 
 ModesResult ComputeModes(const linearize::LinearSystem& system, EigenMethod method) {
-  if (!system.M.allFinite() || !system.C.allFinite() || !system.K.allFinite()) {
-    return {core::SolveStatus::kInvalidInput, "non-finite matrix coefficient", {}};
-  }
-  if (system.num_dofs() == 0) {
-    // Eigen's solvers do not accept an empty matrix (they crash on it).
-    return {core::SolveStatus::kInvalidInput, "the system has no DOF (every DOF removed)", {}};
-  }
+  if (std::optional<ModesResult> bad = Unusable(system)) return std::move(*bad);
   return method == EigenMethod::kReduced ? Reduced(system) : Generalized(system);
+}
+
+ModesResult ComputeModesInBand(const linearize::LinearSystem& system, double min_hz, double max_hz) {
+  if (std::optional<ModesResult> bad = Unusable(system)) return std::move(*bad);
+  ModesResult result;
+  const internal::StateMatrix state = internal::MakeStateMatrix(system, false);
+  if (!state.ok()) {
+    result.status = state.status;
+    result.message = state.message;
+    return result;
+  }
+  // The real Schur form of S / scale (as Eigen's EigenSolver computes it, but keeping the
+  // Hessenberg form for the inverse iteration), without Schur vectors.
+  const double max_abs = state.S.cwiseAbs().maxCoeff();
+  const double scale = max_abs > 0.0 ? max_abs : 1.0;
+  const Eigen::HessenbergDecomposition<Eigen::MatrixXd> hess(state.S / scale);
+  const Eigen::MatrixXd h = hess.matrixH();
+  Eigen::RealSchur<Eigen::MatrixXd> schur(h.rows());
+  schur.computeFromHessenberg(h, h, false);
+  if (schur.info() != Eigen::Success) {
+    result.status = core::SolveStatus::kNoConvergence;
+    result.message = "eigenvalue iteration (real Schur) did not converge";
+    return result;
+  }
+  for (const Complex& lambda : QuasiTriangularEigenvalues(schur.matrixT())) {
+    result.modes.push_back(MakeMode(scale * lambda, Eigen::VectorXcd(), system));
+  }
+  KeepUpperHalf(&result.modes);   // the same selection and order as ComputeModes
+  result.modes.erase(std::remove_if(result.modes.begin(), result.modes.end(),
+                                    [&](const Mode& m) { return !InBand(m, min_hz, max_hz); }),
+                     result.modes.end());
+  std::vector<Complex> lambdas;
+  for (const Mode& m : result.modes) lambdas.push_back(m.eigenvalue);
+  std::vector<Eigen::VectorXcd> shapes;
+  if (!InverseIterationShapes(state, hess, h, scale, lambdas, system.num_dofs(), &shapes)) {
+    ModesResult full = Reduced(system);
+    full.modes.erase(std::remove_if(full.modes.begin(), full.modes.end(),
+                                    [&](const Mode& f) { return !InBand(f, min_hz, max_hz); }),
+                     full.modes.end());
+    return full;
+  }
+  for (size_t k = 0; k < result.modes.size(); ++k) {
+    result.modes[k] = MakeMode(lambdas[k], std::move(shapes[k]), system);
+  }
+  return result;
 }
 
 }  // namespace railfreq::analysis

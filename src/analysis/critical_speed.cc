@@ -7,11 +7,13 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <utility>
 
 #include "railfreq/analysis/eigenpair_newton.h"
 #include "railfreq/analysis/mode_tracking.h"
+#include "railfreq/analysis/speed_dependence.h"
 #include "railfreq/core/solve_status.h"
 
 namespace railfreq::analysis {
@@ -32,10 +34,13 @@ struct Evaluation {
   std::vector<int> oscillatory;  // indices into all
 };
 
+// With band_only (kTrack's scan), only the oscillatory modes, by ComputeModesInBand.
 Evaluation Evaluate(const LinearSystemBuilder& builder, double speed_mps,
-                    const CriticalSpeedOptions& o) {
+                    const CriticalSpeedOptions& o, bool band_only = false) {
   Evaluation e;
-  const ModesResult r = ComputeModes(builder(speed_mps));
+  const ModesResult r =
+      band_only ? ComputeModesInBand(builder(speed_mps), o.min_frequency_hz, o.max_frequency_hz)
+                : ComputeModes(builder(speed_mps));
   if (!r.ok()) {
     std::ostringstream os;
     os << "ComputeModes failed at V = " << speed_mps << " m/s: " << ToString(r.status)
@@ -311,12 +316,17 @@ bool ScanAdaptive(const LinearSystemBuilder& builder, const CriticalSpeedOptions
   };
   double v = o.v_min_mps;
   {
-    const Evaluation e = Evaluate(builder, v, o);
+    const Evaluation e = Evaluate(builder, v, o, true);
     if (!e.ok) return fail(e.message);
     if (!ScanFits(e, o, result)) return false;
     result->scan.push_back(tracker.Add(e, v));
   }
-  double h = h_min;
+  // The first step is the largest: without a rate there is no threshold to approach, and a
+  // doubtful match halves it.
+  double h = h_max;
+  // The step the MAC test allows (doubled after an accepted step, halved on a doubtful one),
+  // apart from the approach to ζ* below, which limits a step but not its successors' growth.
+  double h_free = h_max;
   // At most every uniform speed, each tried at most log2(h_max/h_min) + 1 times.
   const double max_evaluations =
       CriticalScanPointCount(o) * (std::log2(std::max(1.0, h_max / h_min)) + 2.0);
@@ -328,7 +338,7 @@ bool ScanAdaptive(const LinearSystemBuilder& builder, const CriticalSpeedOptions
     }
     const double vn = v + h >= o.v_max_mps - 1e-9 * h_min ? o.v_max_mps : v + h;
     const double step = vn - v;
-    const Evaluation e = Evaluate(builder, vn, o);
+    const Evaluation e = Evaluate(builder, vn, o, true);
     if (!e.ok) return fail(e.message);
     std::vector<Mode> osc = Select(e);
     const std::vector<Mode>& prev = tracker.previous();
@@ -359,22 +369,26 @@ bool ScanAdaptive(const LinearSystemBuilder& builder, const CriticalSpeedOptions
                     isolated(i));
       }
       if (doubtful) {
-        h = std::max(h_min, 0.5 * step);
+        h = h_free = std::max(h_min, 0.5 * step);
         rejected = true;
         continue;
       }
     }
-    // Next step: doubled (kept after a rejection), but at most half way to ζ* at the rate
-    // of any track approaching it.
-    double h_next = std::min(rejected ? step : 2.0 * step, h_max);
+    // Next step: doubled (kept after a rejection), but at most v_step_mps past the speed at
+    // which the chord through the last two points of any track approaching ζ* reaches it.
+    // Where ζ_k(V) is convex (a dip below ζ*, or a near miss) the chord reaches ζ* before
+    // ζ_k does, so a dip wider than v_step_mps is not stepped over: kScan's resolution.
+    // Where it is concave the step lands past the crossing and brackets it.
+    h_free = std::min(rejected ? h_free : 2.0 * h_free, h_max);
     rejected = false;
+    double h_next = h_free;
     for (size_t i = 0; i < match.size(); ++i) {
       if (match[i] < 0) continue;
       const double z0 = prev[i].damping_ratio - o.damping_threshold;
       const double z1 = osc[match[i]].damping_ratio - o.damping_threshold;
       const double rate = (z1 - z0) / step;
       if ((z0 > 0.0) == (z1 > 0.0) && rate * z1 < 0.0) {
-        h_next = std::min(h_next, 0.5 * std::abs(z1) / std::abs(rate));
+        h_next = std::min(h_next, std::abs(z1) / std::abs(rate) + h_min);
       }
     }
     h = std::max(h_min, h_next);
@@ -391,7 +405,9 @@ bool RefineBySecant(const LinearSystemBuilder& builder, const CriticalSpeedOptio
   const double zs = o.damping_threshold;
   double g_lo = lo_mode.damping_ratio - zs, g_hi = hi_mode.damping_ratio - zs;
   if (!((g_lo > 0.0) != (g_hi > 0.0))) return false;
-  const double goal = 1e-3 * o.tolerance_mps;
+  // The bracket goal is far below the tolerance: the loop normally ends on |g| ≤ kSecantZetaTol,
+  // and an end on the bracket alone leaves the best point up to the bracket from the root.
+  const double goal = 1e-6 * o.tolerance_mps;
   int side = 0;   // Illinois: the end kept twice in a row has its g halved
   double best_v = 0.5 * (lo + hi), best_g = std::numeric_limits<double>::infinity();
   Mode best_mode = lo_mode;
@@ -439,6 +455,14 @@ bool RefineBySecant(const LinearSystemBuilder& builder, const CriticalSpeedOptio
   return true;
 }
 
+// kTrack: the systems by SpeedDependence fitted on the scan range where its check holds,
+// else (or with kScan) `builder` itself.
+LinearSystemBuilder SystemsFor(const LinearSystemBuilder& builder, const CriticalSpeedOptions& o) {
+  if (o.method != CriticalSpeedMethod::kTrack || !(o.v_min_mps > 0.0)) return builder;
+  const std::optional<SpeedDependence> fit = SpeedDependence::Fit(builder, o.v_min_mps, o.v_max_mps);
+  return fit ? fit->Builder() : builder;
+}
+
 // A result with status kInvalidOptions if the options are not usable, else kNotFoundInRange.
 CriticalSpeedResult Start(const CriticalSpeedOptions& options) {
   CriticalSpeedResult result;
@@ -456,18 +480,20 @@ const char* ToString(CriticalSpeedMethod method) {
   return method == CriticalSpeedMethod::kTrack ? "track" : "scan";
 }
 
-CriticalSpeedResult ScanModes(const LinearSystemBuilder& builder,
+CriticalSpeedResult ScanModes(const LinearSystemBuilder& direct_builder,
                               const CriticalSpeedOptions& options) {
   CriticalSpeedResult result = Start(options);
   if (result.status == CriticalSpeedStatus::kInvalidOptions) return result;
+  const LinearSystemBuilder builder = SystemsFor(direct_builder, options);
   if (ScanUniform(builder, options, &result)) result.status = CriticalSpeedStatus::kNotFoundInRange;
   return result;
 }
 
-CriticalSpeedResult FindCriticalSpeed(const LinearSystemBuilder& builder,
+CriticalSpeedResult FindCriticalSpeed(const LinearSystemBuilder& direct_builder,
                                       const CriticalSpeedOptions& options) {
   CriticalSpeedResult result = Start(options);
   if (result.status == CriticalSpeedStatus::kInvalidOptions) return result;
+  const LinearSystemBuilder builder = SystemsFor(direct_builder, options);
   auto fail = [&](const std::string& message) {
     result.status = CriticalSpeedStatus::kNumericalFailure;
     result.message = message;

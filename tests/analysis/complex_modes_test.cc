@@ -1,5 +1,8 @@
 #include "railfreq/analysis/complex_modes.h"
 
+#include <limits>
+
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "support/compare_matrices.h"
@@ -92,6 +95,86 @@ TEST(ComplexModesTest, ASystemWithoutDofsIsInvalidInput) {
     EXPECT_NE(r.message.find("no DOF"), std::string::npos) << r.message;
     EXPECT_TRUE(r.modes.empty());
   }
+}
+
+
+// A chain with a gyroscopic coupling (C not symmetric: complex shapes) and a massless node
+// held by a damper to its neighbour (a first-order state).
+linearize::LinearSystem GyroscopicChainWithDamperNode() {
+  linearize::LinearSystem s = Chain(9);
+  for (int i = 0; i + 1 < 8; i += 2) {
+    s.C(i, i + 1) += 40.0;
+    s.C(i + 1, i) -= 40.0;
+  }
+  s.M(8, 8) = 0.0;                       // node 8: massless, on a damper to DOF 7
+  s.K.row(8).setZero();
+  s.K.col(8).setZero();
+  s.K(8, 8) = 3e3;
+  s.C.row(8).setZero();
+  s.C.col(8).setZero();
+  s.C(8, 8) = 60.0;
+  s.C(7, 8) = s.C(8, 7) = -60.0;
+  s.C(7, 7) += 60.0;
+  return s;
+}
+
+double PencilResidual(const linearize::LinearSystem& s, const Mode& m) {
+  const std::complex<double> l = m.eigenvalue;
+  const Eigen::MatrixXcd a = (l * l) * s.M.cast<std::complex<double>>() +
+                             l * s.C.cast<std::complex<double>>() + s.K.cast<std::complex<double>>();
+  const double scale = std::norm(l) * s.M.norm() + std::abs(l) * s.C.norm() + s.K.norm();
+  return (a * m.shape).norm() / (scale * m.shape.norm());
+}
+
+TEST(ComplexModesInBandTest, GivesComputeModesOscillatoryModesWithTheirShapes) {
+  const linearize::LinearSystem s = GyroscopicChainWithDamperNode();
+  const ModesResult all = ComputeModes(s);
+  ASSERT_TRUE(all.ok()) << all.message;
+  const double lo = 1.0, hi = 8.0;   // Hz: leaves out the lowest and highest modes
+  std::vector<Mode> expected;
+  for (const Mode& m : all.modes) {
+    if (m.damped_frequency_hz > lo && m.damped_frequency_hz <= hi) expected.push_back(m);
+  }
+  ASSERT_GE(expected.size(), 3u);
+  ASSERT_LT(expected.size(), all.modes.size());
+  const ModesResult band = ComputeModesInBand(s, lo, hi);
+  ASSERT_TRUE(band.ok()) << band.message;
+  ASSERT_EQ(band.modes.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i) {
+    const Mode& m = band.modes[i];
+    EXPECT_LT(std::abs(m.eigenvalue - expected[i].eigenvalue), 1e-12 * std::abs(expected[i].eigenvalue));
+    // An eigenpair of the quadratic pencil (independent of either algorithm) ...
+    EXPECT_LT(PencilResidual(s, m), 1e-12) << i;
+    // ... with ComputeModes' shape (isolated roots: the eigenvector is unique up to scale).
+    const std::complex<double> overlap = expected[i].shape.dot(m.shape);
+    EXPECT_NEAR(std::norm(overlap) / (expected[i].shape.squaredNorm() * m.shape.squaredNorm()), 1.0,
+                1e-10) << i;
+    EXPECT_EQ(m.dominant_dof, expected[i].dominant_dof);
+    EXPECT_NE(m.shape[8], 0.0);   // the massless node's component is filled in
+  }
+}
+
+TEST(ComplexModesInBandTest, ARepeatedRootGetsTwoIndependentShapes) {
+  // Two identical uncoupled oscillators: λ is a double root with a 2-D eigenspace.
+  linearize::LinearSystem s = Chain(2);
+  s.M = Eigen::Matrix2d::Identity() * 4.0;
+  s.K = Eigen::Matrix2d::Identity() * 1.6e3;
+  s.C = Eigen::Matrix2d::Identity() * 2.0;
+  const ModesResult band = ComputeModesInBand(s, 0.1, 100.0);
+  ASSERT_TRUE(band.ok()) << band.message;
+  ASSERT_EQ(band.modes.size(), 2u);
+  for (const Mode& m : band.modes) EXPECT_LT(PencilResidual(s, m), 1e-12);
+  Eigen::Matrix2cd basis;
+  basis << band.modes[0].shape, band.modes[1].shape;
+  EXPECT_GT(std::abs(basis.determinant()), 1e-3);   // normalised (max component 1): O(1) if independent
+}
+
+TEST(ComplexModesInBandTest, RefusesWhatComputeModesRefuses) {
+  linearize::LinearSystem s = Chain(3);
+  s.K(1, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(ComputeModesInBand(s, 0.0, 1e3).status, core::SolveStatus::kInvalidInput);
+  linearize::LinearSystem empty;
+  EXPECT_EQ(ComputeModesInBand(empty, 0.0, 1e3).status, core::SolveStatus::kInvalidInput);
 }
 
 }  // namespace

@@ -47,4 +47,17 @@ Mode ModeFromEigenpair(std::complex<double> eigenvalue, Eigen::VectorXcd shape,
 /// status kInvalidInput for a non-finite coefficient or a system with no DOF.
 ModesResult ComputeModes(const linearize::LinearSystem& system, EigenMethod method = EigenMethod::kReduced);
 
+/// The modes of ComputeModes (kReduced) whose damped frequency is in (min_hz, max_hz], at
+/// about 60 % of its cost (issue 16: the adaptive critical-speed scan): the eigenvalues of
+/// the state matrix S from its real Schur form without Schur vectors (the same algorithm
+/// as ComputeModes, so the same eigenvalues to round-off), then each eigenvector by one
+/// step of inverse iteration on the Hessenberg form S = Q H Qᵀ from a fixed pseudo-random
+/// y_0, (H − λ I) y = y_0 (O(N²) per mode), x = Q y, accepted when
+/// ‖S x − λ x‖ ≤ kBandShapeResidualTol ‖S‖_F ‖x‖; if one fails that test, every shape comes
+/// from the full ComputeModes instead. A (nearly) repeated root's shapes are some vectors
+/// of its eigenspace, as ComputeModes' are, but not the same ones.
+ModesResult ComputeModesInBand(const linearize::LinearSystem& system, double min_hz, double max_hz);
+/// ComputeModesInBand's relative residual bound on an inverse-iteration shape.
+constexpr double kBandShapeResidualTol = 1e-10;
+
 }  // namespace railfreq::analysis

@@ -58,19 +58,25 @@ enum class CriticalSpeedMethod {
   /// Uniform scan at v_step_mps, bisection with a full ComputeModes per step (the method
   /// described above).
   kScan,
-  /// Adaptive scan and secant refinement (README "critical-speed methods"):
-  ///  - steps from v_step_mps up to kMaxTrackStepFraction·(v_max − v_min), doubled after
-  ///    each accepted step but never more than half the distance to the threshold at the
-  ///    current rate, |ζ_k − ζ*| / (2 |Δζ_k/ΔV|), of any track approaching it; a step whose
-  ///    tracking is doubtful (a mode left unmatched, or a match whose MAC is below
-  ///    kMinTrackMac while the step is above v_step_mps) is halved and redone;
+  /// Adaptive scan and secant refinement (README "critical-speed methods"), with the
+  /// systems from SpeedDependence (speed_dependence.h) fitted on [v_min, v_max] where its
+  /// check holds (else from the builder at every speed):
+  ///  - the first step is kMaxTrackStepFraction·(v_max − v_min); a step whose tracking is
+  ///    doubtful (a mode left unmatched, or a match whose MAC is below kMinTrackMac while the
+  ///    step is above v_step_mps) is halved and redone, an accepted one doubles the next (up
+  ///    to that maximum); a step never ends more than v_step_mps past the speed at which the
+  ///    chord through the last two points of a track approaching ζ* reaches it (a convex
+  ///    ζ_k(V), such as a dip below ζ*, is reached by its chord first, so a dip wider than
+  ///    v_step_mps is not stepped over), and this limit does not slow the later steps;
   ///  - each sign change is refined by the Illinois variant of regula falsi on ζ_k(V) − ζ*,
   ///    each trial speed's eigenpair by RefineEigenpair (Newton, from the interpolated
-  ///    eigenvalue and the nearer bracket end's shape), to below 1e-3·tolerance_mps; the
-  ///    mode at the crossing is then checked against a full ComputeModes (its eigenvalue to
-  ///    1e-8 relative). Where Newton fails or the check does not hold, kScan's bisection is
-  ///    used for that crossing.
-  ///  The scan points kept (CriticalSpeedResult::scan) are the adaptive ones.
+  ///    eigenvalue and the nearer bracket end's shape), until |ζ − ζ*| ≤ 1e-12 or the
+  ///    bracket is below 1e-6·tolerance_mps; the mode at the crossing is then checked
+  ///    against a full ComputeModes (its eigenvalue to 1e-8 relative). Where Newton fails or
+  ///    the check does not hold, kScan's bisection is used for that crossing.
+  ///  The scan computes only the oscillatory modes (ComputeModesInBand: eigenvalues without
+  ///  Schur vectors, shapes by inverse iteration); the scan points kept
+  ///  (CriticalSpeedResult::scan) are the adaptive ones, with those modes only.
   kTrack,
 };
 const char* ToString(CriticalSpeedMethod method);   ///< "scan", "track"
@@ -136,6 +142,7 @@ struct ThresholdCrossing {
 struct ScanPoint {
   double speed_mps = 0.0;
   std::vector<Mode> modes;      ///< all modes of ComputeModes, sorted by natural frequency
+                                ///< (kTrack's scan: the oscillatory modes only)
   std::vector<int> track_ids;   ///< per mode: its track id, −1 for non-oscillatory modes
 };
 
@@ -159,7 +166,8 @@ CriticalSpeedResult FindCriticalSpeed(const LinearSystemBuilder& builder,
                                       const CriticalSpeedOptions& options);
 
 /// Steps (1) and (2) of kScan alone: the uniform scan with MAC tracking, no refinement
-/// (for damping-vs-speed plots). status kFound/kNotFoundInRange are not set: kNotFoundInRange
+/// (for damping-vs-speed plots); with method kTrack, the systems from SpeedDependence as
+/// kTrack takes them. status kFound/kNotFoundInRange are not set: kNotFoundInRange
 /// on success, or kNumericalFailure / kInvalidOptions as FindCriticalSpeed.
 CriticalSpeedResult ScanModes(const LinearSystemBuilder& builder, const CriticalSpeedOptions& options);
 
