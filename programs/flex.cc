@@ -14,10 +14,11 @@ int main(int argc, char** argv) {
       "trucks and a hanging mass to a sinusoidal rail surface irregularity and wheel "
       "eccentricity (TSC report §5); with the deck card PSD, the response to random vertical "
       "track (PSDs, rms, octave bands, ride table).";
-  spec.run = [](const std::optional<std::filesystem::path>& deck, std::ostream& out) {
-    const FlexInputs inputs = ReadFlexDeck(*deck);
-    const FlexRun run = RunFlex(inputs);
-    PrintFlexReport(out, inputs, run);
+  spec.run = [](const std::optional<std::filesystem::path>& deck, std::ostream& out,
+                railfreq::core::PhaseTimings* timings) {
+    const FlexInputs inputs = timings->Time("setup", [&] { return ReadFlexDeck(*deck); });
+    const FlexRun run = timings->Time("solve", [&] { return RunFlex(inputs); });
+    timings->Time("output", [&] { PrintFlexReport(out, inputs, run); });
     return run.results;
   };
   return ProgramMain(argc, argv, spec);

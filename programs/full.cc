@@ -16,13 +16,15 @@ int main(int argc, char** argv) {
       "acceleration responses and acceleration spectra for up to 7 secondary damping ratios.";
   spec.default_deck_name = kFullDefaultDeckName;
   spec.default_deck_text = kFullDefaultDeck;
-  spec.run = [&](const std::optional<std::filesystem::path>& deck, std::ostream& out) {
-    const FullInputs inputs =
-        deck ? ReadFullDeck(*deck)
-             : ParseFullDeck(kFullDefaultDeck, std::string("<embedded>/") + kFullDefaultDeckName +
-                                                   ".deck");
-    const FullRun run = RunFull(inputs);
-    PrintFullReport(out, inputs, run);
+  spec.run = [&](const std::optional<std::filesystem::path>& deck, std::ostream& out,
+                 railfreq::core::PhaseTimings* timings) {
+    const FullInputs inputs = timings->Time("setup", [&] {
+      return deck ? ReadFullDeck(*deck)
+                  : ParseFullDeck(kFullDefaultDeck, std::string("<embedded>/") +
+                                                        kFullDefaultDeckName + ".deck");
+    });
+    const FullRun run = timings->Time("solve", [&] { return RunFull(inputs); });
+    timings->Time("output", [&] { PrintFullReport(out, inputs, run); });
     return run.results;
   };
   return ProgramMain(argc, argv, spec);

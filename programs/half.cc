@@ -14,10 +14,11 @@ int main(int argc, char** argv) {
       "and one truck on a rail on a visco-elastic foundation, under a sinusoidal rail surface "
       "irregularity (TSC report §7); with the deck card PSD, the response to random vertical "
       "track (PSDs of y1...y4, F1, F2, delta1, delta2, rms, octave bands, ride table).";
-  spec.run = [&](const std::optional<std::filesystem::path>& deck, std::ostream& out) {
-    const HalfInputs inputs = ReadHalfDeck(*deck);
-    const HalfRun run = RunHalf(inputs);
-    PrintHalfReport(out, inputs, run);
+  spec.run = [](const std::optional<std::filesystem::path>& deck, std::ostream& out,
+                railfreq::core::PhaseTimings* timings) {
+    const HalfInputs inputs = timings->Time("setup", [&] { return ReadHalfDeck(*deck); });
+    const HalfRun run = timings->Time("solve", [&] { return RunHalf(inputs); });
+    timings->Time("output", [&] { PrintHalfReport(out, inputs, run); });
     return run.results;
   };
   return ProgramMain(argc, argv, spec);

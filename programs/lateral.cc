@@ -15,10 +15,11 @@ int main(int argc, char** argv) {
       "track alignment (IOPT 1) or cross-level (IOPT 2) irregularities, with the complex "
       "eigenvalues at the deck's speed (TSC report §6); with the deck card PSD, the response to "
       "random alignment and cross-level (PSDs, rms, octave bands, lateral ride table).";
-  spec.run = [](const std::optional<std::filesystem::path>& deck, std::ostream& out) {
-    const LateralInputs inputs = ReadLateralDeck(*deck);
-    const LateralRun run = RunLateral(inputs);
-    PrintLateralReport(out, inputs, run);
+  spec.run = [](const std::optional<std::filesystem::path>& deck, std::ostream& out,
+                railfreq::core::PhaseTimings* timings) {
+    const LateralInputs inputs = timings->Time("setup", [&] { return ReadLateralDeck(*deck); });
+    const LateralRun run = timings->Time("solve", [&] { return RunLateral(inputs); });
+    timings->Time("output", [&] { PrintLateralReport(out, inputs, run); });
     return run.results;
   };
   return ProgramMain(argc, argv, spec);

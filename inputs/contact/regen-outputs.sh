@@ -13,5 +13,6 @@ grep -v '^#' inputs/contact/cases.txt | while IFS= read -r line; do
   mkdir -p outputs/contact
   eval "./build/bin/railfreq-contact $args --out outputs/contact/$name" > "outputs/contact/$name.txt"
   mv "outputs/contact/$name.txt" "outputs/contact/$name/report.txt"
+  python3 .ci/strip_timings.py "outputs/contact/$name/results.json"   # wall times: none kept
   echo "outputs/contact/$name"
 done

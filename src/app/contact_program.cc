@@ -1,6 +1,7 @@
 #include "app/contact_program.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -12,9 +13,11 @@
 #include <fmt/ostream.h>
 
 #include "app/cli_parsers.h"
+#include "app/run_timings.h"
 #include "railfreq/contact/delta_r_io.h"
 #include "railfreq/contact/profile_io.h"
 #include "railfreq/core/numerical_error.h"
+#include "railfreq/core/phase_timings.h"
 #include "railfreq/studies/contact_study.h"
 
 namespace railfreq::app {
@@ -452,7 +455,13 @@ void SetInputUnits(ContactRunInputs* in) {
 }
 
 /// Everything after the parse: inputs, run, report, outputs.
+/// results.json's timings_s (app/run_timings.h): "setup" (options, reading the profiles or
+/// the Δr table), "solve" (studies::RunContact, which also renders the CSV and SVG files),
+/// "output" (the printed report) and "total".
 int RunParsed(const CLI::App& app, const Options& o, std::ostream& out, std::ostream& err) {
+  const auto start = std::chrono::steady_clock::now();
+  core::PhaseTimings timings;
+  core::ScopedPhase setup_phase(&timings, "setup");
   ContactRunInputs in;
   in.title = o.title;
   CheckMode(app);
@@ -462,11 +471,16 @@ int RunParsed(const CLI::App& app, const Options& o, std::ostream& out, std::ost
   SetInputUnits(&in);
   const std::filesystem::path dir =
       o.out.empty() ? std::filesystem::path(stem + ".out") : std::filesystem::path(o.out);
-  const studies::ContactRun run = studies::RunContact(in);
+  setup_phase.Stop();
+  studies::ContactRun run = timings.Time("solve", [&] { return studies::RunContact(in); });
+  core::ScopedPhase output_phase(&timings, "output");
   studies::PrintContactReport(out, run);
   for (const std::string& w : run.results.warnings) {
     fmt::print(err, "railfreq-contact: warning: {}\n", w);
   }
+  output_phase.Stop();
+  timings.Add("total", SecondsSince(start));
+  run.results.extra["timings_s"] = TimingsJson(timings);
   studies::WriteContactOutputs(run, dir);
   fmt::print(out,
              "\nSUMMARY: {} lateral positions, {} amplitudes; outputs in {}/ "

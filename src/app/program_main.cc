@@ -1,5 +1,6 @@
 #include "app/program_main.h"
 
+#include <chrono>
 #include <iostream>
 #include <set>
 
@@ -8,6 +9,7 @@
 #include <fmt/ostream.h>
 
 #include "app/cli_parsers.h"
+#include "app/run_timings.h"
 #include "railfreq/core/numerical_error.h"
 #include "railfreq/deck/deck_error.h"
 
@@ -38,11 +40,13 @@ int ProgramMain(int argc, char** argv, const ProgramSpec& spec) {
   const std::filesystem::path dir =
       out_dir.empty() ? std::filesystem::path(stem + ".out") : std::filesystem::path(out_dir);
   try {
-    const report::Results results = spec.run(deck_path, std::cout);
+    const auto start = std::chrono::steady_clock::now();
+    core::PhaseTimings timings;
+    const report::Results results = spec.run(deck_path, std::cout, &timings);
     for (const std::string& w : results.warnings) {
       fmt::print(std::cerr, "railfreq-{}: warning: {}\n", spec.name, w);
     }
-    report::WriteResults(results, dir);
+    WriteTimedResults(results, timings, start, dir);
     std::set<std::string> csv, svg;
     for (const auto& r : results.responses) {
       csv.insert(r.family);

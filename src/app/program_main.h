@@ -3,8 +3,8 @@
 ///   railfreq-<program> [DECK] [--out DIR]
 /// reads the deck (or the program's embedded default deck when DECK is omitted
 /// and the program has one), runs the analysis, prints the report to stdout,
-/// then writes results.json, <family>.csv and <figure>.svg into DIR (default
-/// ./<deck-stem>.out/), atomically.
+/// then writes results.json (with `timings_s`, wall seconds per phase), <family>.csv and
+/// <figure>.svg into DIR (default ./<deck-stem>.out/), atomically.
 /// Exit codes: 0 success; 1 usage or I/O error; 2 deck error (file:line:column
 /// message on stderr, nothing written); 3 numerical failure (singular system,
 /// no convergence; nothing written).
@@ -14,6 +14,7 @@
 #include <ostream>
 #include <string>
 
+#include "railfreq/core/phase_timings.h"
 #include "railfreq/report/results.h"
 
 namespace railfreq::app {
@@ -24,9 +25,11 @@ struct ProgramSpec {
   std::string default_deck_name;   ///< e.g. "intercity_1970s" (empty: a DECK is required)
   std::string default_deck_text;
   /// Reads the deck (path, or nullopt for the embedded default), runs, prints to
-  /// `out` and returns the results to write.
+  /// `out` and returns the results to write, recording results.json's `timings_s` phases
+  /// in `timings` (app/run_timings.h): "setup" (the deck), "solve" (the analysis) and
+  /// "output" (the printed report); ProgramMain adds the rest of "output" and "total".
   std::function<report::Results(const std::optional<std::filesystem::path>& deck,
-                                std::ostream& out)>
+                                std::ostream& out, core::PhaseTimings* timings)>
       run;
 };
 

@@ -1,5 +1,6 @@
 #include "app/psd_command.h"
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <string>
@@ -10,6 +11,8 @@
 
 #include "app/cli_parsers.h"
 #include "app/program_main.h"
+#include "app/run_timings.h"
+#include "railfreq/core/phase_timings.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/report/results.h"
 #include "railfreq/studies/psd_study.h"
@@ -39,19 +42,25 @@ int PsdCommand(int argc, char** argv) {
     return ParseErrorExit(app, e);
   }
   return RunReportingErrors("psd", [&]() -> int {
+    const auto start = std::chrono::steady_clock::now();
     studies::PsdOptions options;
     if (!track.empty()) options.track_spec = track;
     if (!speed.empty()) options.speed_mps = ParseSpeedWithUnit(speed, "--speed");
-    general_vehicle::VehicleInputs inputs = general_vehicle::ReadVehicleDeck(deck);
+    core::PhaseTimings read_timing;
+    general_vehicle::VehicleInputs inputs =
+        read_timing.Time("setup", [&] { return general_vehicle::ReadVehicleDeck(deck); });
     if (no_gravity) inputs.static_equilibrium = false;
-    const studies::PsdRun run = studies::RunPsd(inputs, options);
+    studies::PsdRun run = studies::RunPsd(inputs, options);
+    run.timings.Add("setup", read_timing.Seconds("setup"));
+    core::ScopedPhase output_phase(&run.timings, "output");
     const report::Results results = studies::PsdResults(run);
     studies::PrintPsdReport(std::cout, run);
     for (const std::string& w : run.warnings) fmt::print(std::cerr, "railfreq-psd: warning: {}\n", w);
     const std::filesystem::path dir =
         out_dir.empty() ? std::filesystem::path(std::filesystem::path(deck).stem().string() + ".out")
                         : std::filesystem::path(out_dir);
-    report::WriteResults(results, dir);
+    output_phase.Stop();
+    WriteTimedResults(results, run.timings, start, dir);   // adds the rendering to "output"
     fmt::print(std::cout, "\nSUMMARY: {} ride points, {} components applied, {} frequencies; "
                           "outputs in {}/\n",
                run.points.size(), run.applied.size(), run.frequencies_hz.size(), dir.string());

@@ -16,6 +16,7 @@
 
 #include "app/cli_parsers.h"
 #include "app/program_main.h"
+#include "app/run_timings.h"
 #include "app/stability_default_deck.h"
 #include "railfreq/analysis/plausible_speed.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
@@ -115,11 +116,12 @@ int Run(const StabilityArgs& a) {
   if (report_path.empty() && (embedded || !a.time_domain.empty())) report_path = (dir / "stability_report.html").string();
   std::vector<core::StandaloneFile> report_file;
   if (!report_path.empty()) report_file.push_back({report_path, report::RenderStabilityReportHtml(html)});
-  // results.json's timings_s: "output" up to here (report, plots and CSV are built below,
-  // the writing after); "total" from the start of the run.
-  output_phase.Stop();
-  run.timings.Add("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   std::vector<core::OutputFile> files = studies::StabilityOutputFiles(run);
+  // results.json's timings_s (app/run_timings.h): "output" up to here, "total" from the
+  // start of the run; results.json rendered again with them, then the writing.
+  output_phase.Stop();
+  run.timings.Add("total", SecondsSince(start));
+  ReplaceFile(&files, "results.json", studies::StabilityResultsJson(run));
   core::WriteOutputFiles(files, dir, report_file);   // all or nothing: the directory and the report
   fmt::print(std::cout, "\nSUMMARY: {} modes, {} real roots at {:.4g} m/s; {} speeds swept; "
                         "outputs in {}/{}\n",

@@ -1,5 +1,6 @@
 #include "app/sweep_command.h"
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,6 +15,9 @@
 #include <fmt/ostream.h>
 
 #include "app/cli_parsers.h"
+#include "app/run_timings.h"
+#include "railfreq/core/atomic_output.h"
+#include "railfreq/core/phase_timings.h"
 #include "railfreq/deck/deck_error.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/studies/stability_quantity.h"
@@ -69,14 +73,23 @@ int Fail(int code, const std::string& message) {
   return code;
 }
 
-/// Prints the table and writes the outputs; returns the exit code.
-int Finish(const sweep::SweepResults& results, const fs::path& dir,
-           std::optional<double> boundary) {
+/// Prints the table and writes the outputs, with results.json's timings_s (the phases in
+/// results.timings, "output" and "total" since `start`: app/run_timings.h); returns the
+/// exit code.
+int Finish(sweep::SweepResults results, const fs::path& dir, std::optional<double> boundary,
+           std::chrono::steady_clock::time_point start) {
+  core::ScopedPhase output_phase(&results.timings, "output");
   fmt::print(std::cout, "{}", sweep::RenderTable(results));
   if (const std::string why = sweep::NoPlotReason(results); !why.empty()) {
     fmt::print(std::cout, "{}\n", why);
   }
-  const std::vector<std::string> files = sweep::WriteSweepOutputs(results, dir, boundary);
+  std::vector<core::OutputFile> outputs = sweep::RenderSweepOutputs(results, boundary);
+  output_phase.Stop();
+  results.timings.Add("total", SecondsSince(start));
+  ReplaceFile(&outputs, "results.json", sweep::RenderJson(results));
+  core::WriteOutputFiles(outputs, dir);
+  std::vector<std::string> files;
+  for (const core::OutputFile& f : outputs) files.push_back(f.name);
   fmt::print(std::cout, "\n{}\n", sweep::SummaryLine(results, dir, files));
   if (sweep::AllPointsFailed(results)) {
     const sweep::Evaluation& e = results.points.front().evaluation;
@@ -93,16 +106,27 @@ int Merge(const SweepArgs& a) {
                    "--param, --quantity, --threads or --shard)");
   }
   if (a.out_dir.empty()) return Fail(1, "--merge needs --out DIR for the merged outputs");
+  const auto start = std::chrono::steady_clock::now();
+  core::PhaseTimings timings;
   std::vector<sweep::SweepResults> shards;
-  for (const std::string& dir : a.merge) shards.push_back(sweep::ReadSweepResults(dir));
-  const sweep::SweepResults merged = sweep::MergeShards(shards, a.merge);
+  timings.Time("setup", [&] {
+    for (const std::string& dir : a.merge) shards.push_back(sweep::ReadSweepResults(dir));
+  });
+  sweep::SweepResults merged =
+      timings.Time("merge", [&] { return sweep::MergeShards(shards, a.merge); });
+  merged.timings = timings;
   fmt::print(std::cout, "railfreq-sweep: merged {} shard outputs of {} ({}, {} points)\n\n",
              a.merge.size(), merged.deck, merged.quantity, merged.total_points);
-  return Finish(merged, a.out_dir, a.boundary ? a.boundary : sweep::DefaultBoundary(merged.quantity));
+  const std::optional<double> boundary =
+      a.boundary ? a.boundary : sweep::DefaultBoundary(merged.quantity);
+  return Finish(std::move(merged), a.out_dir, boundary, start);
 }
 
 // DECK --param …: evaluates the quantity over the plan's points (this shard's).
 int Sweep(const SweepArgs& a) {
+  const auto start = std::chrono::steady_clock::now();
+  core::PhaseTimings timings;
+  core::ScopedPhase setup_phase(&timings, "setup");
   if (a.deck.empty()) return Fail(1, "a DECK is required (or --merge DIR …); see --help");
   if (a.params.empty()) return Fail(1, "at least one --param NAME=RANGE is required; see --help");
   std::vector<sweep::ParameterRange> ranges;
@@ -138,6 +162,7 @@ int Sweep(const SweepArgs& a) {
         studies::EvaluateStabilityQuantity(deck_path, overrides, quantity);
     return sweep::Evaluation{v.value, v.status, v.mode_label, v.frequency_hz, v.message};
   };
+  setup_phase.Stop();
   fmt::print(std::cout, "railfreq-sweep: {}, {} over {} points", a.deck, quantity.Name(),
              plan.total_points());
   if (shard.count > 1) {
@@ -152,7 +177,7 @@ int Sweep(const SweepArgs& a) {
   options.progress = [&](std::size_t done, std::size_t total) { progress.Update(done, total); };
   sweep::SweepResults results;
   try {
-    results = sweep::RunSweep(plan, evaluate, options);
+    results = timings.Time("points", [&] { return sweep::RunSweep(plan, evaluate, options); });
   } catch (...) {
     progress.Finish();
     throw;
@@ -164,10 +189,13 @@ int Sweep(const SweepArgs& a) {
   std::optional<double> boundary = a.boundary ? a.boundary : sweep::DefaultBoundary(results.quantity);
   if (!boundary && quantity.kind == studies::StabilityQuantity::Kind::kCriticalSpeed) {
     // The stability boundary of a critical-speed map: V_crit = the deck's design speed.
-    const double v = general_vehicle::ReadVehicleDeck(deck_path).design_speed_mps;
+    const double v = timings.Time("setup", [&] {
+      return general_vehicle::ReadVehicleDeck(deck_path).design_speed_mps;
+    });
     if (v > 0.0) boundary = v;
   }
-  return Finish(results, dir, boundary);
+  results.timings = timings;
+  return Finish(std::move(results), dir, boundary, start);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -15,8 +16,10 @@
 
 #include "app/cli_parsers.h"
 #include "app/program_main.h"
+#include "app/run_timings.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/core/atomic_output.h"
+#include "railfreq/core/phase_timings.h"
 #include "railfreq/studies/timesim_study.h"
 
 namespace railfreq::app {
@@ -125,13 +128,16 @@ studies::TimesimOptions ToOptions(const TimesimArgs& a) {
 }
 
 int Run(const TimesimArgs& a) {
+  const auto start = std::chrono::steady_clock::now();
   const studies::TimesimOptions o = ToOptions(a);
-  general_vehicle::VehicleInputs inputs = general_vehicle::ReadVehicleDeck(a.deck);
+  core::PhaseTimings read_timing;
+  general_vehicle::VehicleInputs inputs =
+      read_timing.Time("setup", [&] { return general_vehicle::ReadVehicleDeck(a.deck); });
   if (a.no_gravity) inputs.static_equilibrium = false;
   // Progress bar on stderr when it is a terminal.
   const bool tty = isatty(fileno(stderr)) != 0;
   int last_percent = -1;
-  const studies::TimesimRun run = studies::RunTimesim(inputs, o, [&](int, double t, const Eigen::VectorXd&) {
+  studies::TimesimRun run = studies::RunTimesim(inputs, o, [&](int, double t, const Eigen::VectorXd&) {
     const double total = o.duration_s.value_or(inputs.timesim.duration_s);
     if (!tty || !(total > 0.0)) return true;
     const int percent = static_cast<int>(100.0 * t / total);
@@ -143,11 +149,18 @@ int Run(const TimesimArgs& a) {
     }
     return true;
   });
+  run.timings.Add("setup", read_timing.Seconds("setup"));
+  core::ScopedPhase output_phase(&run.timings, "output");
   studies::PrintTimesimReport(std::cout, run);
   const std::filesystem::path dir =
       a.out_dir.empty() ? std::filesystem::path(std::filesystem::path(a.deck).stem().string() + ".out")
                         : std::filesystem::path(a.out_dir);
-  core::WriteOutputFiles(studies::TimesimOutputFiles(run), dir);
+  std::vector<core::OutputFile> files = studies::TimesimOutputFiles(run);
+  // results.json's timings_s (app/run_timings.h), then the writing.
+  output_phase.Stop();
+  run.timings.Add("total", SecondsSince(start));
+  ReplaceFile(&files, "results.json", studies::TimesimResultsJson(run));
+  core::WriteOutputFiles(files, dir);
   if (run.critical_ramp) {
     fmt::print(std::cout, "\nSUMMARY: critical ramp, {} steps, wall time {:.1f} s; outputs in {}/\n",
                run.stats.steps, run.wall_time_s, dir.string());

@@ -10,17 +10,18 @@
 #include "railfreq/report/svg_plot.h"
 
 namespace railfreq::report {
-namespace {
 
 using core::OutputFile;
 
-std::vector<OutputFile> RenderAll(const Results& results) {
+std::string RenderResultsJson(const Results& results) {
+  // Invalid UTF-8 in text becomes U+FFFD, as in the SVG, instead of an exception.
+  return ToJson(results).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+std::vector<OutputFile> RenderResultFiles(const Results& results) {
   ValidateResults(results);
   std::vector<OutputFile> files;
-  // Invalid UTF-8 in text becomes U+FFFD, as in the SVG, instead of an exception.
-  files.push_back({"results.json", ToJson(results).dump(2, ' ', false,
-                                                        nlohmann::json::error_handler_t::replace) +
-                                       "\n"});
+  files.push_back({"results.json", RenderResultsJson(results)});
   for (const std::string& family : Families(results)) {
     files.push_back({family + ".csv", RenderCsv(results, family)});
   }
@@ -42,11 +43,9 @@ std::vector<OutputFile> RenderAll(const Results& results) {
   return files;
 }
 
-}  // namespace
-
 void WriteResults(const Results& results, const std::filesystem::path& dir) {
   // Everything that can fail without I/O first, then the atomic write.
-  core::WriteOutputFiles(RenderAll(results), dir);
+  core::WriteOutputFiles(RenderResultFiles(results), dir);
 }
 
 }  // namespace railfreq::report

@@ -235,6 +235,7 @@ void CheckFinite(const PsdRun& run) {
 PsdProblem BuildPsdProblem(const general_vehicle::VehicleInputs& in, const PsdOptions& options) {
   PsdProblem problem;
   PsdRun& run = problem.run;
+  core::ScopedPhase setup_phase(&run.timings, "setup");
   run.title = core::ValidUtf8(in.title);   // the rule of every writer, before the run
   run.octave_b = in.psd.octave_b;
   run.band_lo_hz = in.psd.band_lo_hz;
@@ -269,9 +270,13 @@ PsdProblem BuildPsdProblem(const general_vehicle::VehicleInputs& in, const PsdOp
     run.equilibrium_text = echo.str();
     run.equilibrium = EquilibriumJson(in, gv);
   }
+  setup_phase.Stop();
   linearize::LinearSystem& sys = problem.system;
-  sys = general_vehicle::LinearSystemAt(gv, run.speed_mps);   // Linearize, BLOCK DOFs removed
-  WarnIfUnstable(sys, &run);
+  sys = run.timings.Time("linearisation", [&] {
+    return general_vehicle::LinearSystemAt(gv, run.speed_mps);   // Linearize, BLOCK DOFs removed
+  });
+  run.timings.Time("eigen", [&] { WarnIfUnstable(sys, &run); });
+  core::ScopedPhase outputs_phase(&run.timings, "setup");   // the spectra and the outputs
   run.frequencies_hz = LogGrid(in.psd.min_frequency_hz, in.psd.max_frequency_hz, in.psd.num_frequencies);
   const std::vector<double>& f = run.frequencies_hz;
   const double lambda_min = run.speed_mps / f.back(), lambda_max = run.speed_mps / f.front();
@@ -346,12 +351,14 @@ PsdProblem BuildPsdProblem(const general_vehicle::VehicleInputs& in, const PsdOp
   }
 
   AddOutputs(in, gv, &problem);
+  outputs_phase.Stop();   // before `return`: the problem may be moved out before destructors
   return problem;
 }
 
 PsdRun RunPsd(const general_vehicle::VehicleInputs& in, const PsdOptions& options) {
   PsdProblem problem = BuildPsdProblem(in, options);
   PsdRun& run = problem.run;
+  core::ScopedPhase solve_phase(&run.timings, "solve");
   const linearize::LinearSystem& sys = problem.system;
   const std::vector<analysis::RandomOutput>& outputs = problem.outputs;
   const std::vector<double>& f = run.frequencies_hz;
@@ -390,6 +397,7 @@ PsdRun RunPsd(const general_vehicle::VehicleInputs& in, const PsdOptions& option
     run.dof_rms[k].rms = psd::Rms(f, Row(total, static_cast<int>(2 * num_points + k)), 0.0, INFINITY);
   }
   CheckFinite(run);
+  solve_phase.Stop();
   return run;
 }
 

@@ -380,8 +380,7 @@ void PrintStabilityReport(std::ostream& out, const StabilityRun& run) {
   }
 }
 
-std::vector<core::OutputFile> StabilityOutputFiles(const StabilityRun& run) {
-  std::vector<core::OutputFile> files;
+std::string StabilityResultsJson(const StabilityRun& run) {
   json j;
   j["program"] = "STABILITY";
   j["title"] = run.inputs.title;
@@ -476,7 +475,12 @@ std::vector<core::OutputFile> StabilityOutputFiles(const StabilityRun& run) {
   json timings = json::object();
   for (const auto& [phase, seconds] : run.timings.phases()) timings[phase] = seconds;
   j["timings_s"] = timings;
-  files.push_back({"results.json", j.dump(1, ' ', false, json::error_handler_t::replace) + "\n"});
+  return j.dump(1, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+std::vector<core::OutputFile> StabilityOutputFiles(const StabilityRun& run) {
+  std::vector<core::OutputFile> files;
+  files.push_back({"results.json", StabilityResultsJson(run)});
 
   // modes.csv: the design speed.
   std::string csv = "speed_mps,kind,index,label,eigenvalue_re,eigenvalue_im,frequency_hz,"

@@ -324,6 +324,11 @@ std::vector<core::OutputFile> TimesimOutputFiles(const TimesimRun& run) {
   std::vector<core::OutputFile> files;
   if (!run.times_s.empty()) AddTimeHistoryFiles(run, &files);
   if (run.critical_ramp) AddCriticalRampFiles(*run.critical_ramp, &files);
+  files.push_back({"results.json", TimesimResultsJson(run)});
+  return files;
+}
+
+std::string TimesimResultsJson(const TimesimRun& run) {
   nlohmann::json j;
   j["program"] = "TIMESIM";
   j["title"] = run.title;
@@ -393,9 +398,11 @@ std::vector<core::OutputFile> TimesimOutputFiles(const TimesimRun& run) {
   if (run.critical_ramp) j["critical_ramp"] = CriticalRampJson(*run.critical_ramp);
   j["equilibrium"] = run.equilibrium.is_null() ? nlohmann::json{{"enabled", false}} : run.equilibrium;
   j["warnings"] = run.warnings;
+  nlohmann::json timings = nlohmann::json::object();
+  for (const auto& [phase, seconds] : run.timings.phases()) timings[phase] = seconds;
+  j["timings_s"] = timings;
   // Invalid UTF-8 in text becomes U+FFFD (core::ValidUtf8, the rule of every writer).
-  files.push_back({"results.json", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n"});
-  return files;
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace railfreq::studies

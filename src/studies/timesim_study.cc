@@ -260,6 +260,7 @@ void RecordWheelRail(const model::Vehicle& v, const timesim::VehicleOde& ode, co
 TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOptions& o,
                       const timesim::OutputCallback& progress) {
   TimesimRun run;
+  core::ScopedPhase setup_phase(&run.timings, "setup");
   run.title = core::ValidUtf8(in.title);   // checked before the run: every writer takes it
   general_vehicle::GeneralVehicleOptions gvo;
   gvo.nonlinear_profile_contact = !o.linear_contact;
@@ -276,19 +277,28 @@ TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOpt
   const model::Vehicle& v = gv.vehicle;
   Eigen::VectorXd q0 = InitialDisplacements(in, o, v), qd0 = Eigen::VectorXd::Zero(v.num_dofs());
   // Decay comparison: the least-damped oscillatory mode below FMAX as the initial state.
+  setup_phase.Stop();
   std::optional<internal::DecayStart> decay;
-  if (o.compare_decay) decay = internal::PrepareDecay(in, o, gv, run.speed_start_mps, &q0, &qd0);
+  if (o.compare_decay) {
+    decay = run.timings.Time("linearisation", [&] {
+      return internal::PrepareDecay(in, o, gv, run.speed_start_mps, &q0, &qd0);
+    });
+  }
   if (!o.compare_frf_hz.empty()) {
-    internal::RunFrfComparison(in, o, gv, run.speed_start_mps, run.integrator, &run);
+    run.timings.Time("integration", [&] {
+      internal::RunFrfComparison(in, o, gv, run.speed_start_mps, run.integrator, &run);
+    });
     return run;
   }
   // A RAMP card makes the ramps the deck's default job; a command line asking for another
   // run (a speed, a duration, a comparison) overrides it.
   const bool other_job = o.speed_mps || o.speed_ramp || o.duration_s || o.compare_decay || o.compare_psd;
   if (o.critical_ramp || (in.timesim.ramp.given && !other_job)) {
-    RunRampJob(in, o, gv, nonlinear_contact, progress, &run);
+    run.timings.Time("integration",
+                     [&] { RunRampJob(in, o, gv, nonlinear_contact, progress, &run); });
     return run;
   }
+  core::ScopedPhase track_phase(&run.timings, "setup");
   run.duration_s = Duration(in, o, decay ? &*decay : nullptr);
   if (decay) {
     run.output_step_s = std::min(run.output_step_s, 1.0 / (40.0 * decay->mode.damped_frequency_hz));
@@ -300,7 +310,10 @@ TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOpt
   const timesim::VehicleOde ode(v, gv.blocked_dofs, internal::WheelsetTrackInputs(track, gv.track_inputs, x_lead),
                                 [track](double t) { return track->Speed(t); });
 
+  track_phase.Stop();
+
   // Integrate.
+  core::ScopedPhase integration_phase(&run.timings, "integration");
   const timesim::TimeHistory h = timesim::Integrate(ode, ode.State(q0, qd0), times, run.integrator, progress);
   if (!h.ok()) throw core::NumericalError(h.status, h.message);
   run.stats = h.stats;
@@ -308,12 +321,16 @@ TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOpt
   run.times_s = h.times_s;
   RecordMotion(in, gv, ode, h, *track, x_lead, &run);
   RecordWheelRail(v, ode, h, &run);
-  if (o.compare_psd) {
-    if (track->random.empty()) throw std::invalid_argument("--compare-psd needs a random track (PSD card or --track)");
-    if (o.speed_ramp) throw std::invalid_argument("--compare-psd needs a constant speed");
-    internal::ComparePsd(in, gv, *track, &run);
+  integration_phase.Stop();
+  if (o.compare_psd || decay) {
+    core::ScopedPhase comparison_phase(&run.timings, "comparison");
+    if (o.compare_psd) {
+      if (track->random.empty()) throw std::invalid_argument("--compare-psd needs a random track (PSD card or --track)");
+      if (o.speed_ramp) throw std::invalid_argument("--compare-psd needs a constant speed");
+      internal::ComparePsd(in, gv, *track, &run);
+    }
+    if (decay) internal::CompareDecay(*decay, o, &run);
   }
-  if (decay) internal::CompareDecay(*decay, o, &run);
   return run;
 }
 

@@ -254,7 +254,16 @@ nlohmann::ordered_json ToJson(const SweepResults& r) {
                           {"message", e.message}});
   }
   j["points"] = points;
+  if (!r.timings.phases().empty()) {
+    Json timings = Json::object();
+    for (const auto& [phase, seconds] : r.timings.phases()) timings[phase] = seconds;
+    j["timings_s"] = timings;
+  }
   return j;
+}
+
+std::string RenderJson(const SweepResults& r) {
+  return ToJson(r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 SweepResults FromJson(const nlohmann::ordered_json& j, const std::string& where) {
@@ -381,9 +390,7 @@ std::vector<core::OutputFile> RenderSweepOutputs(const SweepResults& r,
                                                    std::optional<double> boundary) {
   std::vector<core::OutputFile> files;
   files.push_back({"results.csv", RenderCsv(r)});
-  files.push_back({"results.json", ToJson(r).dump(2, ' ', false,
-                                                  nlohmann::json::error_handler_t::replace) +
-                                       "\n"});
+  files.push_back({"results.json", RenderJson(r)});
   const std::string plot = PlotFileName(r);
   try {
     if (plot == "sweep.svg") files.push_back({plot, LinePlot(r, boundary)});

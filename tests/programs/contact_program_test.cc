@@ -114,8 +114,12 @@ TEST(ContactProgramTest, ExampleCasesMatchTheirReferenceOutputs) {
     const fs::path ref = kSource / "outputs" / "contact" / c.name;
     ASSERT_TRUE(fs::exists(ref / "results.json")) << "no reference outputs in " << ref;
     EXPECT_EQ(FileNames(scratch / "out"), FileNames(ref));
-    const auto got = nlohmann::json::parse(Slurp(scratch / "out" / "results.json"));
+    auto got = nlohmann::json::parse(Slurp(scratch / "out" / "results.json"));
     const auto want = nlohmann::json::parse(Slurp(ref / "results.json"));
+    // Wall times: their shape only; the references hold none (regen-outputs.sh strips them).
+    EXPECT_TRUE(testing::HasTimings(got, {"solve"}));
+    EXPECT_FALSE(want.contains("timings_s"));
+    got.erase("timings_s");
     EXPECT_TRUE(SameNumbers(got, want, "results.json"));
     for (const std::string& f : FileNames(ref)) {
       if (fs::path(f).extension() == ".csv") {

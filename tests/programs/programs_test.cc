@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -43,6 +44,13 @@ ProgramRun Execute(const std::string& program, const std::string& args, const fs
   return testing::SameJsonNumbers(a, b, kRegressionTol, where);
 }
 
+// The phases of results.json's timings_s besides setup, output and total (app/run_timings.h).
+std::vector<std::string> PhasesOf(const std::string& program) {
+  if (program == "stability") return {"linearisation", "eigen", "critical_speed", "sweep"};
+  if (program == "psd") return {"linearisation", "eigen", "solve"};
+  return {"solve"};   // full, flex, lateral, half
+}
+
 class DeckRegressionTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(DeckRegressionTest, RunsAndMatchesCommittedOutputs) {
@@ -57,16 +65,11 @@ TEST_P(DeckRegressionTest, RunsAndMatchesCommittedOutputs) {
   ASSERT_TRUE(fs::exists(ref_dir / "results.json")) << "no reference outputs in " << ref_dir;
   auto got = nlohmann::json::parse(Slurp(work / "result" / "results.json"));
   auto ref = nlohmann::json::parse(Slurp(ref_dir / "results.json"));
-  // Wall times differ from run to run: checked for shape, not compared.
-  if (got.contains("timings_s")) {
-    ASSERT_TRUE(got["timings_s"].is_object());
-    EXPECT_TRUE(got["timings_s"].contains("total"));
-    for (const auto& [phase, seconds] : got["timings_s"].items()) {
-      EXPECT_TRUE(seconds.is_number() && seconds.get<double>() >= 0.0) << phase;
-    }
-  }
+  // Wall times differ from run to run: checked for shape, not compared; the references
+  // hold none (.ci/regen-outputs strips them).
+  EXPECT_TRUE(testing::HasTimings(got, PhasesOf(program)));
+  EXPECT_FALSE(ref.contains("timings_s")) << ref_dir;
   got.erase("timings_s");
-  ref.erase("timings_s");
   EXPECT_TRUE(SameNumbers(got, ref, "results"));
   // Every reference CSV and SVG is produced again.
   for (const auto& entry : fs::directory_iterator(ref_dir)) {

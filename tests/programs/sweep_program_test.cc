@@ -247,7 +247,14 @@ TEST(SweepProgramTest, ShardedSweepMergesIntoTheWholeSweep) {
   const ProgramRun merged = Sweep("--merge part1 part2 part3 part4 --out merged", s);
   EXPECT_EQ(merged.exit_code, stub ? 3 : 0) << merged.err;
   EXPECT_EQ(Slurp(s / "merged" / "results.csv"), csv);
-  EXPECT_EQ(Slurp(s / "merged" / "results.json"), Slurp(dir / "results.json"));
+  // Equal but for the wall times, which are each run's own (their shape checked).
+  auto merged_json = nlohmann::json::parse(Slurp(s / "merged" / "results.json"));
+  auto whole_json = nlohmann::json::parse(Slurp(dir / "results.json"));
+  EXPECT_TRUE(testing::HasTimings(merged_json, {"merge"}));
+  EXPECT_TRUE(testing::HasTimings(whole_json, {"points"}));
+  merged_json.erase("timings_s");
+  whole_json.erase("timings_s");
+  EXPECT_EQ(merged_json, whole_json);
   EXPECT_EQ(Slurp(s / "merged" / "heat_map.svg"), Slurp(dir / "heat_map.svg"));
   fs::remove_all(s);
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "support/program_run.h"
 #include "support/suspended_wheelset.h"
@@ -78,6 +79,18 @@ TEST(TimesimProgramTest, InvalidUtf8InTheTitleIsALocatedErrorBeforeTheRun) {
   EXPECT_NE(t.run.err.find("t.deck:1:16: error: TITLE: byte 0x80 is not UTF-8"), std::string::npos)
       << t.run.err;
   EXPECT_FALSE(fs::exists(work / "o"));
+  fs::remove_all(work);
+}
+
+TEST(TimesimProgramTest, ResultsHaveTheWallTimeOfEachPhase) {
+  // results.json's timings_s (issue 16): setup, integration, output, total, in shape.
+  const fs::path work = ScratchDirectory("timesim_timings");
+  std::ofstream(work / "w.deck") << kWheelset << "DURATION 0.2\nINITIAL WS.y 0.001\n";
+  const Timed t = RunTimed("w.deck --out o", work);
+  ASSERT_EQ(t.run.exit_code, 0) << t.run.err;
+  const nlohmann::json j = nlohmann::json::parse(Slurp(work / "o" / "results.json"));
+  EXPECT_TRUE(testing::HasTimings(j, {"integration"}));
+  EXPECT_TRUE(j["timings_s"].contains("integration"));
   fs::remove_all(work);
 }
 

@@ -42,6 +42,32 @@ ProgramRun RunProgram(const std::string& program, const std::string& args, const
   return r;
 }
 
+::testing::AssertionResult HasTimings(const nlohmann::json& results,
+                                      const std::vector<std::string>& phases) {
+  if (!results.contains("timings_s") || !results["timings_s"].is_object()) {
+    return ::testing::AssertionFailure() << "no timings_s object";
+  }
+  const nlohmann::json& t = results["timings_s"];
+  for (const char* required : {"setup", "output", "total"}) {
+    if (!t.contains(required)) return ::testing::AssertionFailure() << "no phase " << required;
+  }
+  double sum = 0.0;
+  for (const auto& [phase, seconds] : t.items()) {
+    const bool known = phase == "setup" || phase == "output" || phase == "total" ||
+                       std::find(phases.begin(), phases.end(), phase) != phases.end();
+    if (!known) return ::testing::AssertionFailure() << "unexpected phase " << phase;
+    if (!seconds.is_number() || !(seconds.get<double>() >= 0.0)) {
+      return ::testing::AssertionFailure() << phase << ": " << seconds << " is not a number >= 0";
+    }
+    if (phase != "total") sum += seconds.get<double>();
+  }
+  if (!(sum <= t["total"].get<double>() + 1e-6)) {
+    return ::testing::AssertionFailure()
+           << "the phases add up to " << sum << " s, more than total " << t["total"] << " s";
+  }
+  return ::testing::AssertionSuccess();
+}
+
 ::testing::AssertionResult SameJsonNumbers(const nlohmann::json& a, const nlohmann::json& b,
                                            double tol, const std::string& where) {
   if (a.is_number() && b.is_number()) {

@@ -3,6 +3,7 @@
 /// output captured, read files, and compare JSON documents number by number.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -24,6 +25,13 @@ std::filesystem::path ScratchDirectory(const std::string& name);
 /// stderr go to files in `scratch` and are returned.
 ProgramRun RunProgram(const std::string& program, const std::string& args,
                       const std::filesystem::path& cwd, const std::filesystem::path& scratch);
+
+/// results.json's `timings_s` (issue 16, app/run_timings.h) has its shape: an object of
+/// numbers ≥ 0 with "setup", "output" and "total", every other phase among `phases`, and the
+/// phases other than "total" (disjoint intervals of the run) adding up to at most "total"
+/// (1e-6 s for round-off). Says nothing about how long anything took.
+::testing::AssertionResult HasTimings(const nlohmann::json& results,
+                                      const std::vector<std::string>& phases);
 
 /// Same structure, same strings, numbers equal within `relative_tol` · max(|a|, |b|, 1e-12).
 ::testing::AssertionResult SameJsonNumbers(const nlohmann::json& a, const nlohmann::json& b,

@@ -109,6 +109,15 @@ std::vector<std::string> DefaultPlotNotes(const Results& results);
 /// @throws std::runtime_error if no curve has that figure.
 PlotSpec FigurePlot(const Results& results, const std::string& figure);
 
+/// results.json's text: ToJson, two-space indent, invalid UTF-8 as U+FFFD, final newline.
+/// @throws std::runtime_error if ValidateResults does.
+std::string RenderResultsJson(const Results& results);
+
+/// Every file WriteResults writes, rendered and validated, nothing written: results.json
+/// first, then <family>.csv, <figure>.svg and the extra files.
+/// @throws std::runtime_error as WriteResults does before touching the file system.
+std::vector<core::OutputFile> RenderResultFiles(const Results& results);
+
 /// Writes results.json, <family>.csv and <figure>.svg into `dir` atomically:
 /// everything is written to a sibling staging directory first and moved into
 /// place only when complete, so a failure leaves no half-written output.

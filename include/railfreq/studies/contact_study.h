@@ -27,6 +27,7 @@
 ///                              wavelength_m only for "ok")
 ///       equivalent_conicity_regression: [{amplitude_mm, status, tan_gamma_e}] (Annex C)
 ///       conicity_e0_m, conicity_r0_m, input_units
+///       timings_s            wall seconds per phase, set by railfreq-contact (app/run_timings.h)
 ///   contact_geometry.csv   one row per y (profiles mode) / y, Δr (delta_r mode)
 ///   equivalent_conicity.csv  amplitude_mm, tan_gamma_e, wavelength_m, status,
 ///                            tan_gamma_e_regression (empty fields where not defined)

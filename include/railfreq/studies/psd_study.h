@@ -30,6 +30,7 @@
 
 #include "railfreq/linearize/linear_system.h"
 #include "railfreq/analysis/random_response.h"
+#include "railfreq/core/phase_timings.h"
 #include "railfreq/psd/ride_indices.h"
 #include "railfreq/psd/track_spectrum.h"
 #include "railfreq/report/results.h"
@@ -86,6 +87,11 @@ struct PsdRun {
   std::vector<std::string> warnings;
   std::string equilibrium_text;     ///< studies/equilibrium_summary.h: the echo block
   nlohmann::json equilibrium;       ///< … and results.json's `equilibrium`
+  /// Wall seconds per phase (results.json `timings_s`, written by the program): "setup"
+  /// (building the vehicle: contact tables, static equilibrium; the spectra and outputs),
+  /// "linearisation" (the system at V), "eigen" (its stability check) and "solve" (the
+  /// random response and ride values).
+  core::PhaseTimings timings;
 };
 
 /// The linear problem of a run before it is solved: the system at V (BLOCK DOFs removed),

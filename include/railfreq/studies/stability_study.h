@@ -88,7 +88,8 @@ struct StabilityRun {
   /// (building the vehicle: contact tables, static equilibrium), "linearisation" and
   /// "eigen" (the design speed, modes labelled), "critical_speed" (scan, tracking and
   /// refinement) and "sweep" (labelling the sweep; a separate scan if its range differs);
-  /// the program adds the deck reading to "setup", and "output" and "total".
+  /// the program adds the deck reading to "setup", and "output" and "total"
+  /// (app/run_timings.h).
   core::PhaseTimings timings;
 };
 
@@ -110,6 +111,9 @@ void PrintStabilityReport(std::ostream& out, const StabilityRun& run);
 ///  critical_speed_mps (null if none), critical_mode, hunting_frequency_hz, crossings:[…],
 ///  contacts:[…], notes, warnings}.
 std::vector<core::OutputFile> StabilityOutputFiles(const StabilityRun& run);
+
+/// The text of results.json alone (as in StabilityOutputFiles), `timings_s` from run.timings.
+std::string StabilityResultsJson(const StabilityRun& run);
 
 /// The sweep plots (root locus, damping ratio vs speed, damped frequency vs speed), ids
 /// "railfreq-root_locus", …; the tracks below 20 Hz somewhere in the sweep, least damped

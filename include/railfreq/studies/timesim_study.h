@@ -32,6 +32,7 @@
 #include "railfreq/studies/critical_ramp.h"
 #include "railfreq/general_vehicle/vehicle_inputs.h"
 #include "railfreq/core/atomic_output.h"
+#include "railfreq/core/phase_timings.h"
 #include "railfreq/timesim/integrator.h"
 
 namespace railfreq::studies {
@@ -133,6 +134,13 @@ struct TimesimRun {
   std::string frf_output;                        ///< e.g. "CAR.y per unit alignment (m/m)"
   std::optional<CriticalRampComparison> critical_ramp;
   std::vector<std::string> warnings;
+  /// Wall seconds per phase (results.json `timings_s`): RunTimesim records "setup" (building
+  /// the vehicle: contact tables, static equilibrium; the track and the initial state),
+  /// "linearisation" (--compare-decay: the linear modes), "integration" (the time
+  /// integration and its records; the --compare-frf runs; the critical ramps) and
+  /// "comparison" (--compare-psd, --compare-decay); the program adds the deck reading to
+  /// "setup", and "output" and "total" (app/run_timings.h).
+  core::PhaseTimings timings;
 };
 
 /// @throws deck::DeckError (deck values), std::invalid_argument (options, unknown DOF),
@@ -146,6 +154,9 @@ void PrintTimesimReport(std::ostream& out, const TimesimRun& run);
 /// ramp_down.csv, ramp_up.csv (t, V, signal), ramp_cycles.csv (per cycle: t, V, amplitude,
 /// frequency) and critical_ramp.svg (amplitude against speed, both ramps).
 std::vector<core::OutputFile> TimesimOutputFiles(const TimesimRun& run);
+
+/// The text of results.json alone (as in TimesimOutputFiles), `timings_s` from run.timings.
+std::string TimesimResultsJson(const TimesimRun& run);
 
 /// Frequency (Hz) and damping ratio of a decaying oscillation y(t) (uniform samples) from
 /// its successive maxima (parabolic refinement): f = 1/mean period, logarithmic decrement

@@ -11,7 +11,8 @@
 ///    parameters: [{name, spacing: "linear"|"log"|"list", values: [], texts: []}],
 ///    shard: {index, count},
 ///    points: [{point, params: {name: value, …}, value (null when NaN), status, mode,
-///              frequency_hz (null when NaN), message}]}
+///              frequency_hz (null when NaN), message}],
+///    timings_s: {phase: wall seconds} (only when SweepResults::timings has phases)}
 /// (texts: the PARAM text each value was passed to the deck as).
 ///
 /// Plot (only for a complete sweep, shard 1/1; a shard's plot would have holes):
@@ -44,6 +45,8 @@ std::string RenderCsv(const SweepResults& results);
 
 /// The results.json document (scheme above).
 nlohmann::ordered_json ToJson(const SweepResults& results);
+/// Its text as written: two-space indent, invalid UTF-8 as U+FFFD, final newline.
+std::string RenderJson(const SweepResults& results);
 
 /// Inverse of ToJson (total_points recomputed from the parameters). Optional when reading:
 /// a parameter's "spacing" (default "list") and "texts" (default: FormatNumber of the

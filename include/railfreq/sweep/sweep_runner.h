@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "railfreq/core/phase_timings.h"
 #include "railfreq/sweep/parameter_range.h"
 #include "railfreq/sweep/sweep_plan.h"
 
@@ -60,6 +61,9 @@ struct SweepResults {
   Shard shard;
   std::size_t total_points = 0; ///< P of the whole sweep
   std::vector<PointResult> points;
+  /// Wall seconds per phase of the run that writes these results (results.json
+  /// `timings_s`, left out when empty; not read back: a merge records its own).
+  core::PhaseTimings timings;
 };
 
 /// True for the statuses that mean no answer was obtained: "error", "numerical_failure".
