@@ -136,6 +136,26 @@ if(RAILFREQ_BUILD_TESTS)
   endforeach()
   add_test(NAME LayoutTest.CheckerCatchesViolations
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/layout/check_layout_test.py)
+  # railfreq-stability --export-matrices against scipy's eigenvalues of the exported M, C, K
+  # (python3-numpy, python3-scipy: .ci/setup). The first python3 that has both: the one
+  # found above, else Debian's /usr/bin/python3 (a pyenv or venv python3 may lack them);
+  # without either the test is skipped (code 77).
+  set(RAILFREQ_SCIPY_PYTHON ${Python3_EXECUTABLE})
+  foreach(candidate ${Python3_EXECUTABLE} /usr/bin/python3)
+    execute_process(COMMAND ${candidate} -c "import numpy, scipy.io"
+                    RESULT_VARIABLE scipy_missing OUTPUT_QUIET ERROR_QUIET)
+    if(scipy_missing EQUAL 0)
+      set(RAILFREQ_SCIPY_PYTHON ${candidate})
+      break()
+    endif()
+  endforeach()
+  foreach(deck embedded series)
+    add_test(NAME ExportMatricesTest.EigenvaluesMatchScipy_${deck}
+             COMMAND ${RAILFREQ_SCIPY_PYTHON} ${PROJECT_SOURCE_DIR}/tests/programs/export_matrices_test.py
+                     --bin ${PROJECT_BINARY_DIR}/bin --deck ${deck})
+    set_tests_properties(ExportMatricesTest.EigenvaluesMatchScipy_${deck} PROPERTIES
+                         SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endforeach()
   # Issue 15: every reproducer of ../shared/robustness ends quickly with its documented exit
   # code and a located message (skipped, code 77, when that folder is not beside the clone).
   set(RAILFREQ_REPRODUCERS_SANITIZED "")

@@ -58,15 +58,6 @@ std::vector<Mode> Select(const Evaluation& e) {
   return out;
 }
 
-std::vector<double> ScanSpeeds(const CriticalSpeedOptions& o) {
-  std::vector<double> speeds;
-  const double span = o.v_max_mps - o.v_min_mps;
-  const int n = static_cast<int>(std::ceil(span / o.v_step_mps - 1e-9));
-  for (int k = 0; k < n; ++k) speeds.push_back(o.v_min_mps + k * o.v_step_mps);
-  speeds.push_back(o.v_max_mps);
-  return speeds;
-}
-
 // Bisection of ζ(V) − ζ* of one tracked mode on [lo, hi]; `lo_mode` is the mode at lo.
 // Returns false (with *message) on numerical failure or a lost mode.
 bool Refine(const LinearSystemBuilder& builder, const CriticalSpeedOptions& o, double lo,
@@ -118,6 +109,15 @@ bool Refine(const LinearSystemBuilder& builder, const CriticalSpeedOptions& o, d
 }
 
 }  // namespace
+
+std::vector<double> ScanSpeeds(const CriticalSpeedOptions& o) {
+  std::vector<double> speeds;
+  const double span = o.v_max_mps - o.v_min_mps;
+  const int n = static_cast<int>(std::ceil(span / o.v_step_mps - 1e-9));
+  for (int k = 0; k < n; ++k) speeds.push_back(o.v_min_mps + k * o.v_step_mps);
+  speeds.push_back(o.v_max_mps);
+  return speeds;
+}
 
 bool CriticalSpeedOptions::IsValid(std::string* why) const {
   auto fail = [&](const std::string& reason) {

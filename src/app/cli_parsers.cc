@@ -1,5 +1,6 @@
 #include "app/cli_parsers.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -124,6 +125,30 @@ studies::SpeedRange ParseSpeedRange(const std::string& text, bool require_step, 
                            points, analysis::kMaxCriticalScanPoints));
   }
   return {v[0], v[1], v[2]};
+}
+
+std::vector<double> ParseSpeedList(const std::string& text, const std::string& what) {
+  if (text.find(':') != std::string::npos) {
+    const studies::SpeedRange r = ParseSpeedRange(text, true, what);
+    analysis::CriticalSpeedOptions o;
+    o.v_min_mps = r.min_mps;
+    o.v_max_mps = r.max_mps;
+    o.v_step_mps = r.step_mps;
+    return analysis::ScanSpeeds(o);
+  }
+  std::vector<double> speeds;
+  size_t begin = 0;
+  while (begin <= text.size()) {
+    const size_t end = std::min(text.find(',', begin), text.size());
+    const double v = ParseSpeedWithUnit(text.substr(begin, end - begin), what);
+    if (v > analysis::kMaxPlausibleSpeedMps) {
+      throw std::invalid_argument(fmt::format("{}: {:g} m/s is above the plausibility limit of "
+                                              "{:g} m/s", what, v, analysis::kMaxPlausibleSpeedMps));
+    }
+    speeds.push_back(v);
+    begin = end + 1;
+  }
+  return speeds;
 }
 
 std::pair<double, double> ParseSpeedRamp(const std::string& text, std::optional<double>* duration_s) {

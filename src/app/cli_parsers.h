@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -34,6 +35,12 @@ double ParseSpeedWithUnit(const std::string& text, const std::string& what);
 /// analysis::kMaxCriticalScanPoints speeds. @throws std::invalid_argument "<what> …".
 studies::SpeedRange ParseSpeedRange(const std::string& text, bool require_step,
                                     const std::string& what);
+
+/// "V1:V2:dV" (checked as ParseSpeedRange; the speeds of a uniform critical-speed scan,
+/// analysis::ScanSpeeds: V1, V1 + dV, … below V2, and V2) or a list "v1,v2,…" (units as
+/// ParseSpeedWithUnit, each at most analysis::kMaxPlausibleSpeedMps) → the speeds in m/s.
+/// @throws std::invalid_argument "<what> …".
+std::vector<double> ParseSpeedList(const std::string& text, const std::string& what);
 
 /// "V0:V1" or "V0:V1:T" → (V0, V1) in m/s (units as ParseSpeedWithUnit); T (s, > 0), the
 /// ramp's duration, into *duration_s when given. @throws std::invalid_argument.

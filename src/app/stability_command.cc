@@ -20,8 +20,10 @@
 #include "app/stability_default_deck.h"
 #include "railfreq/analysis/plausible_speed.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
+#include "railfreq/general_vehicle/vehicle_system.h"
 #include "railfreq/core/atomic_output.h"
 #include "railfreq/core/phase_timings.h"
+#include "railfreq/report/linear_system_export.h"
 #include "railfreq/report/stability_report.h"
 #include "railfreq/studies/stability_report_builder.h"
 #include "railfreq/studies/stability_study.h"
@@ -31,6 +33,7 @@ namespace {
 
 struct StabilityArgs {
   std::string deck, out_dir, speeds, critical, report, time_domain, critical_method = "track";
+  std::string export_dir, export_speeds;
   std::optional<double> speed, threshold;
   int threads = 0;
   bool undamped = false, block = false, no_gravity = false;
@@ -61,7 +64,55 @@ void AddOptions(CLI::App& app, StabilityArgs* a) {
                  "threads of the speed sweep of the plots (default: the hardware's, at most 8); "
                  "results do not depend on it")
       ->check(CLI::Range(1, 64));
+  app.add_option("--export-matrices", a->export_dir,
+                 "write the linear system M, C, K, Ku, Cu (Matrix Market, SI) with dofs.csv, "
+                 "inputs.csv and speeds.csv into this directory, at the design speed or at "
+                 "--export-speeds");
+  app.add_option("--export-speeds", a->export_speeds,
+                 "speeds of --export-matrices: V1:V2:dV (the speeds of a critical-speed scan) "
+                 "or v1,v2,... (m/s; default the design speed)");
   app.add_option("--out,-o", a->out_dir, "output directory (default ./<deck-stem>.out)");
+}
+
+// --export-matrices: the linear system (reduced as the analysis) at the design speed, or at
+// each of `speeds`, written atomically into its own directory (report/linear_system_export.h).
+// @throws std::invalid_argument if the directory cannot be written (nothing is).
+void ExportMatrices(const std::string& export_dir, const std::vector<double>& speeds,
+                    const studies::StabilityRun& run) {
+  std::vector<linearize::LinearSystem> systems;
+  if (speeds.empty()) systems.push_back(run.system);
+  for (double v : speeds) {
+    systems.push_back(general_vehicle::LinearSystemAt(run.model, v, run.options.Reduction()));
+  }
+  const std::vector<core::OutputFile> files = report::LinearSystemFiles(systems, run.model.vehicle);
+  try {
+    core::WriteOutputFiles(files, export_dir);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(
+        fmt::format("--export-matrices: cannot write '{}': {}", export_dir, e.what()));
+  }
+}
+
+// The --export-speeds speeds (empty: the design speed), checked with --export-matrices before
+// the run. @throws std::invalid_argument for a bad list, --export-speeds alone, or an export
+// directory that is the output directory (whose stale-file rule would remove the CSV files).
+std::vector<double> ExportSpeeds(const StabilityArgs& a, const std::filesystem::path& out_dir) {
+  if (a.export_dir.empty()) {
+    if (!a.export_speeds.empty()) throw std::invalid_argument("--export-speeds needs --export-matrices DIR");
+    return {};
+  }
+  // Absolute, without "." or "..", links resolved as far as they exist, no trailing '/'.
+  auto normal = [](const std::filesystem::path& p, std::error_code* ec) {
+    std::filesystem::path n = std::filesystem::weakly_canonical(std::filesystem::absolute(p), *ec);
+    return n.has_filename() ? n : n.parent_path();
+  };
+  std::error_code ec1, ec2;
+  const std::filesystem::path e = normal(a.export_dir, &ec1), o = normal(out_dir, &ec2);
+  if (!ec1 && !ec2 && e == o) {
+    throw std::invalid_argument(fmt::format(
+        "--export-matrices: '{}' is the output directory; give it a directory of its own", a.export_dir));
+  }
+  return a.export_speeds.empty() ? std::vector<double>{} : ParseSpeedList(a.export_speeds, "--export-speeds");
 }
 
 int Run(const StabilityArgs& a) {
@@ -87,6 +138,9 @@ int Run(const StabilityArgs& a) {
   const bool embedded = a.deck.empty();
   const std::string stem = embedded ? std::string(kStabilityDefaultDeckName)
                                     : std::filesystem::path(a.deck).stem().string();
+  const std::filesystem::path dir = a.out_dir.empty() ? std::filesystem::path(stem + ".out")
+                                                      : std::filesystem::path(a.out_dir);
+  const std::vector<double> export_speeds = ExportSpeeds(a, dir);
   general_vehicle::VehicleInputs inputs = read_timing.Time("setup", [&] {
     return embedded ? ReadStabilityDefaultDeck() : general_vehicle::ReadVehicleDeck(a.deck);
   });
@@ -97,13 +151,15 @@ int Run(const StabilityArgs& a) {
   }
   studies::StabilityRun run = studies::RunStability(inputs, options);
   run.timings.Add("setup", read_timing.Seconds("setup"));
+  if (!a.export_dir.empty()) {
+    // Before the outputs: a directory that cannot be written stops the run with nothing written.
+    run.timings.Time("export", [&] { ExportMatrices(a.export_dir, export_speeds, run); });
+  }
   core::ScopedPhase output_phase(&run.timings, "output");
   studies::PrintStabilityReport(std::cout, run);
   for (const std::string& w : run.warnings) {
     fmt::print(std::cerr, "railfreq-stability: warning: {}\n", w);
   }
-  const std::filesystem::path dir = a.out_dir.empty() ? std::filesystem::path(stem + ".out")
-                                                      : std::filesystem::path(a.out_dir);
   report::StabilityReport html = studies::MakeStabilityReport(run);
   if (!a.time_domain.empty()) {
     studies::AddTimeDomainCriticalSpeed(a.time_domain, run, &html);
@@ -149,6 +205,10 @@ int StabilityCommand(int argc, char** argv) {
   }
   if (app.count("--report") > 0 && args.report.empty()) {
     fmt::print(std::cerr, "railfreq-stability: error: --report: the file name is empty\n");
+    return 1;
+  }
+  if (app.count("--export-matrices") > 0 && args.export_dir.empty()) {
+    fmt::print(std::cerr, "railfreq-stability: error: --export-matrices: the directory name is empty\n");
     return 1;
   }
   return RunReportingErrors("stability", [&]() -> int { return Run(args); });

@@ -1,14 +1,18 @@
 // railfreq-stability end to end: the embedded default run with its HTML report, the
 // closed-form suspended wheelset through the program, and the error contract.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/compare_matrices.h"
+#include "support/matrix_market_parse.h"
 #include "support/program_run.h"
 #include "support/suspended_wheelset.h"
 #include "support/xml_check.h"
@@ -177,6 +181,76 @@ TEST(StabilityProgramTest, UnusableSpeedsAndTolerancesAreRefusedAtTheirCardOrOpt
     EXPECT_EQ(r.exit_code, code) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(message), std::string::npos) << args << "\nstderr: " << r.err;
     EXPECT_FALSE(fs::exists(work / "o")) << args;
+  }
+  fs::remove_all(work);
+}
+
+// --export-matrices: the suspended wheelset's M, C, K at two speeds are its closed form
+// (tests/support/suspended_wheelset.h: Q_y = -2 f22 (y'/V - psi) - k_y y,
+// Q_psi = -2 f11 l (l psi'/V + lambda y/r0) - k_psi psi), read back by the test's own parser.
+TEST(StabilityProgramTest, ExportedMatricesAreTheClosedFormSystemAtEachSpeed) {
+  namespace w = testing::suspended_wheelset;
+  const fs::path work = ScratchDirectory("stability_export");
+  const testing::ProgramRun r = RunProgram(
+      "stability",
+      Deck("suspended_wheelset.deck") + " --out o --export-matrices m --export-speeds 40,80",
+      work, work);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Slurp(work / "m" / "speeds.csv"),
+            "speed_mps,M,C,K,Ku,Cu\n40,M_1.mtx,C_1.mtx,K_1.mtx,Ku_1.mtx,Cu_1.mtx\n"
+            "80,M_2.mtx,C_2.mtx,K_2.mtx,Ku_2.mtx,Cu_2.mtx\n");
+  EXPECT_EQ(Slurp(work / "m" / "dofs.csv"), "index,name,unit\n1,WS.y,m\n2,WS.yaw,rad\n");
+  const std::string inputs = Slurp(work / "m" / "inputs.csv");
+  EXPECT_EQ(inputs.rfind("index,name,x_m,unit\n", 0), 0u) << inputs;
+  for (const auto& [k, v] : {std::pair{1, 40.0}, std::pair{2, 80.0}}) {
+    auto read = [&](const std::string& m) {
+      return testing::ParseMatrixMarket(Slurp(work / "m" / (m + "_" + std::to_string(k) + ".mtx"))).matrix;
+    };
+    Eigen::Matrix2d mass, damping, stiffness;
+    mass << w::kMass, 0, 0, w::kYawInertia;
+    damping << 2 * w::kF22 / v, 0, 0, 2 * w::kF11 * w::kL * w::kL / v;
+    stiffness << w::kKy, -2 * w::kF22, 2 * w::kF11 * w::kL * w::kLambda / w::kR0, w::kKpsi;
+    EXPECT_TRUE(testing::CompareMatrices(read("M"), mass, testing::kTightTol)) << v;
+    EXPECT_TRUE(testing::CompareMatrices(read("C"), damping, testing::kTightTol)) << v;
+    EXPECT_TRUE(testing::CompareMatrices(read("K"), stiffness, testing::kTightTol)) << v;
+    EXPECT_EQ(read("Ku").rows(), 2) << v;
+  }
+  // Without --export-speeds: the design speed (SPEED 50), files without a number.
+  const testing::ProgramRun design = RunProgram(
+      "stability", Deck("suspended_wheelset.deck") + " --out o --export-matrices d", work, work);
+  ASSERT_EQ(design.exit_code, 0) << design.err;
+  EXPECT_EQ(Slurp(work / "d" / "speeds.csv"), "speed_mps,M,C,K,Ku,Cu\n50,M.mtx,C.mtx,K.mtx,Ku.mtx,Cu.mtx\n");
+  const auto j = nlohmann::json::parse(Slurp(work / "o" / "results.json"));
+  EXPECT_TRUE(j["timings_s"].contains("export"));
+  fs::remove_all(work);
+}
+
+// A directory that cannot be written, the output directory itself, or a bad --export-speeds:
+// exit 1 with the option named, and neither the matrices nor the results written.
+TEST(StabilityProgramTest, ExportMatricesErrorsWriteNothing) {
+  const fs::path work = ScratchDirectory("stability_export_errors");
+  std::ofstream(work / "blocker") << "a file, not a directory";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--export-matrices blocker/m",
+       "railfreq-stability: error: --export-matrices: cannot write 'blocker/m': "},
+      {"--export-matrices o", "railfreq-stability: error: --export-matrices: 'o' is the output directory"},
+      {"--export-matrices ./o/", "is the output directory"},
+      {"--export-speeds 40,50", "railfreq-stability: error: --export-speeds needs --export-matrices DIR"},
+      {"--export-matrices m --export-speeds 0,50", "--export-speeds: the speed must be > 0"},
+      {"--export-matrices m --export-speeds 50:10:1", "--export-speeds '50:10:1': V2 must be greater than V1"},
+      {"--export-matrices ''", "railfreq-stability: error: --export-matrices: the directory name is empty"},
+  };
+  for (const auto& [args, message] : cases) {
+    const testing::ProgramRun r =
+        RunProgram("stability", Deck("suspended_wheelset.deck") + " --out o " + args, work, work);
+    EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << "\nstderr: " << r.err;
+    EXPECT_FALSE(fs::exists(work / "o")) << args;
+    EXPECT_FALSE(fs::exists(work / "m")) << args;
+    std::vector<std::string> left;
+    for (const auto& e : fs::directory_iterator(work)) left.push_back(e.path().filename().string());
+    std::sort(left.begin(), left.end());
+    EXPECT_EQ(left, (std::vector<std::string>{"blocker", "stderr.txt", "stdout.txt"})) << args;
   }
   fs::remove_all(work);
 }

@@ -47,6 +47,10 @@ struct CriticalSpeedOptions;
 /// finite input; +∞ if Δv ≤ 0 or not finite).
 double CriticalScanPointCount(const CriticalSpeedOptions& options);
 
+/// The speeds of the uniform scan (m/s): v_min + k·Δv below v_max, then v_max
+/// (CriticalScanPointCount of them). Options assumed valid.
+std::vector<double> ScanSpeeds(const CriticalSpeedOptions& options);
+
 /// Estimated bytes the scan keeps for a system of num_dofs DOFs: at most 2·n modes per
 /// speed, each with an n-component complex shape plus ~128 bytes of bookkeeping:
 ///   speeds × 2n × (16 n + 128).
