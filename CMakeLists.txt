@@ -25,6 +25,8 @@ add_library(railfreq_umfpack INTERFACE)
 target_include_directories(railfreq_umfpack INTERFACE ${UMFPACK_INCLUDE_DIR})
 target_link_libraries(railfreq_umfpack INTERFACE ${UMFPACK_LIBRARY} ${AMD_LIBRARY}
                       ${SUITESPARSECONFIG_LIBRARY})
+# LAPACK's band LU (zgbtrf) for the finite-element track; liblapack-dev (SuiteSparse needs it).
+find_package(LAPACK REQUIRED)
 
 set(RAILFREQ_WARNINGS -Wall -Wextra)
 
@@ -76,7 +78,7 @@ add_library(railfreq::railfreq ALIAS railfreq)
 target_include_directories(railfreq PUBLIC ${PROJECT_SOURCE_DIR}/include
                                     PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(railfreq PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
-                               PRIVATE railfreq_umfpack CLI11::CLI11 SUNDIALS::cvode_shared
+                               PRIVATE railfreq_umfpack LAPACK::LAPACK CLI11::CLI11 SUNDIALS::cvode_shared
                                        SUNDIALS::nvecserial_shared
                                        SUNDIALS::sunmatrixdense_shared
                                        SUNDIALS::sunlinsoldense_shared)
@@ -158,6 +160,9 @@ if(RAILFREQ_BUILD_BENCH)
   find_package(benchmark REQUIRED)                 # libbenchmark-dev
   add_executable(railfreq_bench ${PROJECT_SOURCE_DIR}/bench/frequency_response_bench.cc)
   target_link_libraries(railfreq_bench PRIVATE railfreq::railfreq benchmark::benchmark)
+  # One timed run of the FE track per process (bench/track_fe_scaling.sh: peak RSS per size).
+  add_executable(railfreq_track_fe_scaling ${PROJECT_SOURCE_DIR}/bench/track_fe_scaling.cc)
+  target_link_libraries(railfreq_track_fe_scaling PRIVATE railfreq::railfreq)
 endif()
 
 # --- libFuzzer targets (fuzz/; README "Fuzzing and sanitizers") ------------------------------

@@ -1,5 +1,6 @@
 #include "railfreq/track/discrete_rail_model.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -310,6 +312,184 @@ TEST(DiscreteRailModelTest, SingularDynamicStiffnessIsReturnedAsStatus) {
   EXPECT_EQ(r.status, core::SolveStatus::kSingular);
   EXPECT_NE(r.message.find("singular"), std::string::npos) << r.message;
   EXPECT_EQ(r.h.size(), 0);
+}
+
+// --- Large models (issue 16, goal 5): the band LU against independent routes -------------
+
+/// FE rail (h = 0.075 m) vs the closed form below 400 Hz: the discretisation error, O(h⁴)
+/// (the 120 m model shows 2e-6 there and halving h changes the result by < 2.2e-4 up to 2 kHz).
+constexpr double kLongTrackTol = 1e-4;
+/// Band LU (and UMFPACK) vs a dense LU of the same D(ω): two pivoted LUs of one matrix,
+/// round-off only (seen ~1e-13 relative to max |H|).
+constexpr double kSolverAgreementTol = 1e-10;
+
+// H at node points by a dense partial-pivot LU of D(ω) = K + iωC − ω²M (unit loads on w).
+Eigen::MatrixXcd DenseNodeReceptances(const DiscreteRailModel& model,
+                                      const std::vector<double>& x, double w) {
+  const Eigen::MatrixXcd d =
+      Eigen::MatrixXd(model.stiffness_matrix()).cast<Complex>() +
+      Complex(0.0, w) * Eigen::MatrixXd(model.damping_matrix()).cast<Complex>() -
+      (w * w) * Eigen::MatrixXd(model.mass_matrix()).cast<Complex>();
+  std::vector<int> dofs;
+  for (double xp : x) {
+    const auto& nx = model.node_x_m();
+    const auto it = std::min_element(nx.begin(), nx.end(), [xp](double a, double b) {
+      return std::abs(a - xp) < std::abs(b - xp);
+    });
+    EXPECT_LT(std::abs(*it - xp), 1e-9) << xp << " m is not a node";
+    dofs.push_back(2 * static_cast<int>(it - nx.begin()));
+  }
+  Eigen::MatrixXcd b = Eigen::MatrixXcd::Zero(model.num_dofs(), x.size());
+  for (size_t p = 0; p < x.size(); ++p) b(dofs[p], p) = 1.0;
+  const Eigen::MatrixXcd sol = d.partialPivLu().solve(b);
+  Eigen::MatrixXcd h(x.size(), x.size());
+  for (size_t p = 0; p < x.size(); ++p) h.row(p) = sol.row(dofs[p]);
+  return h;
+}
+
+TEST(DiscreteRailModelTest, BandAndSparseLuEqualDenseLuOnASmallModel) {
+  DiscreteRailOptions o = Discrete();
+  o.track_length_m = 12.0;   // 20 bays, 345 DOFs
+  o.end_damping_length_m = 3.0;
+  o.node_points_x_m = {kWheelbase};
+  const DiscreteRailModel band(o);
+  o.solver = DiscreteRailOptions::Solver::kSparseLu;
+  const DiscreteRailModel sparse(o);
+  EXPECT_EQ(band.bandwidth(), 4);
+  // A support, mid-span, a node point, and a point near the end ramp.
+  const std::vector<double> points{0.0, 0.5 * kSpacing, kWheelbase, -4.8};
+  double worst_band = 0.0, worst_sparse = 0.0;
+  for (double f : {0.5, 50.0, 150.0, 1000.0, 1419.0, 3000.0}) {
+    const double w = 2 * M_PI * f;
+    const Eigen::MatrixXcd dense = DenseNodeReceptances(band, points, w);
+    const Eigen::MatrixXcd hb = SolvedReceptances(band, points, w);
+    const Eigen::MatrixXcd hs = SolvedReceptances(sparse, points, w);
+    const double scale = dense.cwiseAbs().maxCoeff();
+    worst_band = std::max(worst_band, (hb - dense).cwiseAbs().maxCoeff() / scale);
+    worst_sparse = std::max(worst_sparse, (hs - dense).cwiseAbs().maxCoeff() / scale);
+    EXPECT_TRUE(CompareMatrices(hb, dense, kSolverAgreementTol * scale,
+                                testing::MatrixCompareType::kAbsolute)) << "band, f = " << f;
+    EXPECT_TRUE(CompareMatrices(hs, dense, kSolverAgreementTol * scale,
+                                testing::MatrixCompareType::kAbsolute)) << "UMFPACK, f = " << f;
+  }
+  std::cout << fmt::format("{} DOFs: band LU vs dense LU {:.2e}, UMFPACK vs dense {:.2e} "
+                           "(relative to max |H|, 0.5 Hz … 3 kHz)\n",
+                           band.num_dofs(), worst_band, worst_sparse);
+}
+
+TEST(DiscreteRailModelTest, SweepEqualsSingleFrequencyCallsAndSurvivesASingularOne) {
+  for (auto solver : {DiscreteRailOptions::Solver::kBandLu, DiscreteRailOptions::Solver::kSparseLu}) {
+    // A free rail (no foundation, no ramp): singular at ω = 0 only.
+    DiscreteRailOptions o = Continuous(0.0, 0.0);
+    o.track_length_m = 12.0;
+    o.end_damping_length_m = 0.0;
+    o.solver = solver;
+    const DiscreteRailModel model(o);
+    const std::vector<double> omegas{2 * M_PI * 33.0, 0.0, 2 * M_PI * 410.0};
+    const std::vector<ReceptanceResult> sweep = model.ReceptanceSweep({0.0, kWheelbase}, omegas);
+    ASSERT_EQ(sweep.size(), omegas.size());
+    EXPECT_EQ(sweep[1].status, core::SolveStatus::kSingular);
+    for (size_t k : {0u, 2u}) {
+      ASSERT_EQ(sweep[k].status, core::SolveStatus::kSuccess) << sweep[k].message;
+      const ReceptanceResult one = model.Receptances({0.0, kWheelbase}, omegas[k]);
+      EXPECT_EQ(sweep[k].h, one.h);   // the same arithmetic, bit for bit
+    }
+  }
+}
+
+// The discrete-support track at 50 000 DOFs (1.77 km, 8 elements per bay). Far from the
+// ends the track is uniform: at 1 Hz the rail's deflection decays within a few metres
+// (β = (s/4EI)^¼ ≈ 1.3 /m), so the large model must give the 120 m model's centre
+// receptance and the same one 300 bays further on, and match the smeared support as
+// the 120 m model does (DiscreteSupportsAtLowFrequencyMatchSmearedSupport).
+TEST(DiscreteRailModelTest, FiftyThousandDofTrackIsUniformFarFromItsEnds) {
+  DiscreteRailOptions o = Discrete();
+  o.track_length_m = 1765.0;
+  const double far = 300 * kSpacing;
+  o.node_points_x_m = {far};
+  const DiscreteRailModel large(o);
+  const DiscreteRailModel small(Discrete());
+  EXPECT_GE(large.num_dofs(), 50000);
+  EXPECT_EQ(large.bandwidth(), 4);
+  const double w = 2 * M_PI * 1.0;
+  const std::vector<double> points{0.0, 0.5 * kSpacing, far, far + 0.5 * kSpacing};
+  const Eigen::MatrixXcd h = SolvedReceptances(large, points, w);
+  const Eigen::MatrixXcd h_small = SolvedReceptances(small, {0.0, 0.5 * kSpacing}, w);
+  const Complex smeared =
+      BeamReceptance(Uic60(), SupportStiffness(Ballasted(), w) / kSpacing, w, 0.0);
+  std::cout << fmt::format("{} DOFs at 1 Hz: above a support {:.6e} m/N (120 m model: change "
+                           "{:.1e}; 180 m further: {:.1e}; smeared {:+.2f} %), mid-span {:.6e} m/N\n",
+                           large.num_dofs(), std::abs(h(0, 0)),
+                           RelativeError(h(0, 0), h_small(0, 0)),
+                           RelativeError(h(2, 2), h(0, 0)),
+                           100 * (std::abs(h(0, 0)) / std::abs(smeared) - 1), std::abs(h(1, 1)));
+  // Same local mesh, ends beyond any influence: round-off of the LU (1e-10).
+  EXPECT_LT(RelativeError(h(0, 0), h_small(0, 0)), kSolverAgreementTol);
+  EXPECT_LT(RelativeError(h(1, 1), h_small(1, 1)), kSolverAgreementTol);
+  EXPECT_LT(RelativeError(h(2, 2), h(0, 0)), kSolverAgreementTol);
+  EXPECT_LT(RelativeError(h(3, 3), h(1, 1)), kSolverAgreementTol);
+  EXPECT_LT(RelativeError(h(0, 0), smeared), kSmearedSupportTol);
+  EXPECT_LT(RelativeError(h(1, 1), smeared), kSmearedSupportTol);
+  EXPECT_GT(std::abs(h(1, 1)), std::abs(h(0, 0)));
+  // Transfer to a point 180 m away: nothing (the static decay e^(−β·180 m)).
+  EXPECT_LT(std::abs(h(0, 2)), 1e-12 * std::abs(h(0, 0)));
+}
+
+// The same length on a continuous foundation (47 000 DOFs) against the closed-form
+// receptance of the infinite beam (BeamReceptance), the reference of
+// ContinuousFoundationMatchesBeamReceptance, from 1 Hz through the track resonance.
+TEST(DiscreteRailModelTest, LongContinuousTrackMatchesBeamReceptance) {
+  DiscreteRailOptions o = Continuous(kS, kC);
+  o.track_length_m = 1765.0;
+  const DiscreteRailModel model(o);
+  EXPECT_GT(model.num_dofs(), 45000);
+  EXPECT_EQ(model.bandwidth(), 3);
+  const std::vector<double> points{0.0, kWheelbase};
+  std::vector<double> omegas;
+  for (double f : {1.0, 20.0, TrackResonanceHz(), 400.0}) omegas.push_back(2 * M_PI * f);
+  const std::vector<ReceptanceResult> sweep = model.ReceptanceSweep(points, omegas);
+  double worst = 0.0;
+  for (size_t k = 0; k < omegas.size(); ++k) {
+    ASSERT_EQ(sweep[k].status, core::SolveStatus::kSuccess) << sweep[k].message;
+    const double w = omegas[k];
+    for (int i = 0; i < 2; ++i) {
+      const Complex exact = BeamReceptance(Uic60(), Complex(kS, w * kC), w, points[i]);
+      const double err = RelativeError(sweep[k].h(i, 0), exact);
+      worst = std::max(worst, err);
+      EXPECT_LT(err, kLongTrackTol) << "f = " << w / (2 * M_PI) << " Hz, x = " << points[i];
+    }
+  }
+  std::cout << fmt::format("{} DOFs, continuous foundation: largest error vs BeamReceptance "
+                           "{:.2e} (1 Hz … 400 Hz)\n", model.num_dofs(), worst);
+}
+
+TEST(DiscreteRailModelTest, AbsurdSizesAreRefusedBeforeAllocation) {
+  // 50 000 DOFs pass; a bound on the DOFs is known before the model is built.
+  DiscreteRailOptions ok = Discrete();
+  ok.track_length_m = 1765.0;
+  std::string why;
+  EXPECT_TRUE(ok.IsValid(&why)) << why;
+  for (double length : {12.0, 120.0, 1765.0}) {
+    DiscreteRailOptions o = Discrete();
+    o.track_length_m = length;
+    o.end_damping_length_m = std::min(20.0, 0.25 * length);
+    o.node_points_x_m = {kWheelbase, -1.11};
+    const DiscreteRailModel model(o);
+    EXPECT_GE(o.MaxDofs(), model.num_dofs()) << length;
+    EXPECT_LE(o.MaxDofs(), 1.25 * model.num_dofs()) << length;
+  }
+  // 2e11 supports, or 1.2e11 elements: refused (the old code went on to allocate them).
+  DiscreteRailOptions supports = Discrete();
+  supports.discrete.spacing_m = 6e-10;
+  supports.max_element_length_m = 1.0;
+  DiscreteRailOptions elements = Continuous(kS, kC);
+  elements.max_element_length_m = 1e-9;
+  for (const DiscreteRailOptions& o : {supports, elements}) {
+    EXPECT_FALSE(o.IsValid(&why));
+    EXPECT_NE(why.find("DOFs"), std::string::npos) << why;
+    EXPECT_NE(why.find("limit"), std::string::npos) << why;
+    EXPECT_THROW(DiscreteRailModel{o}, std::invalid_argument);
+  }
 }
 
 }  // namespace

@@ -8,10 +8,21 @@
 /// assembled sparse; per frequency the complex dynamic stiffness (e^{iωt}, as
 /// analysis::FrequencyResponse)
 ///   D(ω) = K + iω C − ω² M
-/// is factorised once by UMFPACK (umfpack_zl_*) and solved for unit loads at the points.
+/// is factorised once and solved for unit loads at the points, by
+///   - kBandLu (default): LAPACK's band LU with partial pivoting (zgbtrf). The DOFs are
+///     taken node by node (w, θ, then the sleeper under the node), which makes D a band
+///     matrix of half-bandwidth bandwidth() = 4: O(n) work and memory per frequency;
+///   - kSparseLu: UMFPACK (umfpack_zl_*; one symbolic analysis per ReceptanceSweep, a
+///     numeric one per frequency), the general sparse LU and the route before the band LU,
+///     kept as a cross-check (about 9× slower on this band matrix).
+/// Size: num_dofs() ≤ kMaxDiscreteRailDofs, checked by IsValid from an upper bound on the
+/// DOFs (MaxDofs) before anything is allocated. Time and memory grow linearly with the DOFs
+/// (bench/track_fe_scaling.sh): 50 000 DOFs (1.76 km at 8 elements per 0.6 m bay), 100
+/// frequencies, 2 points: 1.2 s on one core, 34 MB peak, about 600 bytes per DOF.
 /// The free ends are made non-reflecting by a damping ramp: an extra dashpot to ground per
 /// length c_end(x) = c_max · r², r = (|x| − (L/2 − ℓ_end))/ℓ_end ∈ [0, 1], over the last ℓ_end
 /// of each end (per element, at its mid-point).
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -25,8 +36,12 @@
 
 namespace railfreq::track {
 
+/// The largest model (DOFs) DiscreteRailOptions::IsValid accepts (about 1.2 GB at peak).
+inline constexpr double kMaxDiscreteRailDofs = 2e6;
+
 struct DiscreteRailOptions {
   enum class Support { kDiscrete, kContinuous };
+  enum class Solver { kBandLu, kSparseLu };
 
   RailBeam rail;                        ///< EI > 0 (N·m²), m > 0 (kg/m)
   Support support = Support::kDiscrete;
@@ -45,10 +60,17 @@ struct DiscreteRailOptions {
   std::vector<double> node_points_x_m;
   double end_damping_length_m = 20.0;           ///< ℓ_end, 0 ≤ ℓ_end ≤ L/2
   double end_damping_ns_per_m2 = 2.0e5;         ///< c_max ≥ 0, N·s/m² (0: no ramp)
-  /// UMFPACK's reciprocal condition estimate (min/max |U_ii|) below this is singular.
+  Solver solver = Solver::kBandLu;
+  /// The LU's reciprocal condition estimate min_i |U_ii| / max_i |U_ii| (UMFPACK's RCOND;
+  /// the same for the band LU) below this is singular.
   double min_rcond = 1e-12;
 
+  /// False (with why) for invalid values or a model of more than kMaxDiscreteRailDofs DOFs.
   bool IsValid(std::string* why) const;
+  /// Upper bound on the DOFs of the model (from L/h, L/d and the node points; no
+  /// allocation): 2 (L/h + intervals + 1) + supports. Needs h, L > 0 (and d > 0 for
+  /// kDiscrete); infinite for absurd options.
+  double MaxDofs() const;
 };
 
 /// Receptances at one frequency, or why they could not be computed.
@@ -68,11 +90,18 @@ class DiscreteRailModel {
   /// consistent load vector of the Hermite shape functions and the same interpolation.
   /// @param points_x_m  inside [−L/2, L/2]. @param omega_rad_s  finite.
   /// @throws std::invalid_argument for a point outside the track or non-finite ω.
-  /// A singular D(ω) (rcond < min_rcond) or a failed UMFPACK step is returned as status
+  /// A singular D(ω) (rcond < min_rcond) or a failed LU step is returned as status
   /// kSingular with a message (core/solve_status.h: the error rule).
   ReceptanceResult Receptances(const std::vector<double>& points_x_m, double omega_rad_s) const;
+  /// Receptances at each of omegas_rad_s (element k at ω_k; a singular frequency does not
+  /// stop the others), with one band storage (kBandLu) or one symbolic analysis (kSparseLu)
+  /// for the whole sweep. @throws as Receptances.
+  std::vector<ReceptanceResult> ReceptanceSweep(const std::vector<double>& points_x_m,
+                                                const std::vector<double>& omegas_rad_s) const;
 
   int num_dofs() const { return static_cast<int>(mass_.rows()); }
+  /// Half-bandwidth of D(ω) in the node-by-node order (kBandLu): 4 with supports, else 3.
+  int bandwidth() const { return bandwidth_; }
   int num_elements() const { return static_cast<int>(node_x_m_.size()) - 1; }
   /// Rail node positions (m), increasing; rail DOFs are w = 2i, θ = 2i + 1; sleeper DOFs
   /// (kDiscrete) follow the rail DOFs, in the order of support_x_m().
@@ -88,6 +117,16 @@ class DiscreteRailModel {
   std::vector<double> node_x_m_;
   std::vector<double> support_x_m_;
   Eigen::SparseMatrix<double> mass_, damping_, stiffness_;
+  /// kBandLu: position of each DOF in the node-by-node order, and the band slot of each
+  /// stored entry of K, C and M (in the order of their value arrays).
+  std::vector<int> band_index_;
+  std::vector<std::size_t> slots_k_, slots_c_, slots_m_;
+  int bandwidth_ = 0;
+
+  std::vector<ReceptanceResult> BandSweep(const std::vector<double>& points_x_m,
+                                          const std::vector<double>& omegas) const;
+  std::vector<ReceptanceResult> SparseSweep(const std::vector<double>& points_x_m,
+                                            const std::vector<double>& omegas) const;
 };
 
 }  // namespace railfreq::track

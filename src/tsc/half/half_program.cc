@@ -280,7 +280,7 @@ HalfRun RunHalf(const HalfInputs& in) {
   for (int j = 0; j < nc; ++j) coupling.wheel_displacement(j, hm.wheels[j]) = 1.0;
   const double l = in.wheelbase_m;
   // Rail receptance between every pair of wheels, per frequency (computed once: the FE
-  // track costs a sparse factorisation per frequency). Two rails in parallel under each
+  // track costs a band LU per frequency). Two rails in parallel under each
   // wheelset: a wheelset force F deflects each rail by α F/2, so the contacts see α/2.
   const track::RailBeam rail{hm.track.bending_stiffness_n_m2,
                              in.track_model == 2 ? in.rail_mass_per_length_kg_per_m
@@ -306,12 +306,18 @@ HalfRun RunHalf(const HalfInputs& in) {
   const double damping_per_length =
       2.0 * hm.track.damping_ratio *
       std::sqrt(hm.track.foundation_stiffness_n_per_m2 * hm.track.mass_per_length_kg_per_m);
+  std::vector<track::ReceptanceResult> fe_receptance;
+  if (fe) {
+    std::vector<double> omegas;
+    for (double fk : f) omegas.push_back(2.0 * M_PI * fk);
+    fe_receptance = fe->ReceptanceSweep(hm.wheel_x_m, omegas);
+  }
   std::vector<Eigen::MatrixXcd> rail_receptance;
-  for (double fk : f) {
-    const double w = 2.0 * M_PI * fk;
+  for (size_t k = 0; k < f.size(); ++k) {
+    const double w = 2.0 * M_PI * f[k];
     Eigen::MatrixXcd g(nc, nc);
     if (fe) {
-      track::ReceptanceResult r = fe->Receptances(hm.wheel_x_m, w);
+      track::ReceptanceResult& r = fe_receptance[k];
       if (r.status != core::SolveStatus::kSuccess) throw core::NumericalError(r.status, r.message);
       g = std::move(r.h);
     } else if (nc == 2) {
