@@ -1,9 +1,18 @@
 #!/usr/bin/env bash
 # Builds and runs the benchmarks, then prints the time ratios measured in the same run
 # (frequency response back-ends; the critical speed by track and scan: bench/critical_speed.sh).
-# Needs libbenchmark-dev (apt-get install libbenchmark-dev).
+# Installs what it needs and the test command does not (Debian): libbenchmark-dev for the
+# frequency-response benchmark, python3-numpy and python3-scipy for the scipy peer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+need=()
+for p in libbenchmark-dev python3-numpy python3-scipy; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
+done
+if [ ${#need[@]} -gt 0 ]; then
+  echo "installing: ${need[*]}"
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${need[@]}" >/dev/null
+fi
 cmake --preset release -DRAILFREQ_BUILD_BENCH=ON >/dev/null
 cmake --build --preset release --target railfreq_bench >/dev/null
 ./build/railfreq_bench --benchmark_format=json --benchmark_out=build/bench.json \
@@ -24,3 +33,9 @@ print(f"Goal 3, dense 100-DOF system at 2000 frequencies: per-frequency LU {lu:.
 PY
 # Issue 16, goal 1: the critical speed, old (scan) and new (track) method side by side.
 bash bench/critical_speed.sh
+# The peer: the same critical-speed scan by numpy/scipy on the exported matrices.
+echo
+bash bench/scipy_peer.sh
+# Issue 16, goal 5: the FE discrete-support track at 5 000, 20 000 and 50 000 DOFs.
+echo
+bash bench/track_fe_scaling.sh
