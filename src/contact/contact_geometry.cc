@@ -1,9 +1,12 @@
 #include "railfreq/contact/contact_geometry.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <exception>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
 #include <fmt/format.h>
@@ -484,21 +487,44 @@ std::vector<double> SymmetricGrid(double y_max_m, double step_m) {
 }
 
 ContactTable ComputeContactTable(const ContactGeometry& geometry, const std::vector<double>& y_m,
-                                 const ContactSearchOptions& options) {
+                                 const ContactSearchOptions& options, int threads) {
   for (std::size_t i = 0; i < y_m.size(); ++i) {
     if (!std::isfinite(y_m[i]) || (i > 0 && !(y_m[i] > y_m[i - 1]))) {
       throw std::invalid_argument("contact table: y must be finite and strictly ascending");
     }
   }
+  const std::size_t n = y_m.size();
+  std::vector<ContactState> states(n);
+  std::vector<std::exception_ptr> errors(n);
+  // Indices are handed out in order and a failure stops only the taking of new ones, so
+  // every y below the first failure is solved, as in a sequential run.
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  auto work = [&] {
+    for (std::size_t i = next++; i < n && !stop; i = next++) {
+      try {
+        states[i] = geometry.Solve(y_m[i], options);
+        if (states[i].status != core::SolveStatus::kSuccess) stop = true;
+      } catch (...) {
+        errors[i] = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  const int extra = std::max(0, std::min(threads, static_cast<int>(std::min<std::size_t>(n, 64))) - 1);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < extra; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
   ContactTable table;
-  for (double y : y_m) {
-    ContactState s = geometry.Solve(y, options);
-    if (s.status != core::SolveStatus::kSuccess) {
-      table.status = s.status;
-      table.message = s.message;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (errors[i]) std::rethrow_exception(errors[i]);
+    if (states[i].status != core::SolveStatus::kSuccess) {
+      table.status = states[i].status;
+      table.message = states[i].message;
       return table;
     }
-    table.states.push_back(std::move(s));
+    table.states.push_back(std::move(states[i]));
   }
   return table;
 }

@@ -1,8 +1,10 @@
 #include "railfreq/linearize/quasi_linear_contact.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -63,7 +65,9 @@ QuasiLinearContact QuasiLineariseContact(const contact::ContactGeometry& geometr
     q.message = std::move(message);
     return q;
   };
-  const contact::ContactTable table = contact::ComputeContactTable(geometry, y, o.search);
+  // The table is the linearisation's cost (~1500 contact searches): on every core, up to 8.
+  const int threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+  const contact::ContactTable table = contact::ComputeContactTable(geometry, y, o.search, threads);
   if (table.status != SolveStatus::kSuccess) return failed(table.status, "contact table: " + table.message);
   const std::vector<double> dr = table.DeltaR();
   const std::vector<double> dl = table.ContactAngle(Side::kLeft), dright = table.ContactAngle(Side::kRight);

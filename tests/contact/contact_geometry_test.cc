@@ -396,6 +396,26 @@ TEST(ContactGeometryTest, ErrorsAndFailures) {
   const ContactTable t = ComputeContactTable(g, {0.0, 0.2}, {});
   EXPECT_EQ(t.status, core::SolveStatus::kNoConvergence);
   EXPECT_EQ(t.states.size(), 1u);
+  // On several threads: the same first failure and the states below it.
+  const ContactTable t3 = ComputeContactTable(g, {-0.001, 0.0, 0.001, 0.2, 0.3}, {}, 3);
+  EXPECT_EQ(t3.status, core::SolveStatus::kNoConvergence);
+  EXPECT_EQ(t3.states.size(), 3u);
+}
+
+TEST(ComputeContactTableTest, AnyThreadCountGivesTheSequentialTableBitForBit) {
+  const ContactGeometry g = En15302Case("A");
+  const std::vector<double> y = SymmetricGrid(8e-3, 1e-4);
+  const ContactTable one = ComputeContactTable(g, y, {}, 1);
+  ASSERT_EQ(one.status, core::SolveStatus::kSuccess) << one.message;
+  for (int threads : {2, 3, 7}) {
+    const ContactTable many = ComputeContactTable(g, y, {}, threads);
+    ASSERT_EQ(many.status, core::SolveStatus::kSuccess) << many.message;
+    ASSERT_EQ(many.states.size(), one.states.size());
+    EXPECT_EQ(many.DeltaR(), one.DeltaR()) << threads;
+    EXPECT_EQ(many.ContactAngle(Side::kLeft), one.ContactAngle(Side::kLeft)) << threads;
+    for (size_t i = 0; i < y.size(); ++i) EXPECT_EQ(many.states[i].roll_rad, one.states[i].roll_rad);
+  }
+  EXPECT_THROW(ComputeContactTable(g, {0.0, -1e-3}, {}, 2), std::invalid_argument);
 }
 
 }  // namespace

@@ -260,9 +260,11 @@ struct ContactTable {
 std::vector<double> SymmetricGrid(double y_max_m, double step_m);
 
 /// Solves at every y (ascending, finite). On the first failure the table holds the states
-/// solved so far, and status/message say where and why.
-/// @throws std::invalid_argument as ContactGeometry::Solve, or if y is not ascending.
+/// solved so far, and status/message say where and why. The y are independent: `threads`
+/// (≥ 1) share them, each taking the next unsolved y, with the same result for any count.
+/// @throws std::invalid_argument as ContactGeometry::Solve, or if y is not ascending (the
+///         exception of the lowest y that throws).
 ContactTable ComputeContactTable(const ContactGeometry& geometry, const std::vector<double>& y_m,
-                                 const ContactSearchOptions& options = {});
+                                 const ContactSearchOptions& options = {}, int threads = 1);
 
 }  // namespace railfreq::contact
