@@ -86,6 +86,12 @@ StaticEquilibrium SolveStaticEquilibrium(const model::Vehicle& v,
       u.loaded = u.load > tol;
       out.unsupported.push_back(u);
     }
+    // By DOF: the null directions of a repeated zero singular value come in an order the
+    // round-off picks (two neutral truck frames swapped places between builds).
+    std::stable_sort(out.unsupported.begin(), out.unsupported.end(),
+                     [](const UnsupportedDirection& a, const UnsupportedDirection& b) {
+                       return a.dof < b.dof;
+                     });
     for (const UnsupportedDirection& u : out.unsupported) {
       if (!u.loaded) continue;
       out.status = core::SolveStatus::kSingular;

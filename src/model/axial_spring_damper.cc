@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "model/internal/point_combination.h"
+#include "railfreq/model/sparse_point_motion.h"
 #include "railfreq/model/vehicle.h"
 
 namespace railfreq::model {
@@ -84,6 +85,30 @@ double AxialSpringDamper::Tension(const Vehicle& vehicle, const ElementState& s)
 
 void AxialSpringDamper::AddForces(const Vehicle& vehicle, const ElementState& s,
                                   Eigen::VectorXd* f) const {
+  // The force path without num_dofs-wide Jacobians (sparse_point_motion.h): Evaluate's n
+  // and T from the same d_B − d_A, v_B − v_A.
+  SparsePointMotion a, b;
+  if (SparseMotion(vehicle, a_, s, &a) && SparseMotion(vehicle, b_, s, &b)) {
+    const Eigen::Vector3d d = b.d - a.d, v = b.v - a.v;
+    Eigen::Vector3d n = n_;
+    double tension = 0.0;
+    if (follows_ends_) {
+      const Eigen::Vector3d delta = reference_delta_ + d;
+      const double length = delta.norm();
+      if (!(length > 0.0)) {
+        throw std::invalid_argument(
+            fmt::format("axial spring-damper '{}': the two ends have met", name_));
+      }
+      n = delta / length;
+      tension = k_ * (length - reference_delta_.norm()) + c_ * n.dot(v);
+    } else {
+      tension = k_ * n_.dot(d) + c_ * n_.dot(v);
+    }
+    const Eigen::Vector3d f_b = -tension * n;
+    b.AddForce(f_b, 1.0, f);
+    a.AddForce(f_b, -1.0, f);
+    return;
+  }
   const Line line = Evaluate(vehicle, s);
   line.ends.AddForce(-line.tension * line.n, f);
 }

@@ -55,11 +55,18 @@ double Bumpstop::TangentStiffness(double x) const {
 
 void Bumpstop::AddForces(const Vehicle& vehicle, const ElementState& s,
                          Eigen::VectorXd* f) const {
+  auto tension = [this](double deflection) {
+    const double sign = deflection > 0.0 ? 1.0 : (deflection < 0.0 ? -1.0 : 0.0);
+    return sign * Force(std::abs(deflection));
+  };
+  internal::SparseLine sparse;
+  if (internal::SparseAlongLine(vehicle, a_, b_, Eigen::Vector3d::Unit(axis_), s, &sparse)) {
+    sparse.AddForce(tension(sparse.Elongation()), f);
+    return;
+  }
   const internal::LineMotion line =
       internal::AlongLine(vehicle, a_, b_, Eigen::Vector3d::Unit(axis_), s, false);
-  const double deflection = line.Elongation();
-  const double sign = deflection > 0.0 ? 1.0 : (deflection < 0.0 ? -1.0 : 0.0);
-  internal::AddLineForce(line, sign * Force(std::abs(deflection)), f);
+  internal::AddLineForce(line, tension(line.Elongation()), f);
 }
 
 bool Bumpstop::AddJacobians(const Vehicle& vehicle, const ElementState& s,

@@ -8,6 +8,7 @@
 
 #include "model/internal/point_combination.h"
 #include "railfreq/model/rotation.h"
+#include "railfreq/model/sparse_point_motion.h"
 #include "railfreq/model/vehicle.h"
 
 namespace railfreq::model {
@@ -119,6 +120,25 @@ Eigen::Matrix<double, 6, 1> Bushing::Wrench(const Vehicle& vehicle, const Elemen
 
 void Bushing::AddForces(const Vehicle& vehicle, const ElementState& s, Eigen::VectorXd* f) const {
   CheckSamePoint(vehicle, name_, a_, b_);
+  // Track-frame wrench by the force path without num_dofs-wide Jacobians
+  // (sparse_point_motion.h): w = [d_B − d_A; θ_B − θ_A], Q = Σ ± J_qᵀ of each part.
+  if (frame_ == ForceFrame::kTrack || BodyOf(a_) < 0) {
+    SparsePointMotion pa, pb, ta, tb;
+    if (SparseMotion(vehicle, a_, s, &pa) && SparseMotion(vehicle, b_, s, &pb)) {
+      SparseAngularMotion(vehicle, BodyOf(a_), s, &ta);
+      SparseAngularMotion(vehicle, BodyOf(b_), s, &tb);
+      Eigen::Matrix<double, 6, 1> w, wd;
+      w << pb.d - pa.d, tb.d - ta.d;
+      wd << pb.v - pa.v, tb.v - ta.v;
+      const Eigen::Matrix<double, 6, 1> wrench = -k_ * w - c_ * wd;
+      const Eigen::Vector3d force = wrench.head<3>(), moment = wrench.tail<3>();
+      pb.AddForce(force, 1.0, f);
+      pa.AddForce(force, -1.0, f);
+      tb.AddForce(moment, 1.0, f);
+      ta.AddForce(moment, -1.0, f);
+      return;
+    }
+  }
   Relative6 r = TrackFrameMotion(vehicle, a_, b_, s, false);
   if (frame_ == ForceFrame::kBodyA) ToBodyAxes(vehicle, a_, s, &r);
   *f += r.jq.transpose() * (-k_ * r.w - c_ * r.wd);
@@ -130,16 +150,17 @@ bool Bushing::AddJacobians(const Vehicle& vehicle, const ElementState& s,
   CheckSamePoint(vehicle, name_, a_, b_);
   const Relative6 r = TrackFrameMotion(vehicle, a_, b_, s, true);
   const Eigen::Matrix<double, 6, 1> wrench = -k_ * r.w - c_ * r.wd;
-  const Eigen::MatrixXd jt = r.jq.transpose();
-  jac->dq -= jt * k_ * r.jq;
-  jac->dqd -= jt * c_ * r.jq;
-  jac->du -= jt * k_ * r.ju;
-  jac->dud -= jt * c_ * r.ju;
+  // −jᵀ K j etc. over the non-zero columns of the 6 × n Jacobians (AddTransposeProduct).
+  const Eigen::MatrixXd kj = k_ * r.jq, cj = c_ * r.jq, ku = k_ * r.ju, cu = c_ * r.ju;
+  internal::AddTransposeProduct(r.jq, kj, -1.0, &jac->dq);
+  internal::AddTransposeProduct(r.jq, cj, -1.0, &jac->dqd);
+  internal::AddTransposeProduct(r.jq, ku, -1.0, &jac->du);
+  internal::AddTransposeProduct(r.jq, cu, -1.0, &jac->dud);
   Eigen::MatrixXd vq, vu;
   r.translation.VelocityGradients(&vq, &vu);
   if (!vq.isZero(0.0) || !vu.isZero(0.0)) {
-    jac->dq -= jt * c_.leftCols<3>() * vq;
-    jac->du -= jt * c_.leftCols<3>() * vu;
+    internal::AddTransposeProduct(r.jq, c_.leftCols<3>() * vq, -1.0, &jac->dq);
+    internal::AddTransposeProduct(r.jq, c_.leftCols<3>() * vu, -1.0, &jac->du);
   }
   r.translation.AddGeometricJacobians(wrench.head<3>(), jac);
   return true;

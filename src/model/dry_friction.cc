@@ -39,6 +39,11 @@ double DryFriction::TangentDamping(double v) const {
 
 void DryFriction::AddForces(const Vehicle& vehicle, const ElementState& s,
                             Eigen::VectorXd* f) const {
+  internal::SparseLine sparse;
+  if (internal::SparseAlongLine(vehicle, a_, b_, n_, s, &sparse)) {
+    sparse.AddForce(FrictionForce(sparse.Rate()) + k_ * sparse.Elongation(), f);
+    return;
+  }
   const internal::LineMotion line = internal::AlongLine(vehicle, a_, b_, n_, s, false);
   internal::AddLineForce(line, FrictionForce(line.Rate()) + k_ * line.Elongation(), f);
 }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "model/internal/relative_spring_damper.h"
+#include "railfreq/model/sparse_point_motion.h"
 #include "railfreq/model/vehicle.h"
 
 namespace railfreq::model {
@@ -24,6 +25,15 @@ LinearSpringDamper LinearSpringDamper::Vertical(std::string name, Attachment a, 
 
 void LinearSpringDamper::AddForces(const Vehicle& vehicle, const ElementState& s,
                                    Eigen::VectorXd* f) const {
+  // The force path without num_dofs-wide Jacobians (sparse_point_motion.h): f_B = −k ⊙ d
+  // − c ⊙ v of relative_spring_damper.h, Q = J_Bᵀ f_B − J_Aᵀ f_B.
+  SparsePointMotion a, b;
+  if (SparseMotion(vehicle, a_, s, &a) && SparseMotion(vehicle, b_, s, &b)) {
+    const Eigen::Vector3d f_b = -k_.cwiseProduct(b.d - a.d) - c_.cwiseProduct(b.v - a.v);
+    b.AddForce(f_b, 1.0, f);
+    a.AddForce(f_b, -1.0, f);
+    return;
+  }
   internal::AddRelativeSpringDamperForces(vehicle.Motion(a_, s, false), vehicle.Motion(b_, s, false),
                                           k_, c_, f);
 }

@@ -33,7 +33,9 @@ RotationDerivatives BryantRotation(const Eigen::Vector3d& angles, bool second_or
   std::array<std::array<Eigen::Matrix3d, 3>, 3> factor;
   for (int k = 0; k < 3; ++k) {
     const Eigen::Matrix3d e = Elementary(k, angles[k]), s = Cross(k);
-    factor[k] = {e, s * e, s * s * e};
+    factor[k][0] = e;
+    factor[k][1] = s * e;
+    if (second_order) factor[k][2] = s * s * e;   // d2 only
   }
   auto product = [&](int order0, int order1, int order2) {
     return Eigen::Matrix3d(factor[0][order0] * factor[1][order1] * factor[2][order2]);

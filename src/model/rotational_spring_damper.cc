@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "model/internal/relative_spring_damper.h"
+#include "railfreq/model/sparse_point_motion.h"
 #include "railfreq/model/vehicle.h"
 
 namespace railfreq::model {
@@ -21,7 +22,12 @@ RotationalSpringDamper RotationalSpringDamper::Yaw(std::string name, int body_a,
 
 void RotationalSpringDamper::AddForces(const Vehicle& v, const ElementState& s,
                                        Eigen::VectorXd* f) const {
-  internal::AddRelativeSpringDamperForces(v.AngularMotion(a_, s), v.AngularMotion(b_, s), k_, c_, f);
+  SparsePointMotion a, b;   // the force path (sparse_point_motion.h): the same θ, θ̇
+  SparseAngularMotion(v, a_, s, &a);
+  SparseAngularMotion(v, b_, s, &b);
+  const Eigen::Vector3d m_b = -k_.cwiseProduct(b.d - a.d) - c_.cwiseProduct(b.v - a.v);
+  b.AddForce(m_b, 1.0, f);
+  a.AddForce(m_b, -1.0, f);
 }
 
 bool RotationalSpringDamper::AddJacobians(const Vehicle& v, const ElementState& s,

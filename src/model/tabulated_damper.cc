@@ -57,6 +57,11 @@ double TabulatedDamper::TangentDamping(double v) const {
 
 void TabulatedDamper::AddForces(const Vehicle& vehicle, const ElementState& s,
                                 Eigen::VectorXd* f) const {
+  internal::SparseLine sparse;
+  if (internal::SparseAlongLine(vehicle, a_, b_, n_, s, &sparse)) {
+    sparse.AddForce(Force(sparse.Rate()), f);
+    return;
+  }
   const internal::LineMotion line = internal::AlongLine(vehicle, a_, b_, n_, s, false);
   internal::AddLineForce(line, Force(line.Rate()), f);
 }

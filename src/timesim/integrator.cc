@@ -23,7 +23,9 @@ struct UserData {
   const VehicleOde* ode;
   std::string error;   // first exception from the right-hand side
   Eigen::VectorXd x, xdot;
-  Eigen::MatrixXd jac;
+  Eigen::MatrixXd jac;   // the last analytic Jacobian (LinearSystemCallback reuses it)
+  bool have_jac = false;
+  long jacobian_evaluations = 0;
 };
 
 // The first component of x that is not finite or beyond kMaxStateMagnitude (-1: none).
@@ -59,20 +61,34 @@ int RhsCallback(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   return 0;
 }
 
-int JacobianCallback(sunrealtype t, N_Vector y, N_Vector, SUNMatrix jac, void* user, N_Vector,
-                     N_Vector, N_Vector) {
+// CVODE's Newton matrix A = I − γJ (CVodeSetLinSysFn), J analytic: evaluated when CVODE
+// asks (!jok) and kept, else the kept one. A is formed in one pass, entry for entry what
+// CVODE's default (SUNMatCopy of its saved J, then SUNMatScaleAddI(−γ)) computes, without
+// its two passes over the dense matrices.
+int LinearSystemCallback(sunrealtype t, N_Vector y, N_Vector, SUNMatrix a, sunbooleantype jok,
+                         sunbooleantype* jcur, sunrealtype gamma, void* user, N_Vector, N_Vector,
+                         N_Vector) {
   auto* d = static_cast<UserData*>(user);
   const long n = NV_LENGTH_S(y);
-  d->x = Eigen::Map<const Eigen::VectorXd>(NV_DATA_S(y), n);
-  try {
-    d->ode->Jacobian(t, d->x, &d->jac);
-  } catch (const std::exception& e) {
-    if (d->error.empty()) d->error = fmt::format("Jacobian at t = {:.6g} s: {}", t, e.what());
-    return -1;
+  if (!jok || !d->have_jac) {
+    d->x = Eigen::Map<const Eigen::VectorXd>(NV_DATA_S(y), n);
+    d->have_jac = false;
+    try {
+      d->ode->Jacobian(t, d->x, &d->jac);
+    } catch (const std::exception& e) {
+      if (d->error.empty()) d->error = fmt::format("Jacobian at t = {:.6g} s: {}", t, e.what());
+      return -1;
+    }
+    ++d->jacobian_evaluations;
+    if (!d->jac.allFinite()) return 1;
+    d->have_jac = true;
+    *jcur = SUNTRUE;
+  } else {
+    *jcur = SUNFALSE;
   }
-  if (!d->jac.allFinite()) return 1;
-  // Dense SUNMatrix: column-major, leading dimension n, as Eigen's default.
-  Eigen::Map<Eigen::MatrixXd>(SM_DATA_D(jac), n, n) = d->jac;
+  Eigen::Map<Eigen::MatrixXd> m(SM_DATA_D(a), n, n);   // column-major, ld n
+  m.noalias() = (-gamma) * d->jac;
+  m.diagonal().array() += 1.0;
   return 0;
 }
 
@@ -163,7 +179,7 @@ TimeHistory Integrate(const VehicleOde& ode, const Eigen::VectorXd& x0,
   cv.ls = o.reduced_newton_solve ? internal::MakeReducedNewtonLinearSolver(nm, cv.ctx)
                                  : SUNLinSol_Dense(cv.y, cv.a, cv.ctx);
   if (flag == CV_SUCCESS) flag = CVodeSetLinearSolver(cv.mem, cv.ls, cv.a);
-  if (flag == CV_SUCCESS && o.analytic_jacobian) flag = CVodeSetJacFn(cv.mem, JacobianCallback);
+  if (flag == CV_SUCCESS && o.analytic_jacobian) flag = CVodeSetLinSysFn(cv.mem, LinearSystemCallback);
   if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(cv.mem, o.max_steps);
   if (flag == CV_SUCCESS && o.max_step_s > 0.0) flag = CVodeSetMaxStep(cv.mem, o.max_step_s);
   if (flag == CV_SUCCESS) flag = CVodeSetMinStep(cv.mem, kMinStepS);
@@ -201,8 +217,8 @@ TimeHistory Integrate(const VehicleOde& ode, const Eigen::VectorXd& x0,
   h.stats.steps = v;
   CVodeGetNumRhsEvals(cv.mem, &v);
   h.stats.rhs_evaluations = v;
-  CVodeGetNumJacEvals(cv.mem, &v);
-  h.stats.jacobian_evaluations = v;
+  CVodeGetNumJacEvals(cv.mem, &v);   // difference quotients (CVODE's own Jacobian)
+  h.stats.jacobian_evaluations = o.analytic_jacobian ? data.jacobian_evaluations : v;
   CVodeGetNumNonlinSolvIters(cv.mem, &v);
   h.stats.newton_iterations = v;
   CVodeGetNumErrTestFails(cv.mem, &v);

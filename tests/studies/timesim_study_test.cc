@@ -2,10 +2,13 @@
 // eigenvalue, and a wheelset set following a lateral track shift.
 #include "railfreq/studies/timesim_study.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <iostream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -191,6 +194,78 @@ TEST(TimesimPresetTest, WheelRailForcesAtRestAndAfterTheShift) {
     }
   }
   EXPECT_TRUE(csv);
+}
+
+}  // namespace
+}  // namespace railfreq::studies
+
+namespace railfreq::studies {
+namespace {
+
+// lateral.csv as rows of numbers (the header dropped).
+std::vector<std::vector<double>> LateralRows(const std::string& csv) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) row.push_back(std::stod(field));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string LateralCsv(const TimesimRun& run) {
+  for (const core::OutputFile& f : TimesimOutputFiles(run)) {
+    if (f.name == "lateral.csv") return f.content;
+  }
+  ADD_FAILURE() << "no lateral.csv";
+  return {};
+}
+
+// Largest |a − b| (m) over the body columns of two lateral.csv tables.
+double LargestDeviation(const std::vector<std::vector<double>>& a,
+                        const std::vector<std::vector<double>>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double worst = 0.0;
+  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    EXPECT_EQ(a[i].size(), b[i].size());
+    for (size_t j = 1; j < std::min(a[i].size(), b[i].size()); ++j) {
+      worst = std::max(worst, std::abs(a[i][j] - b[i][j]));
+    }
+  }
+  return worst;
+}
+
+TEST(TimesimAccuracyTest, TrackCase2StaysWithinTheBenchmarkAccuracy) {
+  // Issue 16 goal 4 (bench/timesim_track_case2.sh, BENCH_ACCURACY=1): at the default
+  // tolerances the lateral positions of track case 2 with the nonlinear profile contact lie
+  // within 0.01 mm of a run at rtol 1e-8, atol 1e-10 m (whose own error is ~1e-4 mm), and
+  // within the same of the committed outputs/timesim reference, computed before the force
+  // path without dense point Jacobians and the one-pass Newton matrix (the step sequence
+  // changes with the round-off, the trajectory may not move by more than the accuracy).
+  constexpr double kAccuracyM = 1e-5;
+  const auto inputs = general_vehicle::ReadVehicleDeck(Input("timesim/manchester_track_case2.deck"));
+  const auto run = LateralRows(LateralCsv(RunTimesim(inputs)));
+  TimesimOptions tight;
+  tight.relative_tolerance = 1e-8;
+  tight.absolute_tolerance_m = 1e-10;
+  const auto reference = LateralRows(LateralCsv(RunTimesim(inputs, tight)));
+  std::ifstream committed_file(std::string(RAILFREQ_SOURCE_DIR) +
+                               "/outputs/timesim/manchester_track_case2/lateral.csv");
+  std::stringstream committed;
+  committed << committed_file.rdbuf();
+  const auto before = LateralRows(committed.str());
+  const double to_reference = LargestDeviation(run, reference);
+  const double to_before = LargestDeviation(run, before);
+  std::cout << "track case 2: largest lateral deviation " << 1e3 * to_reference
+            << " mm from rtol 1e-8, " << 1e3 * to_before << " mm from the committed outputs\n";
+  EXPECT_LT(to_reference, kAccuracyM);
+  EXPECT_LT(to_before, kAccuracyM);
+  EXPECT_GT(to_reference, 0.0);   // a different integration, not the same numbers
 }
 
 }  // namespace

@@ -45,7 +45,7 @@ struct StaticEquilibrium {
   double residual_norm = 0.0;   ///< max |f| over the free DOFs (N or N·m)
   double scale_n = 1.0;         ///< the force scale of the tolerance
   int iterations = 0;
-  std::vector<UnsupportedDirection> unsupported;
+  std::vector<UnsupportedDirection> unsupported;   ///< in increasing DOF order
 };
 
 StaticEquilibrium SolveStaticEquilibrium(const model::Vehicle& vehicle,

@@ -2,7 +2,10 @@
 /// Time integration of a VehicleOde with SUNDIALS CVODE (variable-order, variable-step BDF
 /// for the stiff vehicle–contact system, or Adams–Moulton), Newton iterations on the
 /// VehicleOde's analytic Jacobian (or CVODE's difference quotients), the Newton systems
-/// solved by a dense LU reduced to the velocities and massless nodes. Local error control:
+/// solved by a dense LU reduced to the velocities and massless nodes. With the analytic
+/// Jacobian the Newton matrix I − γJ is formed in one pass from the last J (evaluated when
+/// CVODE asks for a new one; CVodeSetLinSysFn), the same entries as CVODE's copy-and-scale
+/// of its saved J. Local error control:
 ///   |e_i| ≤ rtol |x_i| + atol_i,
 /// atol_i = atol_position for positions (m, rad) and atol_position / time_scale for rates.
 /// Results are interpolated by CVODE to the requested output times (CV_NORMAL).

@@ -12,6 +12,12 @@ LineMotion AlongLine(const Vehicle& vehicle, const Attachment& a, const Attachme
           n};
 }
 
+bool SparseAlongLine(const Vehicle& vehicle, const Attachment& a, const Attachment& b,
+                     const Eigen::Vector3d& n, const ElementState& state, SparseLine* out) {
+  out->n = n;
+  return SparseMotion(vehicle, a, state, &out->a) && SparseMotion(vehicle, b, state, &out->b);
+}
+
 void AddLineForce(const LineMotion& line, double tension_n, Eigen::VectorXd* f) {
   line.ends.AddForce(-tension_n * line.n, f);
 }

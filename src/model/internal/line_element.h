@@ -14,6 +14,7 @@
 #include "model/internal/point_combination.h"
 #include "railfreq/model/attachment.h"
 #include "railfreq/model/force_element.h"
+#include "railfreq/model/sparse_point_motion.h"
 #include "railfreq/model/vehicle.h"
 
 namespace railfreq::model::internal {
@@ -32,6 +33,24 @@ LineMotion AlongLine(const Vehicle& vehicle, const Attachment& a, const Attachme
 
 /// Q += −Jᵀ n T.
 void AddLineForce(const LineMotion& line, double tension_n, Eigen::VectorXd* f);
+
+/// The force path of the same line without num_dofs-wide Jacobians
+/// (model/sparse_point_motion.h): s, ṡ as LineMotion's (the same d_B − d_A), Q += −Jᵀ n T.
+struct SparseLine {
+  SparsePointMotion a, b;
+  Eigen::Vector3d n;
+  double Elongation() const { return n.dot(b.d - a.d); }   ///< m
+  double Rate() const { return n.dot(b.v - a.v); }         ///< m/s
+  void AddForce(double tension_n, Eigen::VectorXd* f) const {
+    const Eigen::Vector3d f_b = -tension_n * n;
+    b.AddForce(f_b, 1.0, f);
+    a.AddForce(f_b, -1.0, f);
+  }
+};
+
+/// False when an end's body has too many modes for SparsePointMotion (then AlongLine).
+bool SparseAlongLine(const Vehicle& vehicle, const Attachment& a, const Attachment& b,
+                     const Eigen::Vector3d& n, const ElementState& state, SparseLine* out);
 
 /// The Jacobians of the file comment at tension T with tangents k (N/m), c (N·s/m).
 void AddLineJacobians(const LineMotion& line, double tension_n, double k, double c,

@@ -81,22 +81,41 @@ void PointCombination::AddGeometricJacobians(const Eigen::Vector3d& f, ForceJaco
 void PointCombination::AddJacobians(const Eigen::Vector3d& f, const Eigen::Matrix3d& kd,
                                     const Eigen::Matrix3d& kv, ForceJacobians* jac) const {
   const Eigen::MatrixXd j = Jq(), ju = Ju();
-  const Eigen::MatrixXd jt = j.transpose();
   if (!kd.isZero(0.0)) {
-    jac->dq += jt * (kd * j);
-    jac->du += jt * (kd * ju);
+    AddTransposeProduct(j, kd * j, 1.0, &jac->dq);
+    AddTransposeProduct(j, kd * ju, 1.0, &jac->du);
   }
   if (!kv.isZero(0.0)) {
-    jac->dqd += jt * (kv * j);
-    jac->dud += jt * (kv * ju);
+    AddTransposeProduct(j, kv * j, 1.0, &jac->dqd);
+    AddTransposeProduct(j, kv * ju, 1.0, &jac->dud);
     Eigen::MatrixXd vq, vu;
     VelocityGradients(&vq, &vu);
     if (!vq.isZero(0.0) || !vu.isZero(0.0)) {
-      jac->dq += jt * (kv * vq);
-      jac->du += jt * (kv * vu);
+      AddTransposeProduct(j, kv * vq, 1.0, &jac->dq);
+      AddTransposeProduct(j, kv * vu, 1.0, &jac->du);
     }
   }
   AddGeometricJacobians(f, jac);
+}
+
+namespace {
+
+std::vector<Eigen::Index> NonZeroColumns(const Eigen::MatrixXd& a) {
+  std::vector<Eigen::Index> cols;
+  for (Eigen::Index c = 0; c < a.cols(); ++c) {
+    if (!a.col(c).isZero(0.0)) cols.push_back(c);
+  }
+  return cols;
+}
+
+}  // namespace
+
+void AddTransposeProduct(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double scale,
+                         Eigen::MatrixXd* m) {
+  const std::vector<Eigen::Index> rows = NonZeroColumns(a), cols = NonZeroColumns(b);
+  for (Eigen::Index c : cols) {
+    for (Eigen::Index r : rows) (*m)(r, c) += scale * a.col(r).dot(b.col(c));
+  }
 }
 
 PointCombination Relative(PointMotion a, PointMotion b) {

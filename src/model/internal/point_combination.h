@@ -40,4 +40,11 @@ class PointCombination {
 /// d_B − d_A.
 PointCombination Relative(PointMotion a, PointMotion b);
 
+/// m += scale · aᵀ b for point Jacobians a, b (the same number of rows, 3 or 6; num_dofs or
+/// num_inputs columns of which a body point has a few non-zero): summed over the non-zero
+/// columns of a (rows of m) and of b (columns of m) only, O(nnz_a nnz_b) instead of the
+/// O(cols_a cols_b) of the dense product (the same 3- or 6-term sums per entry).
+void AddTransposeProduct(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double scale,
+                         Eigen::MatrixXd* m);
+
 }  // namespace railfreq::model::internal
