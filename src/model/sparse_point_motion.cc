@@ -6,24 +6,13 @@
 
 #include "railfreq/model/rotation.h"
 #include "railfreq/model/vehicle.h"
+#include "model/internal/body_axis.h"
 
 namespace railfreq::model {
 namespace {
 
-// As vehicle_motion.cc: value and rate of a body axis (static pose + DOF + prescribed input).
-double AxisValue(const Body& b, int a, const ElementState& s) {
-  double x = b.static_pose[a];
-  if (b.dof_index[a] >= 0) x += s.q[b.dof_index[a]];
-  if (b.prescribed_input[a] >= 0) x += b.prescribed_gain[a] * s.u[b.prescribed_input[a]];
-  return x;
-}
-
-double AxisRate(const Body& b, int a, const ElementState& s) {
-  double x = 0.0;
-  if (b.dof_index[a] >= 0) x += s.qd[b.dof_index[a]];
-  if (b.prescribed_input[a] >= 0) x += b.prescribed_gain[a] * s.ud[b.prescribed_input[a]];
-  return x;
-}
+using internal::AxisRate;
+using internal::AxisValue;
 
 // Memo of the first-order rotation of each body's last angles. BryantRotation is a pure
 // function of the angles, and a hit (the same bits) returns what it would return; the force

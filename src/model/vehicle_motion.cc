@@ -6,26 +6,15 @@
 
 #include "railfreq/model/rotation.h"
 #include "railfreq/model/vehicle.h"
+#include "model/internal/body_axis.h"
 
 namespace railfreq::model {
 namespace {
 
 using Matrix3X = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 
-// Value of a body axis at the state: static pose + DOF + prescribed input.
-double AxisValue(const Body& b, int a, const ElementState& s) {
-  double x = b.static_pose[a];
-  if (b.dof_index[a] >= 0) x += s.q[b.dof_index[a]];
-  if (b.prescribed_input[a] >= 0) x += b.prescribed_gain[a] * s.u[b.prescribed_input[a]];
-  return x;
-}
-
-double AxisRate(const Body& b, int a, const ElementState& s) {
-  double x = 0.0;
-  if (b.dof_index[a] >= 0) x += s.qd[b.dof_index[a]];
-  if (b.prescribed_input[a] >= 0) x += b.prescribed_gain[a] * s.ud[b.prescribed_input[a]];
-  return x;
-}
+using internal::AxisRate;
+using internal::AxisValue;
 
 PointMotion ZeroMotion(int n, int m) {
   PointMotion p;
