@@ -89,6 +89,7 @@ void CreateParents(const fs::path& dir, std::vector<fs::path>* created,
   }
   for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
     std::error_code ec;
+    internal::ScopedSignalBlock atomic_for_the_handler;   // created and registered as one step
     if (fs::create_directory(*it, ec)) {
       created->push_back(*it);
       cleanup->AddDirectory(*it);
@@ -211,8 +212,12 @@ fs::path UsableFile(const fs::path& file) {
 /// with `cleanup`; returns its path. No temporary file is left on failure.
 fs::path StageFile(const fs::path& target, const std::string& content, internal::InterruptCleanup* cleanup) {
   fs::path temp;
-  std::FILE* f = CreateTemporary(target, &temp);
-  cleanup->AddFile(temp);
+  std::FILE* f = nullptr;
+  {
+    internal::ScopedSignalBlock atomic_for_the_handler;   // created and registered as one step
+    f = CreateTemporary(target, &temp);
+    cleanup->AddFile(temp);
+  }
   const auto fail = [&](const std::string& what, int err) {
     std::error_code ec;
     fs::remove(temp, ec);
@@ -273,8 +278,11 @@ void WriteOutputFiles(const std::vector<OutputFile>& dir_files, const std::files
   fs::path staging;
   try {
     CreateParents(target.parent_path(), &created_parents, &cleanup);
-    staging = CreateStaging(target);
-    cleanup.AddDirectory(staging);
+    {
+      internal::ScopedSignalBlock atomic_for_the_handler;   // created and registered as one step
+      staging = CreateStaging(target);
+      cleanup.AddDirectory(staging);
+    }
     for (const OutputFile& f : files) {
       cleanup.AddFile(staging / f.name);
       WriteFile(staging / f.name, f.content);

@@ -1,5 +1,6 @@
 #include "core/internal/interrupt_cleanup.h"
 
+#include <pthread.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -89,5 +90,15 @@ void InterruptCleanup::Publish() {
   published_.push_back(std::move(list));
   g_lists[slot_].store(published_.back().data());
 }
+
+ScopedSignalBlock::ScopedSignalBlock() {
+  sigset_t block;
+  sigemptyset(&block);
+  sigaddset(&block, SIGINT);
+  sigaddset(&block, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &block, &old_);
+}
+
+ScopedSignalBlock::~ScopedSignalBlock() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
 
 }  // namespace railfreq::core::internal

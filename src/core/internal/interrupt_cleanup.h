@@ -7,6 +7,8 @@
 // unlink, rmdir, sigaction and raise (async-signal-safe) on C strings built beforehand.
 // The handlers are installed once, for the signals whose action is still the default
 // (a program's own handler, or an ignored signal, is left alone).
+#include <signal.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -37,6 +39,22 @@ class InterruptCleanup {
   // Every list ever published stays alive until destruction: the handler may hold one.
   std::vector<std::vector<const char*>> published_;
   std::vector<std::vector<std::string>> storage_;
+};
+
+/// Holds SIGINT and SIGTERM pending in this thread while alive, so that creating a staging
+/// file or directory and adding it to an InterruptCleanup happen as one step for the
+/// handler: an interrupt between the two left the new directory behind (a robustness
+/// reproducer's SIGTERM, sent when the staging directory appears, hit that window under
+/// load). The signal is delivered when the block ends.
+class ScopedSignalBlock {
+ public:
+  ScopedSignalBlock();
+  ~ScopedSignalBlock();
+  ScopedSignalBlock(const ScopedSignalBlock&) = delete;
+  ScopedSignalBlock& operator=(const ScopedSignalBlock&) = delete;
+
+ private:
+  sigset_t old_;
 };
 
 }  // namespace railfreq::core::internal
