@@ -202,7 +202,8 @@ TEST(StabilityProgramTest, ExportedMatricesAreTheClosedFormSystemAtEachSpeed) {
   EXPECT_EQ(Slurp(work / "m" / "dofs.csv"), "index,name,unit\n1,WS.y,m\n2,WS.yaw,rad\n");
   const std::string inputs = Slurp(work / "m" / "inputs.csv");
   EXPECT_EQ(inputs.rfind("index,name,x_m,unit\n", 0), 0u) << inputs;
-  for (const auto& [k, v] : {std::pair{1, 40.0}, std::pair{2, 80.0}}) {
+  for (const auto& [index, v] : {std::pair{1, 40.0}, std::pair{2, 80.0}}) {
+    const int k = index;   // clang 14 (C++17) cannot capture a structured binding
     auto read = [&](const std::string& m) {
       return testing::ParseMatrixMarket(Slurp(work / "m" / (m + "_" + std::to_string(k) + ".mtx"))).matrix;
     };
