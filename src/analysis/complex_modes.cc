@@ -114,8 +114,14 @@ ModesResult Generalized(const linearize::LinearSystem& s) {
   return result;
 }
 
-bool InBand(const Mode& m, double min_hz, double max_hz) {
-  return m.damped_frequency_hz > min_hz && m.damped_frequency_hz <= max_hz;
+// Keeps the modes whose damped frequency is in (min_hz, max_hz], in their order.
+void KeepBand(std::vector<Mode>* modes, double min_hz, double max_hz) {
+  modes->erase(std::remove_if(modes->begin(), modes->end(),
+                              [&](const Mode& m) {
+                                return !(m.damped_frequency_hz > min_hz &&
+                                         m.damped_frequency_hz <= max_hz);
+                              }),
+               modes->end());
 }
 
 // ComputeModes' checks of the input; empty when the system is usable.
@@ -295,17 +301,13 @@ ModesResult ComputeModesInBand(const linearize::LinearSystem& system, double min
     result.modes.push_back(MakeMode(scale * lambda, Eigen::VectorXcd(), system));
   }
   KeepUpperHalf(&result.modes);   // the same selection and order as ComputeModes
-  result.modes.erase(std::remove_if(result.modes.begin(), result.modes.end(),
-                                    [&](const Mode& m) { return !InBand(m, min_hz, max_hz); }),
-                     result.modes.end());
+  KeepBand(&result.modes, min_hz, max_hz);
   std::vector<Complex> lambdas;
   for (const Mode& m : result.modes) lambdas.push_back(m.eigenvalue);
   std::vector<Eigen::VectorXcd> shapes;
   if (!InverseIterationShapes(state, hess, h, scale, lambdas, system.num_dofs(), &shapes)) {
     ModesResult full = Reduced(system);
-    full.modes.erase(std::remove_if(full.modes.begin(), full.modes.end(),
-                                    [&](const Mode& f) { return !InBand(f, min_hz, max_hz); }),
-                     full.modes.end());
+    KeepBand(&full.modes, min_hz, max_hz);
     return full;
   }
   for (size_t k = 0; k < result.modes.size(); ++k) {

@@ -65,7 +65,7 @@ std::optional<SpeedDependence> SpeedDependence::Fit(const LinearSystemBuilder& b
       continue;
     }
     for (int j = 0; j < 4; ++j) {
-      d.coef_[m][j] = w(j, 0) * *Matrices(builds[0])[m];
+      d.coef_[m][j] = w(j, 0) * x0;
       for (int k = 1; k < 4; ++k) d.coef_[m][j] += w(j, k) * *Matrices(builds[k])[m];
     }
   }
@@ -76,12 +76,12 @@ std::optional<SpeedDependence> SpeedDependence::Fit(const LinearSystemBuilder& b
   const auto c = Matrices(check);
   for (int m = 0; m < 5; ++m) {
     if (c[m]->size() == 0) continue;
-    Eigen::MatrixXd scale = c[m]->cwiseAbs();
-    for (int k = 0; k < 4; ++k) scale = scale.cwiseMax(Matrices(k == 0 ? d.base_ : builds[k])[m]->cwiseAbs());
+    Eigen::MatrixXd scale = c[m]->cwiseAbs();   // the entry's largest magnitude, five builds
+    scale = scale.cwiseMax(Matrices(d.base_)[m]->cwiseAbs());   // builds[0], moved
+    for (int k = 1; k < 4; ++k) scale = scale.cwiseMax(Matrices(builds[k])[m]->cwiseAbs());
     const double floor = kSpeedFitAbsTol * scale.maxCoeff();
     const Eigen::MatrixXd excess =
-        (*f[m] - *c[m]).cwiseAbs() - (kSpeedFitRelTol * scale).array().matrix() -
-        Eigen::MatrixXd::Constant(scale.rows(), scale.cols(), floor);
+        ((*f[m] - *c[m]).cwiseAbs() - kSpeedFitRelTol * scale).array() - floor;
     Eigen::Index i = 0, j = 0;
     if (excess.maxCoeff(&i, &j) > 0.0) {
       return refuse(fmt::format(
