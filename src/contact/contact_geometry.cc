@@ -429,6 +429,88 @@ ContactState ContactGeometry::Solve(double y_m, const ContactSearchOptions& opti
   return state;
 }
 
+ContactGeometry::TwoPatches ContactGeometry::RegionContacts(Side side, const ContactState& state,
+                                                            double split_wheel_y_m, double ridge_scale_m,
+                                                            const ContactSearchOptions& options) const {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument("contact regions: " + why);
+  if (const double samples = WheelSampleCount(setup_, options.sample_step_m);
+      !(samples <= kMaxWheelSamples)) {
+    throw std::invalid_argument(fmt::format("contact regions: {:.3g} wheel samples, more than {:g}",
+                                            samples, kMaxWheelSamples));
+  }
+  const SideMinimum sampled =
+      MinimizeSide(*this, side, state.axle_y_m, state.roll_rad, options.sample_step_m);
+  const GapSamples& smp = sampled.samples;
+  const GapFunction f(*this, side, state.axle_y_m, state.roll_rad);
+  // The gap relative to this side's smallest; −m is the side's axle height (state.z_m with
+  // the roll solved).
+  const double z = -sampled.m;
+  TwoPatches out;
+  const std::size_t n = smp.s.size();
+  std::size_t where[2] = {n, n};
+  // Depth of the sampled local minimum k: below the lower of the highest gaps met walking each
+  // way until the gap falls below g_k again (a wall to the profile's end counts as infinite).
+  auto depth = [&](std::size_t k) {
+    double walls[2] = {kInf, kInf};
+    for (int dir = 0; dir < 2; ++dir) {
+      double top = smp.g[k];
+      for (std::size_t j = k;;) {
+        if (dir == 0 ? j == 0 : j + 1 >= n) break;
+        j = dir == 0 ? j - 1 : j + 1;
+        if (!std::isfinite(smp.g[j])) break;
+        if (smp.g[j] < smp.g[k]) {
+          walls[dir] = top;
+          break;
+        }
+        top = std::max(top, smp.g[j]);
+      }
+    }
+    return std::min(walls[0], walls[1]) - smp.g[k];
+  };
+  for (int region = 0; region < 2; ++region) {
+    auto inside = [&](std::size_t k) {
+      return k < n && (region == 0 ? smp.s[k] >= split_wheel_y_m : smp.s[k] < split_wheel_y_m);
+    };
+    // The interior local minima (both neighbours in the part, finite, not lower) within 1 mm
+    // of the contact; of those the one with the smallest gap + (ridge_scale − depth)_+ (a
+    // shallow valley ranks as a farther one).
+    std::size_t best = n;
+    double best_rank = kInf, best_depth = 0.0;
+    for (std::size_t k = 1; k + 1 < n; ++k) {
+      if (!inside(k) || !inside(k - 1) || !inside(k + 1) || !std::isfinite(smp.g[k])) continue;
+      if (!std::isfinite(smp.g[k - 1]) || !std::isfinite(smp.g[k + 1])) continue;
+      if (!(smp.g[k] <= smp.g[k - 1] && smp.g[k] <= smp.g[k + 1])) continue;
+      if (smp.g[k] - sampled.m > 1e-3) continue;
+      const double d = depth(k);
+      const double rank = smp.g[k] + std::max(0.0, ridge_scale_m - d);
+      if (rank < best_rank) {
+        best = k;
+        best_rank = rank;
+        best_depth = d;
+      }
+    }
+    if (best == n) continue;
+    const auto [s_min, g_min] = Refine(f, smp, best, best - 1, best + 1);
+    out.patch[region] = MakePoint(*this, side, s_min, state.axle_y_m, z, state.roll_rad,
+                                  std::max(0.0, g_min + z));
+    out.depth_m[region] = best_depth;
+    where[region] = best;
+  }
+  // Two valleys: each no deeper than the ridge between them, so the two depths are the same
+  // where both gaps are 0 (the contact changes valley there).
+  if (where[0] < n && where[1] < n) {
+    double ridge = -kInf;
+    for (std::size_t k = std::min(where[0], where[1]); k <= std::max(where[0], where[1]); ++k) {
+      if (std::isfinite(smp.g[k])) ridge = std::max(ridge, smp.g[k]);
+    }
+    for (int region = 0; region < 2; ++region) {
+      out.depth_m[region] = std::max(0.0, std::min(out.depth_m[region], ridge - smp.g[where[region]]));
+    }
+  }
+  return out;
+}
+
 std::vector<double> ContactTable::Y() const {
   std::vector<double> v;
   for (const auto& s : states) v.push_back(s.y_m);

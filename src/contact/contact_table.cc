@@ -33,6 +33,9 @@ bool ContactTableOptions::IsValid(std::string* why) const {
 
 namespace {
 
+// The gap given to a patch whose part of the wheel profile lies off the rail (m).
+constexpr double kOpenGapM = 0.01;
+
 // Steffen's slope from the two neighbouring secants (uniform grid): the central difference
 // (m0 + m1)/2, limited to 2·min(|m0|, |m1|), 0 at a local extremum of the data.
 double InteriorSlope(double m0, double m1) {
@@ -83,11 +86,49 @@ ContactLookupTable ContactLookupTable::Compute(const ContactGeometry& geometry,
                               1e3 * t.y_[raw.states.size()], raw.message));
   }
   const std::size_t n = t.y_.size();
-  t.channels_.assign(kNumCommon + 2 * kNumWheel, Channel{std::vector<double>(n), {}});
+  t.channels_.assign(PatchBase(2, 0), Channel{std::vector<double>(n), {}});
   auto common = [&](int q) -> std::vector<double>& { return t.channels_[q].f; };
-  auto wheel = [&](int side, int q) -> std::vector<double>& {
-    return t.channels_[kNumCommon + side * kNumWheel + q].f;
+  // Fills the block at `base` (primary or patch) at node i from a contact point; false with
+  // *message if its Hertz solution fails.
+  auto fill = [&](int base, std::size_t i, int side, const ContactPoint& p, bool patch,
+                  std::string* message) {
+    auto ch = [&](int q) -> double& { return t.channels_[base + q].f[i]; };
+    ch(kRadius) = p.rolling_radius_m;
+    ch(kAngle) = p.contact_angle_rad;
+    ch(kTrackY) = p.track_y_m;
+    ch(kTrackZ) = p.track_z_m;
+    ch(kWheelCurv) = p.wheel_curvature_per_m;
+    ch(kRailCurv) = p.rail_curvature_per_m;
+    RelativeCurvatures c;
+    c.a_per_m = 0.5 * std::cos(p.contact_angle_rad) / p.rolling_radius_m;
+    c.b_per_m = 0.5 * (p.wheel_curvature_per_m - p.rail_curvature_per_m);
+    if (!(c.b_per_m >= o.min_lateral_curvature_per_m)) {
+      c.b_per_m = o.min_lateral_curvature_per_m;
+      if (!patch) ++t.num_clamped_;
+    }
+    HertzContact h;
+    try {
+      h = SolveHertz(c, o.reference_normal_load_n, o.kalker.wheel, o.kalker.rail);
+    } catch (const std::invalid_argument& e) {
+      *message = fmt::format("contact lookup table: Hertz at y = {:.4g} mm, {} wheel{}: {}",
+                             1e3 * t.y_[i], ToString(static_cast<Side>(side)),
+                             patch ? " (a two-point patch)" : "", e.what());
+      return false;
+    }
+    const CreepCoefficients f = KalkerCreepCoefficients(h, o.kalker);
+    ch(kA) = h.a_m;
+    ch(kB) = h.b_m;
+    ch(kF11) = f.f11_n;
+    ch(kF22) = f.f22_n;
+    ch(kF23) = f.f23_nm;
+    ch(kF33) = f.f33_nm2;
+    if (patch) {
+      ch(kGap) = p.gap_m;
+      ch(kHertzConstant) = o.reference_normal_load_n / std::pow(h.approach_m, 1.5);
+    }
+    return true;
   };
+  std::string message;
   for (std::size_t i = 0; i < n; ++i) {
     const ContactState& s = raw.states[i];
     common(kRoll)[i] = s.roll_rad;
@@ -95,37 +136,46 @@ ContactLookupTable ContactLookupTable::Compute(const ContactGeometry& geometry,
     common(kAxleY)[i] = s.axle_y_m;
     if (s.TwoPoint()) ++t.num_two_point_;
     for (int side = 0; side < 2; ++side) {
-      const ContactPoint& p = s.wheel[side].primary;
-      wheel(side, kRadius)[i] = p.rolling_radius_m;
-      wheel(side, kAngle)[i] = p.contact_angle_rad;
-      wheel(side, kTrackY)[i] = p.track_y_m;
-      wheel(side, kTrackZ)[i] = p.track_z_m;
-      wheel(side, kWheelCurv)[i] = p.wheel_curvature_per_m;
-      wheel(side, kRailCurv)[i] = p.rail_curvature_per_m;
-      RelativeCurvatures c;
-      c.a_per_m = 0.5 * std::cos(p.contact_angle_rad) / p.rolling_radius_m;
-      c.b_per_m = 0.5 * (p.wheel_curvature_per_m - p.rail_curvature_per_m);
-      if (!(c.b_per_m >= o.min_lateral_curvature_per_m)) {
-        c.b_per_m = o.min_lateral_curvature_per_m;
-        ++t.num_clamped_;
+      if (!fill(WheelBase(side), i, side, s.wheel[side].primary, false, &message)) {
+        return failed(core::SolveStatus::kInvalidInput, message);
       }
-      HertzContact h;
-      try {
-        h = SolveHertz(c, o.reference_normal_load_n, o.kalker.wheel, o.kalker.rail);
-      } catch (const std::invalid_argument& e) {
-        return failed(core::SolveStatus::kInvalidInput,
-                      fmt::format("contact lookup table: Hertz at y = {:.4g} mm, {} wheel: {}",
-                                  1e3 * t.y_[i], ToString(static_cast<Side>(side)), e.what()));
-      }
-      const CreepCoefficients f = KalkerCreepCoefficients(h, o.kalker);
-      wheel(side, kA)[i] = h.a_m;
-      wheel(side, kB)[i] = h.b_m;
-      wheel(side, kF11)[i] = f.f11_n;
-      wheel(side, kF22)[i] = f.f22_n;
-      wheel(side, kF23)[i] = f.f23_nm;
-      wheel(side, kF33)[i] = f.f33_nm2;
     }
   }
+  // Two-point patches: split each wheel's profile in the middle of its largest jump.
+  for (int side = 0; o.two_point && side < 2; ++side) {
+    double jump = 0.0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const double a = raw.states[i].wheel[side].primary.wheel_y_m;
+      const double b = raw.states[i + 1].wheel[side].primary.wheel_y_m;
+      if (std::abs(b - a) > jump) {
+        jump = std::abs(b - a);
+        t.split_[side] = 0.5 * (a + b);
+      }
+    }
+    if (!(jump > kTwoPointJumpM)) continue;
+    t.has_patches_[side] = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      const ContactState& s = raw.states[i];
+      const ContactGeometry::TwoPatches two = geometry.RegionContacts(
+          static_cast<Side>(side), s, t.split_[side], kTwoPointRidgeM, o.search);
+      const int holder = s.wheel[side].primary.wheel_y_m >= t.split_[side] ? 0 : 1;
+      for (int k = 0; k < 2; ++k) {
+        // No valley of its own: the primary contact's geometry, with gap 0 and a deep valley
+        // for the part holding the contact, else a gap no load closes and no depth.
+        ContactPoint p = two.patch[k] ? *two.patch[k] : s.wheel[side].primary;
+        double prominence = std::min(two.depth_m[k], kOpenGapM);
+        if (!two.patch[k]) {
+          p.gap_m = k == holder ? 0.0 : kOpenGapM;
+          prominence = k == holder ? kOpenGapM : 0.0;
+        }
+        if (!fill(PatchBase(side, k), i, side, p, true, &message)) {
+          return failed(core::SolveStatus::kInvalidInput, message);
+        }
+        t.channels_[PatchBase(side, k) + kProminence].f[i] = prominence;
+      }
+    }
+  }
+  if (!t.has_patches_[0] && !t.has_patches_[1]) t.channels_.resize(PatchBase(0, 0));
   for (Channel& c : t.channels_) t.Finish(&c);
   return t;
 }
@@ -175,24 +225,35 @@ ContactTableSample ContactLookupTable::Evaluate(double y_m) const {
     s.d_axle_y_dy = 1.0;
   }
   double unused = 0.0;
-  for (int side = 0; side < 2; ++side) {
-    WheelTableSample& w = s.wheel[side];
-    w.rolling_radius_m = value(WheelChannel(side, kRadius), &w.d_rolling_radius_dy);
-    w.contact_angle_rad = value(WheelChannel(side, kAngle), &w.d_contact_angle_dy);
-    w.track_y_m = value(WheelChannel(side, kTrackY), &w.d_track_y_dy);
+  auto sample = [&](int base, WheelTableSample* w, bool patch) {
+    auto ch = [&](int q) -> const Channel& { return channels_[base + q]; };
+    w->rolling_radius_m = value(ch(kRadius), &w->d_rolling_radius_dy);
+    w->contact_angle_rad = value(ch(kAngle), &w->d_contact_angle_dy);
+    w->track_y_m = value(ch(kTrackY), &w->d_track_y_dy);
     if (!s.inside) {
-      w.track_y_m += y_m - y;
-      w.d_track_y_dy = 1.0;
+      w->track_y_m += y_m - y;
+      w->d_track_y_dy = 1.0;
     }
-    w.track_z_m = value(WheelChannel(side, kTrackZ), &unused);
-    w.wheel_curvature_per_m = value(WheelChannel(side, kWheelCurv), &unused);
-    w.rail_curvature_per_m = value(WheelChannel(side, kRailCurv), &unused);
-    w.hertz_a_m = value(WheelChannel(side, kA), &unused);
-    w.hertz_b_m = value(WheelChannel(side, kB), &unused);
-    w.creep.f11_n = value(WheelChannel(side, kF11), &w.d_creep_dy.f11_n);
-    w.creep.f22_n = value(WheelChannel(side, kF22), &w.d_creep_dy.f22_n);
-    w.creep.f23_nm = value(WheelChannel(side, kF23), &w.d_creep_dy.f23_nm);
-    w.creep.f33_nm2 = value(WheelChannel(side, kF33), &w.d_creep_dy.f33_nm2);
+    w->track_z_m = value(ch(kTrackZ), &unused);
+    w->wheel_curvature_per_m = value(ch(kWheelCurv), &unused);
+    w->rail_curvature_per_m = value(ch(kRailCurv), &unused);
+    w->hertz_a_m = value(ch(kA), &unused);
+    w->hertz_b_m = value(ch(kB), &unused);
+    w->creep.f11_n = value(ch(kF11), &w->d_creep_dy.f11_n);
+    w->creep.f22_n = value(ch(kF22), &w->d_creep_dy.f22_n);
+    w->creep.f23_nm = value(ch(kF23), &w->d_creep_dy.f23_nm);
+    w->creep.f33_nm2 = value(ch(kF33), &w->d_creep_dy.f33_nm2);
+    if (patch) {
+      w->gap_m = std::max(0.0, value(ch(kGap), &w->d_gap_dy));
+      w->hertz_constant = value(ch(kHertzConstant), &w->d_hertz_constant_dy);
+      w->prominence_m = std::max(0.0, value(ch(kProminence), &w->d_prominence_dy));
+    }
+  };
+  for (int side = 0; side < 2; ++side) {
+    sample(WheelBase(side), &s.wheel[side], false);
+    s.has_patches[side] = has_patches_[side];
+    if (!has_patches_[side]) continue;
+    for (int k = 0; k < 2; ++k) sample(PatchBase(side, k), &s.patch[side][k], true);
   }
   return s;
 }

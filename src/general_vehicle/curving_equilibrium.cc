@@ -41,9 +41,9 @@ std::vector<ContactOf> ProfileContacts(const model::Vehicle& v) {
   return out;
 }
 
-CurvingContact ContactOfWheel(const model::ProfileWheelContactState& w) {
+CurvingContact ContactOfPatch(const model::ProfileContactPatchState& w) {
   CurvingContact c;
-  c.kind = std::abs(w.contact_angle_rad) > kFlangeContactAngleRad ? "flange" : "tread";
+  c.kind = w.kind == 1 ? "flange" : "tread";
   c.normal_n = w.normal_force_n;
   c.contact_angle_rad = w.contact_angle_rad;
   c.rolling_radius_m = w.rolling_radius_m;
@@ -81,7 +81,11 @@ void FillWheelsets(const model::Vehicle& v, const std::vector<ContactOf>& contac
       wheel.lateral_on_wheel_n = e.LateralForceOnWheel(side);
       wheel.y_n = -sign * wheel.lateral_on_wheel_n;
       wheel.longitudinal_n = ws.fx_n;
-      wheel.contacts.push_back(ContactOfWheel(ws));
+      for (int k = 0; k < ws.num_patches; ++k) {   // the patches carrying load
+        if (ws.patch[k].active && (ws.patch[k].wheel_load_n > 0.0 || ws.num_patches == 1)) {
+          wheel.contacts.push_back(ContactOfPatch(ws.patch[k]));
+        }
+      }
       sum_fy += wheel.lateral_on_wheel_n;
     }
     // The force on the track is −Σ F_y; the outside is −y in a left curve (and on straight

@@ -208,6 +208,7 @@ class Builder {
             np.normal_contact_stiffness_n_per_m = p.normal_contact_stiffness_n_per_m;
             np.normal_contact_damping_n_s_per_m = p.normal_contact_damping_n_s_per_m;
             np.supports_static_load = eq_ != nullptr;
+            np.two_point_contact = ci.two_point;
             auto contact = std::make_shared<model::ProfileWheelsetContact>(
                 b.name + ".contact", index, ti.alignment, ti.cross_level, gc->table, np);
             contact->SetVerticalProfileInput(ti.vertical);

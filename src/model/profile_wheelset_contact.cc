@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <type_traits>
 
@@ -195,6 +196,183 @@ void PolachForces(const Constants& c, const contact::WheelTableSample& t, double
   *mn *= *saturation;
 }
 
+// u^{3/2} for u ≥ 0 (Ad through sqrt).
+template <class S>
+S ThreeHalvesPower(const S& u) {
+  using std::sqrt;
+  return u * sqrt(u);
+}
+
+// The weight of a valley h_k deep below the ridge: smoothstep 3x² − 2x³ of x = h_k /
+// kTwoPointRidgeM, 0 at h_k = 0 (where a valley appears or vanishes), 1 from h = kTwoPointRidgeM.
+double RidgeWeight(double x) { return x <= 0.0 ? 0.0 : x >= 1.0 ? 1.0 : x * x * (3.0 - 2.0 * x); }
+Ad RidgeWeight(const Ad& x) {
+  if (x.value() <= 0.0) return Ad(0.0);
+  if (x.value() >= 1.0) return Ad(1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+// Two-point contact: the wheel load Q (vertical) shared by the tread and flange patches k with
+// vertical gaps g_k ≥ 0 at the rigid pose (the header's file comment). A common vertical
+// approach p of the wheel gives each patch the normal approach (p − g_k) cos δ_k, so by Hertz
+// (N = K δ^{3/2}), with the valley's weight w_k (RidgeWeight),
+//   Q_k = C_k (p − g_k)_+^{3/2},   C_k = w_k K_k cos^{5/2} δ_k,   Σ Q_k = Q.
+// p by Newton from above (Σ Q_k(p) is convex and increasing for p > min g_k; the start is the
+// smallest p at which one patch alone carries Q); for Ad one more Newton step carries the
+// derivatives (implicit function: ∂p = −∂F/F_p). A patch whose gap stays open carries nothing
+// (exactly: a single patch keeps Q_k = Q); Q_k grows as (p − g_k)^{3/2} when it closes, so the
+// forces are C¹ through the change from one to two points.
+template <class S>
+void SharedLoads(const std::array<contact::WheelTableSample, 2>& patch, const S& load, const S& y_r,
+                 S* patch_load) {
+  using std::cos;
+  using std::sqrt;
+  patch_load[0] = patch_load[1] = S(0.0);
+  const double q = Value(load);
+  if (!(q > 0.0)) return;
+  S gap[2], stiffness[2];
+  double gv[2], cv[2], p_alone[2];
+  for (int k = 0; k < 2; ++k) {
+    const contact::WheelTableSample& t = patch[k];
+    gap[k] = Channel(t.gap_m, t.d_gap_dy, y_r);
+    const S cos_d = cos(Channel(t.contact_angle_rad, t.d_contact_angle_dy, y_r));
+    const S weight = RidgeWeight(S(Channel(t.prominence_m, t.d_prominence_dy, y_r) / contact::kTwoPointRidgeM));
+    stiffness[k] = weight * Channel(t.hertz_constant, t.d_hertz_constant_dy, y_r) * cos_d * cos_d * sqrt(cos_d);
+    gv[k] = Value(gap[k]);
+    cv[k] = Value(stiffness[k]);
+    p_alone[k] = cv[k] > 0.0 ? gv[k] + std::cbrt((q / cv[k]) * (q / cv[k]))
+                             : std::numeric_limits<double>::infinity();
+  }
+  if (!(cv[0] > 0.0) && !(cv[1] > 0.0)) {   // no valley weighs: the smaller gap carries Q
+    patch_load[gv[0] <= gv[1] ? 0 : 1] = load;
+    return;
+  }
+  const int first = p_alone[0] <= p_alone[1] ? 0 : 1;
+  double p = p_alone[first];
+  if (!(p > gv[1 - first]) || !(cv[1 - first] > 0.0)) {   // the other patch stays open
+    patch_load[first] = load;
+    return;
+  }
+  auto active = [&](int k, double at) { return cv[k] > 0.0 && at > gv[k]; };
+  double slope = 0.0;
+  for (int it = 0; it < 60; ++it) {
+    double f = -q;
+    slope = 0.0;
+    for (int k = 0; k < 2; ++k) {
+      if (!active(k, p)) continue;
+      const double u = p - gv[k];
+      f += cv[k] * u * std::sqrt(u);
+      slope += 1.5 * cv[k] * std::sqrt(u);
+    }
+    const double step = f / slope;
+    p -= step;
+    if (!(std::abs(step) > 1e-16 + 1e-13 * std::abs(p))) break;
+  }
+  slope = 0.0;
+  for (int k = 0; k < 2; ++k) {
+    if (active(k, p)) slope += 1.5 * cv[k] * std::sqrt(p - gv[k]);
+  }
+  S residual = -load;
+  for (int k = 0; k < 2; ++k) {
+    if (active(k, p)) residual = residual + stiffness[k] * ThreeHalvesPower<S>(S(p) - gap[k]);
+  }
+  const S p_s = S(p) - residual / slope;
+  for (int k = 0; k < 2; ++k) {
+    if (active(k, p)) patch_load[k] = stiffness[k] * ThreeHalvesPower<S>(p_s - gap[k]);
+  }
+}
+
+// One contact patch's forces (the file comment's formulas with its own r, δ, d, f_ij and load
+// Q_k), added to *f; *out (double only) gets its values.
+template <class S>
+void AddPatchForces(const Constants& c, const LocalState<S>& x, const contact::WheelTableSample& t,
+                    const S& patch_q, double sign, const S& axle_y, const S& roll_rigid,
+                    LocalForces<S>* out_forces, ProfileContactPatchState* out) {
+  using std::cos;
+  using std::sin;
+  using std::tan;
+  const ProfileWheelsetContactParameters& p = c.p;
+  LocalForces<S>& f = *out_forces;
+  const S delta = Channel(t.contact_angle_rad, t.d_contact_angle_dy, x.y_r);
+  const S r = Channel(t.rolling_radius_m, t.d_rolling_radius_dy, x.y_r);
+  const S cos_d = cos(delta), tan_d = tan(delta);
+  const S lever = Channel(t.track_y_m, t.d_track_y_dy, x.y_r) - axle_y;   // d_σ
+  const S normal = patch_q / cos_d;
+  const S xi = (x.x_d - r * x.pitch_d - lever * x.psi_d) / c.speed - lever * c.curvature -
+               (r - c.r0) / c.r0;
+  // Lateral velocity of the wheel material at the contact point, r_σ below the axle: the
+  // own roll rate φ̇ (0 without a roll DOF, when v_c carries r0 θ̇ instead).
+  const S eta = ((x.v_c + r * x.roll_d) / c.speed - x.psi) / cos_d;
+  S phi = x.psi_d * cos_d / c.speed + c.curvature * cos_d;
+  // The spin Ω about the axle, rolled by the rigid pose φ0 relative to the track (the
+  // track's own roll turns the normal and the axle alike): −s_σ sin(δ_σ − s_σ φ0)/r0.
+  if (p.contact_angle_spin) phi = phi - sign * sin(delta - sign * roll_rigid) / c.r0;
+  // Kalker at N: f11, f22 ∝ N^{2/3}, f23 ∝ N, f33 ∝ N^{4/3} (CreepCoefficientsAt).
+  S f11(0.0), f22(0.0), f23(0.0), f33(0.0);
+  if (Value(normal) > 0.0) {
+    const S ratio = normal / c.table.reference_normal_load_n();
+    const S s23 = TwoThirdsPower(ratio);
+    f11 = Channel(t.creep.f11_n, t.d_creep_dy.f11_n, x.y_r) * s23;
+    f22 = Channel(t.creep.f22_n, t.d_creep_dy.f22_n, x.y_r) * s23;
+    f23 = Channel(t.creep.f23_nm, t.d_creep_dy.f23_nm, x.y_r) * ratio;
+    f33 = Channel(t.creep.f33_nm2, t.d_creep_dy.f33_nm2, x.y_r) * s23 * s23;
+  }
+  const double cf = p.creep_factor;
+  S fx = -cf * f11 * xi;
+  S ft = -cf * (f22 * eta + f23 * phi);
+  S mn = cf * (f23 * eta - f33 * phi);
+  S saturation(1.0);
+  if (p.law == contact::CreepLaw::kShenHedrickElkins) {
+    saturation = Saturation(fx, ft, S(p.friction_coefficient * normal));
+    fx = fx * saturation;
+    ft = ft * saturation;
+    mn = mn * saturation;
+  }
+  if constexpr (std::is_same_v<S, double>) {   // (AddJacobians differences FASTSIM, Polach)
+    if (p.law == contact::CreepLaw::kFastsim && normal > 0.0) {
+      FastsimForces(c, t, normal, xi, eta, phi, &fx, &ft, &mn, &saturation);
+    }
+    if (p.law == contact::CreepLaw::kPolach && normal > 0.0) {
+      PolachForces(c, t, normal, xi, eta, phi, &fx, &ft, &mn, &saturation);
+    }
+  }
+  const S lateral = -sign * patch_q * tan_d + ft * cos_d;
+  const S x_contact = -x.psi_r * (lever - sign * r * tan_d);
+  f.q_y = f.q_y + lateral;
+  f.q_yaw = f.q_yaw - lever * fx + x_contact * lateral + mn * cos_d;
+  f.q_x = f.q_x + fx;
+  f.q_pitch = f.q_pitch - r * fx;
+  // Roll moment about the axle centre of the wheel's forces at the contact point (d_σ,
+  // r_σ below the axle): the creep force's and the normal force's lateral components at
+  // the lever r_σ, and the vertical load's lever d_σ beyond the ℓ of the loads' own term.
+  // The creep force's vertical component s_σ F_t sin δ_σ acts on the wheel too (the
+  // contact springs give the normal force's vertical part Q_σ = N cos δ): at a flange it
+  // is μ tan δ of Q, the term of Nadal's (tan δ − μ)/(1 + μ tan δ); its moment has the
+  // lever d_σ.
+  const S vertical_creep = sign * ft * sin(delta);
+  f.q_z_creep = f.q_z_creep + vertical_creep;
+  f.q_roll = f.q_roll + r * ft * cos_d - sign * r * patch_q * tan_d +
+             (lever - sign * c.l) * patch_q + lever * vertical_creep;
+  if (out) {
+    ProfileContactPatchState& pc = *out;
+    pc.active = true;
+    pc.wheel_load_n = Value(patch_q);
+    pc.normal_force_n = Value(normal);
+    pc.contact_angle_rad = Value(delta);
+    pc.rolling_radius_m = Value(r);
+    pc.lateral_position_m = t.track_y_m;
+    pc.xi = Value(xi);
+    pc.eta = Value(eta);
+    pc.phi_per_m = Value(phi);
+    pc.fx_n = Value(fx);
+    pc.ft_n = Value(ft);
+    pc.mn_nm = Value(mn);
+    pc.saturation = Value(saturation);
+    pc.lateral_force_n = Value(lateral);
+    pc.vertical_force_n = Value(patch_q + vertical_creep);
+  }
+}
+
 // The file comment's forces at the local state; *out (double only) gets the per-wheel values.
 template <class S>
 LocalForces<S> ContactForces(const Constants& c, const LocalState<S>& x,
@@ -241,11 +419,6 @@ LocalForces<S> ContactForces(const Constants& c, const LocalState<S>& x,
     const double sign = w == 0 ? 1.0 : -1.0;
     const contact::ContactTableSample& gs = gw[w];
     const S axle_y = Channel(gs.axle_y_m, gs.d_axle_y_dy, x.y_r);
-    const contact::WheelTableSample& t = gs.wheel[w];
-    const S delta = Channel(t.contact_angle_rad, t.d_contact_angle_dy, x.y_r);
-    const S r = Channel(t.rolling_radius_m, t.d_rolling_radius_dy, x.y_r);
-    const S cos_d = cos(delta), tan_d = tan(delta);
-    const S lever = Channel(t.track_y_m, t.d_track_y_dy, x.y_r) - axle_y;   // d_σ
     S load = S(p.wheel_load_n);
     if (c.springs) {   // compression beyond the rigid pose
       const S pen = -(x.z - (z_rigid - c.z_centre)) - sign * c.l * (x.roll - roll_rigid) + x.rail[w];
@@ -260,76 +433,54 @@ LocalForces<S> ContactForces(const Constants& c, const LocalState<S>& x,
       if (!(Value(load) > 0.0)) load = S(0.0);
     }
     f.load[w] = load;
-    const S normal = load / cos_d;
-    const S xi = (x.x_d - r * x.pitch_d - lever * x.psi_d) / c.speed - lever * c.curvature -
-                 (r - c.r0) / c.r0;
-    // Lateral velocity of the wheel material at the contact point, r_σ below the axle: the
-    // own roll rate φ̇ (0 without a roll DOF, when v_c carries r0 θ̇ instead).
-    const S eta = ((x.v_c + r * x.roll_d) / c.speed - x.psi) / cos_d;
-    S phi = x.psi_d * cos_d / c.speed + c.curvature * cos_d;
-    // The spin Ω about the axle, rolled by the rigid pose φ0 relative to the track (the
-    // track's own roll turns the normal and the axle alike): −s_σ sin(δ_σ − s_σ φ0)/r0.
-    if (p.contact_angle_spin) phi = phi - sign * sin(delta - sign * roll_rigid) / c.r0;
-    // Kalker at N: f11, f22 ∝ N^{2/3}, f23 ∝ N, f33 ∝ N^{4/3} (CreepCoefficientsAt).
-    S f11(0.0), f22(0.0), f23(0.0), f33(0.0);
-    if (Value(normal) > 0.0) {
-      const S ratio = normal / c.table.reference_normal_load_n();
-      const S s23 = TwoThirdsPower(ratio);
-      f11 = Channel(t.creep.f11_n, t.d_creep_dy.f11_n, x.y_r) * s23;
-      f22 = Channel(t.creep.f22_n, t.d_creep_dy.f22_n, x.y_r) * s23;
-      f23 = Channel(t.creep.f23_nm, t.d_creep_dy.f23_nm, x.y_r) * ratio;
-      f33 = Channel(t.creep.f33_nm2, t.d_creep_dy.f33_nm2, x.y_r) * s23 * s23;
+    // The wheel's contacts: its one table contact, or the tread and flange patches sharing
+    // the load Q_σ by their Hertz approach (SharedLoads).
+    const bool two_point = p.two_point_contact && gs.has_patches[w];
+    const contact::WheelTableSample* patch[2] = {&gs.wheel[w], nullptr};
+    S patch_load[2] = {load, S(0.0)};
+    int num_patches = 1;
+    if (two_point) {
+      patch[0] = &gs.patch[w][0];
+      patch[1] = &gs.patch[w][1];
+      num_patches = 2;
+      SharedLoads(gs.patch[w], load, x.y_r, patch_load);
     }
-    const double cf = p.creep_factor;
-    S fx = -cf * f11 * xi;
-    S ft = -cf * (f22 * eta + f23 * phi);
-    S mn = cf * (f23 * eta - f33 * phi);
-    S saturation(1.0);
-    if (p.law == contact::CreepLaw::kShenHedrickElkins) {
-      saturation = Saturation(fx, ft, S(p.friction_coefficient * normal));
-      fx = fx * saturation;
-      ft = ft * saturation;
-      mn = mn * saturation;
+    ProfileWheelContactState* o = out ? &out->wheel[w] : nullptr;
+    if (o) {
+      *o = ProfileWheelContactState{};
+      o->num_patches = num_patches;
     }
-    if constexpr (std::is_same_v<S, double>) {   // (AddJacobians differences FASTSIM, Polach)
-      if (p.law == contact::CreepLaw::kFastsim && normal > 0.0) {
-        FastsimForces(c, t, normal, xi, eta, phi, &fx, &ft, &mn, &saturation);
+    double dominant = -1.0;
+    for (int k = 0; k < num_patches; ++k) {
+      const contact::WheelTableSample& t = *patch[k];
+      const S patch_q = patch_load[k];
+      if (two_point && !(Value(patch_q) > 0.0) && !(k == 0 && !(Value(load) > 0.0))) {
+        if (o) o->patch[k].kind = k;   // open: no force
+        continue;
       }
-      if (p.law == contact::CreepLaw::kPolach && normal > 0.0) {
-        PolachForces(c, t, normal, xi, eta, phi, &fx, &ft, &mn, &saturation);
+      AddPatchForces(c, x, t, patch_q, sign, axle_y, roll_rigid, &f, o ? &o->patch[k] : nullptr);
+      if (o) {
+        ProfileContactPatchState& pc = o->patch[k];
+        pc.kind = two_point ? k : (std::abs(pc.contact_angle_rad) > kFlangePatchAngleRad ? 1 : 0);
+        pc.gap_m = two_point ? t.gap_m : 0.0;
+        pc.weight = two_point ? RidgeWeight(t.prominence_m / contact::kTwoPointRidgeM) : 1.0;
+        o->wheel_load_n += pc.wheel_load_n;
+        o->vertical_force_n += pc.vertical_force_n;
+        o->normal_force_n += pc.normal_force_n;
+        o->fx_n += pc.fx_n;
+        o->mn_nm += pc.mn_nm;
+        o->lateral_force_n += pc.lateral_force_n;
+        if (pc.wheel_load_n > dominant) {   // the wheel's angle, radius, creepages: its main patch
+          dominant = pc.wheel_load_n;
+          o->contact_angle_rad = pc.contact_angle_rad;
+          o->rolling_radius_m = pc.rolling_radius_m;
+          o->xi = pc.xi;
+          o->eta = pc.eta;
+          o->phi_per_m = pc.phi_per_m;
+          o->ft_n = pc.ft_n;
+          o->saturation = pc.saturation;
+        }
       }
-    }
-    const S lateral = -sign * load * tan_d + ft * cos_d;
-    const S x_contact = -x.psi_r * (lever - sign * r * tan_d);
-    f.q_y = f.q_y + lateral;
-    f.q_yaw = f.q_yaw - lever * fx + x_contact * lateral + mn * cos_d;
-    f.q_x = f.q_x + fx;
-    f.q_pitch = f.q_pitch - r * fx;
-    // Roll moment about the axle centre of the wheel's forces at the contact point (d_σ, r_σ
-    // below the axle): the creep force's and the normal force's lateral components at the
-    // lever r_σ, and the vertical load's lever d_σ beyond the ℓ of the loads' own term.
-    // The creep force's vertical component s_σ F_t sin δ_σ acts on the wheel too (the contact
-    // springs give the normal force's vertical part Q_σ = N cos δ): at a flange it is μ tan δ
-    // of Q, the term of Nadal's (tan δ − μ)/(1 + μ tan δ); its moment has the lever d_σ.
-    const S vertical_creep = sign * ft * sin(delta);
-    f.q_z_creep = f.q_z_creep + vertical_creep;
-    f.q_roll = f.q_roll + r * ft * cos_d - sign * r * load * tan_d + (lever - sign * c.l) * load +
-               lever * vertical_creep;
-    if (out) {
-      ProfileWheelContactState& o = out->wheel[w];
-      o.contact_angle_rad = Value(delta);
-      o.rolling_radius_m = Value(r);
-      o.wheel_load_n = Value(load);
-      o.vertical_force_n = Value(load + vertical_creep);
-      o.normal_force_n = Value(normal);
-      o.xi = Value(xi);
-      o.eta = Value(eta);
-      o.phi_per_m = Value(phi);
-      o.fx_n = Value(fx);
-      o.ft_n = Value(ft);
-      o.mn_nm = Value(mn);
-      o.saturation = Value(saturation);
-      o.lateral_force_n = Value(lateral);
     }
   }
   return f;

@@ -223,7 +223,7 @@ void AddTimeHistoryFiles(const TimesimRun& run, std::vector<core::OutputFile>* o
   if (run.wheel_names.empty()) return;
   std::string w = run.layout_run ? "time_s,s_m" : "time_s";
   for (const std::string& n : run.wheel_names) {
-    w += fmt::format(",{0}.Y [N],{0}.Q [N],{0}.Y/Q [-],{0}.xi [-],{0}.eta [-],{0}.phi [1/m],{0}.delta [rad]", n);
+    w += fmt::format(",{0}.Y [N],{0}.Q [N],{0}.Y/Q [-],{0}.xi [-],{0}.eta [-],{0}.phi [1/m],{0}.delta [rad],{0}.N_tread [N],{0}.N_flange [N]", n);
   }
   for (const std::string& n : run.axle_names) w += fmt::format(",{}.sumY [N]", n);
   w += "\n";
@@ -232,9 +232,10 @@ void AddTimeHistoryFiles(const TimesimRun& run, std::vector<core::OutputFile>* o
     w += fmt::format("{}", run.times_s[k]);
     if (run.layout_run) w += fmt::format(",{}", run.path_m[k]);
     for (Eigen::Index r = 0; r < run.wheel_y.rows(); ++r) {
-      w += fmt::format(",{},{},{},{},{},{},{}", run.wheel_y(r, c), run.wheel_q(r, c),
+      w += fmt::format(",{},{},{},{},{},{},{},{},{}", run.wheel_y(r, c), run.wheel_q(r, c),
                        run.wheel_q(r, c) > 0.0 ? run.wheel_y(r, c) / run.wheel_q(r, c) : 0.0, run.wheel_xi(r, c),
-                       run.wheel_eta(r, c), run.wheel_phi(r, c), run.wheel_delta(r, c));
+                       run.wheel_eta(r, c), run.wheel_phi(r, c), run.wheel_delta(r, c), run.wheel_tread_n(r, c),
+                       run.wheel_flange_n(r, c));
     }
     for (Eigen::Index a = 0; a < run.axle_sum_y.rows(); ++a) w += fmt::format(",{}", run.axle_sum_y(a, c));
     w += "\n";

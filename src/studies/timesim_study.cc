@@ -221,7 +221,7 @@ void RecordWheelRail(const model::Vehicle& v, const timesim::VehicleOde& ode, co
   if (contacts.empty()) return;
   const Eigen::Index nt = static_cast<Eigen::Index>(h.times_s.size()), nw = 2 * static_cast<Eigen::Index>(contacts.size());
   for (Eigen::MatrixXd* m : {&run->wheel_y, &run->wheel_q, &run->wheel_xi, &run->wheel_eta, &run->wheel_phi,
-                             &run->wheel_delta}) {
+                             &run->wheel_delta, &run->wheel_tread_n, &run->wheel_flange_n}) {
     m->resize(nw, nt);
   }
   run->axle_sum_y.resize(static_cast<Eigen::Index>(contacts.size()), nt);
@@ -257,6 +257,10 @@ void RecordWheelRail(const model::Vehicle& v, const timesim::VehicleOde& ode, co
         run->wheel_eta(r, k) = st.eta;
         run->wheel_phi(r, k) = st.phi_per_m;
         run->wheel_delta(r, k) = st.contact_angle_rad;
+        run->wheel_tread_n(r, k) = run->wheel_flange_n(r, k) = 0.0;
+        for (int p = 0; p < st.num_patches; ++p) {
+          (st.patch[p].kind == 1 ? run->wheel_flange_n : run->wheel_tread_n)(r, k) += st.patch[p].normal_force_n;
+        }
         sum += y;
       }
       run->axle_sum_y(static_cast<Eigen::Index>(i), k) = sum;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <iostream>
 
@@ -164,6 +165,109 @@ TEST_F(ContactTableTest, CreepCoefficientsScaleAsHertz) {
   std::cout << "clamped lateral curvatures at " << table_->num_clamped_curvatures()
             << " of " << 2 * table_->y().size() << " wheel nodes; two-point nodes "
             << table_->num_two_point_nodes() << "\n";
+}
+
+// Two-point patches. S1002/UIC60's primary contact jumps from the tread to the flange root
+// between two nodes on each wheel (the left wheel for y > 0): the table splits each wheel
+// there. At every node the patch whose part of the profile holds the rigid contact is the
+// primary contact (gap 0, same r and δ); the other patch, where its part has a valley of the
+// gap, is a local minimum of the vertical gap, here by brute force (every 2 µm along the wheel
+// through ContactGeometry::Locate at the solved pose, independent of the search's sampling and
+// refinement; 2 µm sampling misses a minimum by ≤ (1 µm)² g''/2 ≈ 1e-10 m for g'' ≤ 200 1/m).
+// The gaps below 1 mm are Lipschitz in y (|dg/dy| ≤ tan δ_flange + tan δ_tread < 3), where
+// the primary contact point jumps. A part of the profile off the rail gets an open gap.
+constexpr double kOpenGapForTest = 0.01;   // contact_table.h: the depth and gap cap
+
+TEST_F(ContactTableTest, TwoPointPatchesAreTreadAndFlangeWithTheirGaps) {
+  const std::vector<double>& y = table_->y();
+  for (int side = 0; side < 2; ++side) {
+    SCOPED_TRACE(side);
+    ASSERT_TRUE(table_->has_patches(side));
+    const Side sd = static_cast<Side>(side);
+    const double split = table_->patch_split_m(side);
+    // The jump: the node pair where the primary contact moves most along the wheel.
+    std::size_t jump = 0;
+    double largest = 0.0;
+    std::vector<ContactState> raw;
+    for (double yi : y) raw.push_back(geometry_->Solve(yi));
+    for (std::size_t i = 0; i + 1 < y.size(); ++i) {
+      const double d = std::abs(raw[i + 1].wheel[side].primary.wheel_y_m - raw[i].wheel[side].primary.wheel_y_m);
+      if (d > largest) {
+        largest = d;
+        jump = i;
+      }
+    }
+    EXPECT_GT(largest, kTwoPointJumpM);
+    // On the flange side (y > 0 for the left wheel) beyond the jump.
+    EXPECT_GT((side == 0 ? 1.0 : -1.0) * y[jump], 0.004);
+    double max_gap_slope = 0.0;
+    for (std::size_t i = 0; i < y.size(); ++i) {
+      const ContactTableSample t = table_->Evaluate(y[i]);
+      ASSERT_TRUE(t.has_patches[side]);
+      const ContactPoint& c = raw[i].wheel[side].primary;
+      const int holder = c.wheel_y_m >= split ? 0 : 1;
+      EXPECT_NEAR(t.patch[side][holder].gap_m, 0.0, 1e-12) << y[i];
+      EXPECT_NEAR(t.patch[side][holder].contact_angle_rad, c.contact_angle_rad, 1e-12) << y[i];
+      EXPECT_NEAR(t.patch[side][holder].rolling_radius_m, c.rolling_radius_m, 1e-12) << y[i];
+      EXPECT_GE(t.patch[side][1 - holder].gap_m, 0.0);
+      if (i + 1 < y.size()) {
+        const ContactTableSample n = table_->Evaluate(y[i + 1]);
+        for (int k = 0; k < 2; ++k) {   // gaps a wheel load can close (< 1 mm)
+          if (std::max(n.patch[side][k].gap_m, t.patch[side][k].gap_m) > 1e-3) continue;
+          max_gap_slope = std::max(max_gap_slope, std::abs(n.patch[side][k].gap_m - t.patch[side][k].gap_m) / (y[i + 1] - y[i]));
+        }
+      }
+      const bool check = true;   // every node
+      if (!check) continue;
+      // The other part's valley, by brute force in a ±60 µm window around it (beyond the
+      // search's 50 µm samples): the smallest gap there is its gap, inside the window (a local
+      // minimum), on its side of the split.
+      const Profile& w = geometry_->wheel(sd);
+      const ContactState& st = raw[i];
+      const ContactGeometry::TwoPatches two = geometry_->RegionContacts(sd, st, split, kTwoPointRidgeM);
+      const int other = 1 - holder;
+      if (!two.patch[other]) {   // no valley of its own: an open gap no load closes
+        EXPECT_GE(t.patch[side][other].gap_m, 0.005) << y[i];
+        EXPECT_EQ(t.patch[side][other].prominence_m, 0.0) << y[i];
+        continue;
+      }
+      const double s0 = two.patch[other]->wheel_y_m;
+      EXPECT_EQ(s0 >= split, other == 0) << y[i];
+      EXPECT_NEAR(t.patch[side][other].gap_m, two.patch[other]->gap_m, 1e-13) << y[i];
+      double best = std::numeric_limits<double>::infinity(), at = s0;
+      for (double s = std::max(w.y_min(), s0 - 6e-5); s <= std::min(w.y_max(), s0 + 6e-5); s += 2e-6) {
+        const auto o = geometry_->Locate(sd, s, st.axle_y_m, st.z_m, st.roll_rad);
+        if (o && o->wheel_z_m - o->rail_z_m < best) {
+          best = o->wheel_z_m - o->rail_z_m;
+          at = s;
+        }
+      }
+      EXPECT_NEAR(two.patch[other]->gap_m, best, 2e-10) << y[i] << " mm";
+      EXPECT_LT(std::abs(at - s0), 5.9e-5) << y[i];
+      // Its depth: at most the ridge between the valleys (brute force over the samples between
+      // them at 2 µm: ≥ the search's 50 µm sampled ridge).
+      const double s_hold = c.wheel_y_m;
+      double ridge = 0.0;
+      for (double s = std::min(s0, s_hold); s <= std::max(s0, s_hold); s += 2e-6) {
+        const auto o = geometry_->Locate(sd, s, st.axle_y_m, st.z_m, st.roll_rad);
+        if (o) ridge = std::max(ridge, o->wheel_z_m - o->rail_z_m);
+      }
+      EXPECT_LE(t.patch[side][other].prominence_m, ridge - two.patch[other]->gap_m + 1e-9) << y[i];
+      EXPECT_NEAR(t.patch[side][other].prominence_m, std::min(two.depth_m[other], kOpenGapForTest), 1e-13);
+      EXPECT_GE(t.patch[side][other].prominence_m, 0.0);
+    }
+    std::cout << (side == 0 ? "left" : "right") << " wheel: split at profile y = " << split * 1e3
+              << " mm, primary jump " << largest * 1e3 << " mm between y = " << y[jump] * 1e3
+              << " and " << y[jump + 1] * 1e3 << " mm, largest |dg/dy| of a patch " << max_gap_slope << "\n";
+    EXPECT_LT(max_gap_slope, 3.0);
+    EXPECT_GT(largest / (y[1] - y[0]), 20.0);
+  }
+  // Without two_point no patches.
+  ContactTableOptions o;
+  o.two_point = false;
+  const ContactLookupTable single = ContactLookupTable::Compute(*geometry_, o);
+  EXPECT_FALSE(single.has_patches(0));
+  EXPECT_FALSE(single.Evaluate(0.007).has_patches[0]);
 }
 
 TEST(ContactTableOptionsTest, RejectsBadOptions) {

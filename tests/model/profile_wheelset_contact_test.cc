@@ -6,13 +6,16 @@
 // flange growth and continuity at the table edge, and the finite-difference fallback.
 #include "railfreq/model/profile_wheelset_contact.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "railfreq/contact/hertz.h"
 #include "railfreq/contact/profile_io.h"
 #include "railfreq/linearize/linearize.h"
 #include "railfreq/linearize/quasi_linear_contact.h"
@@ -805,6 +808,151 @@ TEST(ProfileWheelsetContactTest, GaugeWideningKeepsEachWheelsAxleHeight) {
     // The mean of the two samples' poses would lift the wheelset by the flange's rise instead.
     if (w > 0.02) EXPECT_GT(0.5 * (left.z_m + right.z_m) - h_left, 1e-3) << w;
   }
+}
+
+}  // namespace
+}  // namespace railfreq::model
+
+namespace railfreq::model {
+namespace {
+
+// The nodes y_i (left wheel flanging, y > 0) where the left wheel's flange patch carries part
+// of the load in rigid-pose contact (no springs): Q shared with the tread.
+std::vector<double> SharedLoadNodes(const Rig& r) {
+  const auto* e = static_cast<const ProfileWheelsetContact*>(r.element);
+  const Eigen::VectorXd z2 = Eigen::VectorXd::Zero(2);
+  std::vector<double> out;
+  for (double y : SharedTable()->y()) {
+    if (y <= 0.0) continue;
+    const ProfileContactEvaluation ev = e->Evaluate(r.v, {Vec2(y, 0), z2, z2, z2, kSpeed});
+    const ProfileWheelContactState& w = ev.wheel[0];
+    if (w.num_patches == 2 && w.patch[0].wheel_load_n > 0.0 && w.patch[1].wheel_load_n > 0.0) out.push_back(y);
+  }
+  return out;
+}
+
+// Two-point contact shares the wheel load between tread and flange by a common vertical
+// approach p. Checked at table nodes (where the tabulated Hertz constants are those of the
+// nodes' curvatures) against SolveHertz at each patch's own normal force over its valley
+// weight, independently of the N^{2/3} scaling: the normal approaches δ_k give the same p = δ_k / cos δ_k + g_k for both
+// patches (to 1e-9 relative), and Σ Q_k = Q. Off the shared range only one patch carries, and
+// on the tread the forces are those of the single-contact table.
+TEST(ProfileWheelsetContactTest, TwoPointContactSharesTheLoadByTheHertzApproach) {
+  const auto r = MakeRig(Params());
+  const auto* e = static_cast<const ProfileWheelsetContact*>(r->element);
+  const Eigen::VectorXd z2 = Eigen::VectorXd::Zero(2);
+  const std::vector<double> shared = SharedLoadNodes(*r);
+  ASSERT_GE(shared.size(), 1u);
+  std::cout << "two-point contact (both patches loaded) at " << shared.size() << " nodes, y = "
+            << shared.front() * 1e3 << " … " << shared.back() * 1e3 << " mm\n";
+  const contact::KalkerCreepOptions& k = SharedTable()->options().kalker;
+  int full = 0;
+  for (double y : shared) {
+    const ProfileContactEvaluation ev = e->Evaluate(r->v, {Vec2(y, 0), z2, z2, z2, kSpeed});
+    const ProfileWheelContactState& w = ev.wheel[0];
+    std::cout << "  y " << y * 1e3 << " mm: tread Q " << w.patch[0].wheel_load_n << " N, delta "
+              << w.patch[0].contact_angle_rad << ", gap " << w.patch[0].gap_m * 1e6 << " um, w "
+              << w.patch[0].weight << "; flange Q " << w.patch[1].wheel_load_n << " N, delta "
+              << w.patch[1].contact_angle_rad << ", gap " << w.patch[1].gap_m * 1e6 << " um, w "
+              << w.patch[1].weight << "\n";
+  }
+  for (double y : shared) {
+    SCOPED_TRACE(y);
+    const ProfileContactEvaluation ev = e->Evaluate(r->v, {Vec2(y, 0), z2, z2, z2, kSpeed});
+    const ProfileWheelContactState& w = ev.wheel[0];
+    EXPECT_NEAR(w.patch[0].wheel_load_n + w.patch[1].wheel_load_n, kWheelLoad, 1e-9 * kWheelLoad);
+    EXPECT_EQ(w.patch[0].kind, 0);
+    EXPECT_EQ(w.patch[1].kind, 1);
+    // The flange root (S1002: 0.2 … 0.3 rad where the contact first jumps to it) is steeper than
+    // the tread.
+    EXPECT_GT(w.patch[1].contact_angle_rad, w.patch[0].contact_angle_rad);
+    EXPECT_LT(w.patch[0].contact_angle_rad, 0.2);
+    const contact::ContactTableSample t = SharedTable()->Evaluate(y);
+    // The valleys' weights w_k (their depth, 1 from 0.1 mm; S1002/UIC60's ridge between tread
+    // and flange root is shallower: 0.05 … 0.99 here) scale K_k: N_k / w_k = K_k δ_k^{3/2}.
+    if (w.patch[0].weight < 0.01 || w.patch[1].weight < 0.01) continue;
+    ++full;
+    double p[2];
+    for (int i = 0; i < 2; ++i) {
+      const contact::WheelTableSample& s = t.patch[0][i];
+      contact::RelativeCurvatures c;
+      c.a_per_m = 0.5 * std::cos(s.contact_angle_rad) / s.rolling_radius_m;
+      c.b_per_m = std::max(0.5 * (s.wheel_curvature_per_m - s.rail_curvature_per_m),
+                           SharedTable()->options().min_lateral_curvature_per_m);
+      const contact::HertzContact h =
+          contact::SolveHertz(c, w.patch[i].normal_force_n / w.patch[i].weight, k.wheel, k.rail);
+      EXPECT_NEAR(w.patch[i].normal_force_n * std::cos(s.contact_angle_rad), w.patch[i].wheel_load_n,
+                  1e-9 * kWheelLoad);
+      p[i] = h.approach_m / std::cos(s.contact_angle_rad) + s.gap_m;
+    }
+    EXPECT_NEAR(p[0], p[1], 1e-9 * p[0]);
+    // The wheel's forces are the patches' sums.
+    EXPECT_NEAR(w.lateral_force_n, w.patch[0].lateral_force_n + w.patch[1].lateral_force_n, 1e-9 * kWheelLoad);
+    EXPECT_NEAR(w.fx_n, w.patch[0].fx_n + w.patch[1].fx_n, 1e-9 * kWheelLoad);
+  }
+  EXPECT_GE(full, 1);
+  // On the tread (y = 2 mm) the flange's gap is open: the same forces as the table's one contact.
+  ProfileWheelsetContactParameters single = Params();
+  single.two_point_contact = false;
+  const auto r1 = MakeRig(single);
+  for (double y : {0.0, 0.00213, -0.0035}) {
+    const Eigen::VectorXd f2 = Forces(*r, Vec2(y, 1e-3), Vec2(0.01, 0.002));
+    const Eigen::VectorXd f1 = Forces(*r1, Vec2(y, 1e-3), Vec2(0.01, 0.002));
+    EXPECT_TRUE(CompareMatrices(f2, f1, kRoundoffTol)) << y;
+    const ProfileContactEvaluation ev = e->Evaluate(r->v, {Vec2(y, 0), z2, z2, z2, kSpeed});
+    EXPECT_EQ(ev.wheel[0].patch[1].wheel_load_n, 0.0) << y;
+  }
+}
+
+// From one point to two: as the wheelset moves towards the flange the flange patch takes the
+// load from 0 to all of Q continuously (no step between samples 1 µm apart larger than the
+// steepest slope allows) and monotonically, and the lateral force grows monotonically; the
+// analytic Jacobian matches central differences inside the shared range (off the nodes).
+TEST(ProfileWheelsetContactTest, TwoPointTransitionIsContinuousAndDifferentiable) {
+  const auto r = MakeRig(Params());
+  const auto* e = static_cast<const ProfileWheelsetContact*>(r->element);
+  const Eigen::VectorXd z2 = Eigen::VectorXd::Zero(2);
+  const std::vector<double> shared = SharedLoadNodes(*r);
+  ASSERT_GE(shared.size(), 1u);
+  const double h = SharedTable()->step_m();
+  const double y0 = shared.front() - 3 * h, y1 = shared.back() + 3 * h;
+  double last_flange = -1.0, last_fy = 0.0, max_step = 0.0;
+  bool first = true;
+  for (double y = y0; y <= y1; y += 1e-6) {
+    const ProfileContactEvaluation ev = e->Evaluate(r->v, {Vec2(y, 0), z2, z2, z2, kSpeed});
+    const double flange = ev.wheel[0].patch[1].wheel_load_n;
+    const double fy = ev.wheel[0].lateral_force_n + ev.wheel[1].lateral_force_n;
+    if (!first) {
+      EXPECT_GE(flange, last_flange - 1e-6 * kWheelLoad) << y;
+      EXPECT_LE(fy, last_fy + 1e-6 * kWheelLoad) << y;   // restoring: more negative to the left
+      max_step = std::max(max_step, std::abs(flange - last_flange));
+    }
+    first = false;
+    last_flange = flange;
+    last_fy = fy;
+  }
+  std::cout << "flange patch load: largest change over 1 µm " << max_step << " N (Q = " << kWheelLoad << " N)\n";
+  EXPECT_LT(max_step, 0.05 * kWheelLoad);   // the shared range spans tens of µm at least
+  EXPECT_EQ(e->Evaluate(r->v, {Vec2(y0, 0), z2, z2, z2, kSpeed}).wheel[0].patch[1].wheel_load_n, 0.0);
+  EXPECT_NEAR(e->Evaluate(r->v, {Vec2(y1, 0), z2, z2, z2, kSpeed}).wheel[0].patch[1].wheel_load_n, kWheelLoad,
+              1e-9 * kWheelLoad);
+  // Jacobians off the nodes in the shared range (the FD test's step and tolerance).
+  const double y = shared[shared.size() / 2] + 0.37 * h;
+  const Eigen::VectorXd q = Vec2(y, 1e-3), qd = Vec2(0.01, 0.02);
+  Eigen::VectorXd u(r->v.num_inputs()), ud(r->v.num_inputs());
+  u << 2e-6, 1e-6;
+  ud << 3e-3, -2e-3;
+  const ElementState s{q, qd, u, ud, kSpeed};
+  const ProfileContactEvaluation ev = e->Evaluate(r->v, s);
+  ASSERT_GT(ev.wheel[0].patch[1].wheel_load_n, 0.0);
+  ASSERT_GT(ev.wheel[0].patch[0].wheel_load_n, 0.0);
+  ForceJacobians an = ForceJacobians::Zero(2, r->v.num_inputs());
+  ASSERT_TRUE(r->element->AddJacobians(r->v, s, &an));
+  const ForceJacobians fd = linearize::FiniteDifferenceJacobians(r->v, r->element, s, 1e-8);
+  EXPECT_TRUE(CompareMatrices(an.dq, fd.dq, kFiniteDifferenceTol));
+  EXPECT_TRUE(CompareMatrices(an.dqd, fd.dqd, kFiniteDifferenceTol));
+  EXPECT_TRUE(CompareMatrices(an.du, fd.du, kFiniteDifferenceTol));
+  EXPECT_TRUE(CompareMatrices(an.dud, fd.dud, kFiniteDifferenceTol));
 }
 
 }  // namespace

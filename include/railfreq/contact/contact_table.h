@@ -27,6 +27,20 @@
 /// difference, so at y = 0 it is exactly the tangent of linearize::QuasiLineariseContact
 /// with the same step (Fritsch–Carlson's harmonic mean differs from it by (Δm/m)², 0.3 %
 /// for S1002/UIC60 at the centre, which is why it is not used).
+/// Two-point contact (`two_point`, default on): on each wheel whose primary contact point
+/// jumps along the wheel profile between two nodes by more than kTwoPointJumpM (the tread →
+/// flange-root jump of S1002/UIC60), the profile is split at the middle of the largest jump
+/// into a tread side ([0], profile y ≥ split) and a flange side ([1]), and each side's own
+/// valley of the gap (ContactGeometry::RegionContacts at the rigid pose, ridge scale
+/// kTwoPointRidgeM) is tabulated at every node: the quantities of the primary contact plus
+///   g_k ≥ 0, its vertical gap (0 for the valley holding the rigid contact),
+///   K_k = N_ref / δ_ref^{3/2}, its Hertz constant (N = K δ^{3/2}, δ the normal approach),
+///   h_k ≥ 0, its depth (prominence), at most 0.01 m.
+/// A side without a valley of its own (the gap falls towards the split: one valley only)
+/// gets the primary's geometry with g = 0.01 m and h = 0 (g = 0, h = 0.01 m if it holds the
+/// contact). A valley appears or vanishes with h = 0 (a saddle-node of the gap), which is what
+/// makes the load sharing of ProfileWheelsetContact continuous there. `has_patches(side)` is
+/// false for a wheel without such a jump.
 /// Outside [−y_max, y_max]: the edge values are returned and `inside` is false; the
 /// caller (ProfileWheelsetContact) adds its stiff edge spring. Derivatives d/dy outside are 0,
 /// except those of the positions that keep moving with y there (axle and contact-point y: 1).
@@ -47,10 +61,19 @@ struct ContactTableOptions {
   double min_lateral_curvature_per_m = 0.5; ///< B_min > 0, 1/m (relative radius ≤ 1 m)
   KalkerCreepOptions kalker;
   ContactSearchOptions search;
+  bool two_point = true;                    ///< tabulate tread and flange patches (above)
   bool IsValid(std::string* why) const;
 };
 
-/// The interpolated geometry of one wheel's contact at y.
+/// A primary contact point that moves along the wheel profile by more than this between two
+/// table nodes marks the tread → flange jump of two-point contact (m).
+inline constexpr double kTwoPointJumpM = 2e-3;
+
+/// The valley depth below which a two-point patch's Hertz constant is faded out (m;
+/// model/profile_wheelset_contact.h); also the ridge scale of the valley ranking.
+inline constexpr double kTwoPointRidgeM = 1e-4;
+
+/// The interpolated geometry of one wheel's contact (or contact patch) at y.
 struct WheelTableSample {
   double rolling_radius_m = 0.0;     ///< r_σ
   double contact_angle_rad = 0.0;    ///< δ_σ
@@ -65,6 +88,13 @@ struct WheelTableSample {
   double d_contact_angle_dy = 0.0;   ///< dδ_σ/dy, 1/m
   double d_track_y_dy = 0.0;         ///< dY_σ/dy
   CreepCoefficients d_creep_dy;      ///< df_ij/dy at N_ref (per m)
+  // Patches only (ContactTableSample::patch):
+  double gap_m = 0.0;                ///< g_k, vertical gap at the rigid pose, ≥ 0
+  double d_gap_dy = 0.0;
+  double hertz_constant = 0.0;       ///< K_k, N/m^1.5 (N = K δ^1.5)
+  double d_hertz_constant_dy = 0.0;
+  double prominence_m = 0.0;         ///< h_k, the valley's depth (prominence), ≥ 0
+  double d_prominence_dy = 0.0;
 };
 
 struct ContactTableSample {
@@ -76,6 +106,9 @@ struct ContactTableSample {
   double d_roll_dy = 0.0, d_z_dy = 0.0, d_axle_y_dy = 0.0;   ///< their d/dy (rad/m, 1, 1)
   double d2_roll_dy2 = 0.0, d2_z_dy2 = 0.0;   ///< d²/dy² (piecewise linear; rad/m², 1/m)
   std::array<WheelTableSample, 2> wheel;   ///< indexed by Side
+  /// patch[side][0] tread, [1] flange side (file comment); only where has_patches[side].
+  std::array<std::array<WheelTableSample, 2>, 2> patch;
+  std::array<bool, 2> has_patches{false, false};
   double DeltaR() const { return wheel[0].rolling_radius_m - wheel[1].rolling_radius_m; }
 };
 
@@ -103,6 +136,10 @@ class ContactLookupTable {
   const ContactTableOptions& options() const { return options_; }
   int num_clamped_curvatures() const { return num_clamped_; }
   int num_two_point_nodes() const { return num_two_point_; }
+  /// Whether wheel `side` (0 left, 1 right) has tread and flange patches, and its split
+  /// (profile y, m).
+  bool has_patches(int side) const { return has_patches_[side]; }
+  double patch_split_m(int side) const { return split_[side]; }
   /// kSuccess, or why the table could not be computed (message() says where).
   core::SolveStatus status() const { return status_; }
   const std::string& message() const { return message_; }
@@ -120,16 +157,22 @@ class ContactLookupTable {
   };
   enum WheelQuantity : int {
     kRadius, kAngle, kTrackY, kTrackZ, kWheelCurv, kRailCurv, kA, kB, kF11, kF22, kF23, kF33,
-    kNumWheel
+    kNumWheel,
+    kGap = kNumWheel, kHertzConstant, kProminence, kNumPatch   // patches only
   };
   void Finish(Channel* c) const;
-  const Channel& WheelChannel(int side, int q) const { return channels_[kNumCommon + side * kNumWheel + q]; }
+  // First channel of wheel `side`'s primary block, and of its patch k.
+  static int WheelBase(int side) { return kNumCommon + side * kNumWheel; }
+  static int PatchBase(int side, int k) { return kNumCommon + 2 * kNumWheel + (2 * side + k) * kNumPatch; }
+  const Channel& WheelChannel(int side, int q) const { return channels_[WheelBase(side) + q]; }
 
   ContactTableOptions options_;
   std::vector<double> y_;
   double step_ = 0.0;
   std::vector<Channel> channels_;
   int num_clamped_ = 0, num_two_point_ = 0;
+  std::array<bool, 2> has_patches_{false, false};
+  std::array<double, 2> split_{0.0, 0.0};
   core::SolveStatus status_ = core::SolveStatus::kSuccess;
   std::string message_;
 };

@@ -9,15 +9,16 @@
 /// traction that keeps V against the curving resistance. Blocked DOFs (BLOCK) stay at rest.
 /// When the direct solve fails, the curvature and the unbalanced acceleration are raised in
 /// steps from straight track (continuation), each step starting from the last.
-/// Per wheel (the nonlinear contact's one contact point; issue 17's two-point contact is not
-/// yet built): the vertical load Q, the normal force N along the contact normal, the contact
-/// angle, the creepages (ξ, η, ϕ), the creep forces (F_x along the track, F_t in the contact
-/// plane), and the lateral force Y of the wheel ON THE RAIL, positive towards the field side
+/// Per wheel: the vertical load Q and the longitudinal force; per contact patch carrying load
+/// (tread and flange in two-point contact, model/profile_wheelset_contact.h) the normal force
+/// N along its normal, the contact angle, the creepages (ξ, η, ϕ), the creep forces (F_x along
+/// the track, F_t in the contact plane); and the lateral force Y of the wheel ON THE RAIL, positive towards the field side
 /// of that rail (outwards from the track centre), so a flanging wheel has Y > 0 and Y/Q its
 /// derailment quotient. ΣY per wheelset: the force of the wheelset on the track along the
-/// outside of the curve (to the right on straight track). A contact is called "flange" when
-/// its contact angle exceeds kFlangeContactAngleRad (S1002's tread is below 0.1 rad, its flange
-/// root above 0.5 rad), else "tread". SI units throughout.
+/// outside of the curve (to the right on straight track). A patch is the "flange" or "tread" one
+/// of two-point contact; a table without patches calls its one contact "flange" when its
+/// contact angle exceeds kFlangeContactAngleRad (S1002's tread is below 0.1 rad, its flange
+/// root above 0.5 rad). SI units throughout.
 #include <array>
 #include <string>
 #include <vector>
@@ -27,12 +28,13 @@
 #include "railfreq/general_vehicle/general_vehicle.h"
 #include "railfreq/general_vehicle/vehicle_system.h"
 #include "railfreq/linearize/linear_system.h"
+#include "railfreq/model/profile_wheelset_contact.h"
 #include "railfreq/model/steady_curve.h"
 
 namespace railfreq::general_vehicle {
 
 /// The contact angle above which a wheel's contact is reported as a flange contact (rad).
-inline constexpr double kFlangeContactAngleRad = 0.35;
+inline constexpr double kFlangeContactAngleRad = model::kFlangePatchAngleRad;
 
 struct CurveCase {
   double radius_m = 0.0;        ///< R > 0 for a left curve, < 0 right; 0 or ±inf: straight

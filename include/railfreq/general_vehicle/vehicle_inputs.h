@@ -67,6 +67,9 @@ struct VehicleContactInput {
   /// SPINCREEP=ON|OFF (default ON): the spin from the contact angles in the linear contact (σ of
   /// model/wheelset_contact.h; 0 for a cone on knife-edge rails either way).
   bool contact_angle_spin = true;
+  /// TWOPOINT=ON|OFF (default ON), profiles: tread and flange patches in the nonlinear contact
+  /// (model/profile_wheelset_contact.h); OFF: the table's one contact per wheel.
+  bool two_point = true;
 };
 
 /// DOFs removed by elimination (BLOCK card): the body is held at its reference position

@@ -97,12 +97,27 @@
 /// beyond the clearance); beyond the table's ±y_max the look-up is clamped at the edge and
 /// a lateral spring k_e (default 1e8 N/m, of the order of a rail's lateral stiffness;
 /// assumed) takes over, continuous in force at the edge.
+/// Two-point contact (`two_point_contact`, default, where the table has tread and flange
+///   patches: contact_table.h): each wheel has a tread patch and a flange patch k, each with
+///   its own r_k, δ_k, d_k, x_k, creepages, spin, Hertz ellipse and f_ij; every formula above
+///   holds per patch with Q_k in place of Q_σ, and the wheel's forces are the patches' sums.
+///   The wheel load Q_σ is shared by a common vertical approach p of the wheel below its rigid
+///   pose, the patch's normal approach being (p − g_k) cos δ_k for its vertical gap g_k there:
+///     Q_k = K_k cos^{5/2} δ_k (p − g_k)_+^{3/2},   Σ_k Q_k = Q_σ,   N_k = Q_k / cos δ_k,
+///   K_k the Hertz constant of the patch (N = K δ^{3/2}). No load where the gap is open; a
+///   closing gap adds load as (p − g_k)^{3/2}. A valley of the gap appears or vanishes with
+///   depth h_k = 0 (its prominence, contact_table.h); where it is shallow the two valleys are
+///   one interpenetration, not two Hertz contacts, so K_k is weighted by w_k = 3x² − 2x³,
+///   x = min(1, h_k / contact::kTwoPointRidgeM) (ASSUMED: railfreq's choice, 0.1 mm,
+///   the order of the Hertz approach under a wheel load). The forces are then continuous and
+///   C¹ in y from one point to two and back (tests/model/profile_wheelset_contact_test.cc).
+///   The rigid pose (z0, φ0, the lateral position y_r) is the table's, so the wheel does not
+///   move laterally under the flange's elastic approach (the rigid-contact model's, as before).
+///   Without patches (or `two_point_contact` false) the table's primary contact jumps from
+///   tread to flange at the two-point y with a steep but continuous PCHIP transition.
 /// Small-angle and simplifications: cos ψ = 1 in the creep-force directions; the contact
 /// springs act at ±ℓ (their penetration), the loads' moment at d_σ (above);
-/// the contact-point lever arms use the table's rigid pose (not the elastic roll); no second
-/// contact point (the table's
-/// primary contact; in two-point contact the flange point takes over with a steep but
-/// continuous PCHIP transition).
+/// the contact-point lever arms use the table's rigid pose (not the elastic roll).
 #include <array>
 #include <memory>
 #include <string>
@@ -134,10 +149,35 @@ struct ProfileWheelsetContactParameters {
   /// carries nothing), so the contact holds the wheelset up against gravity. Q is constant:
   /// the Jacobians are the same.
   bool supports_static_load = false;
+  /// Tread and flange patches where the table has them (the file comment's two-point contact);
+  /// false: the table's one contact per wheel.
+  bool two_point_contact = true;
   bool IsValid(std::string* why) const;
 };
 
+/// A contact is reported as a flange contact (kind 1) when its angle exceeds this (rad) and the
+/// table has no tread/flange patches (S1002's tread is below 0.1 rad, its flange root above 0.5).
+inline constexpr double kFlangePatchAngleRad = 0.35;
+
+/// One contact patch of a wheel (two-point contact: patch 0 tread, 1 flange side).
+struct ProfileContactPatchState {
+  int kind = 0;                   ///< 0 tread, 1 flange
+  bool active = false;            ///< carries load (the gap closed)
+  double gap_m = 0.0;             ///< g_k at the rigid pose
+  double weight = 1.0;            ///< w_k of the valley's depth (1: a full Hertz contact)
+  double wheel_load_n = 0.0;      ///< Q_k = N_k cos δ_k
+  double vertical_force_n = 0.0;  ///< Q_k + s_σ F_t,k sin δ_k
+  double normal_force_n = 0.0;    ///< N_k
+  double contact_angle_rad = 0.0, rolling_radius_m = 0.0;
+  double lateral_position_m = 0.0;   ///< Y_k, contact point in the track frame
+  double xi = 0.0, eta = 0.0, phi_per_m = 0.0;
+  double fx_n = 0.0, ft_n = 0.0, mn_nm = 0.0, saturation = 1.0;
+  double lateral_force_n = 0.0;   ///< F_y,k in the track frame
+};
+
 /// Per-wheel quantities of one evaluation (for reports and tests), indexed by contact::Side.
+/// With two patches: the loads and forces (Q, vertical, N, F_x, M_n, F_y) are the patches'
+/// sums; the angle, radius, creepages, F_t and ε those of the patch carrying more load.
 struct ProfileWheelContactState {
   double wheel_load_n = 0.0;      ///< Q_σ (the normal force's vertical part, N cos δ)
   double vertical_force_n = 0.0;  ///< Q_σ + s_σ F_t sin δ_σ: the rail's whole vertical force
@@ -147,6 +187,8 @@ struct ProfileWheelContactState {
   double fx_n = 0.0, ft_n = 0.0, mn_nm = 0.0;        ///< creep forces (after saturation)
   double saturation = 1.0;        ///< ε
   double lateral_force_n = 0.0;   ///< F_y,σ in the track frame
+  int num_patches = 1;            ///< 2 with two-point contact
+  std::array<ProfileContactPatchState, 2> patch;
 };
 
 struct ProfileContactEvaluation {

@@ -124,9 +124,12 @@ struct TimesimRun {
   /// "<wheelset>.left"/".right"; rows of each matrix per wheel × times:
   ///   Y: lateral force of the wheel on the rail in the track frame (N, + left),
   ///   Q: vertical wheel load (N), Y/Q, creepages ξ, η (–) and ϕ (1/m), the contact angle δ
-  ///   (rad; a flange contact above general_vehicle::kFlangeContactAngleRad, 0.35 rad).
+  ///   (rad; of the patch carrying more load), and the normal forces of the tread and flange
+  ///   patches (N; two-point contact, model/profile_wheelset_contact.h; a table without
+  ///   patches puts its one contact under flange above kFlangeContactAngleRad, 0.35 rad).
   std::vector<std::string> wheel_names;
   Eigen::MatrixXd wheel_y, wheel_q, wheel_xi, wheel_eta, wheel_phi, wheel_delta;
+  Eigen::MatrixXd wheel_tread_n, wheel_flange_n;
   /// Per wheelset: ΣY (N) over time, and the Prud'homme limit 10 kN + P/3 (P = 2 Q0 the
   /// static axle load, N) against which its maximum is reported.
   std::vector<std::string> axle_names;

@@ -74,7 +74,7 @@ const std::vector<std::string>& ContactKeys() {
   static const std::vector<std::string> keys = {
       "TYPE", "LAMBDA", "R0",  "L",      "F11",  "F22",  "F23",    "F33",
       "KG",   "RRAIL",  "WPROF", "RPROF", "WPROFL", "RPROFL", "GAUGE", "CANT",
-      "B2B",  "METHOD", "YHAT", "CREEP",  "KA",   "KN",   "LOAD",   "CDAMP", "SPINCREEP"};
+      "B2B",  "METHOD", "YHAT", "CREEP",  "KA",   "KN",   "LOAD",   "CDAMP", "SPINCREEP", "TWOPOINT"};
   return keys;
 }
 
@@ -155,6 +155,11 @@ VehicleContactInput ReadContactCard(const KeyedCard& k, std::string name,
     const std::string v = Upper(f->text);
     if (v != "ON" && v != "OFF") throw k.Error(*f, "SPINCREEP", "expected ON or OFF");
     ci.contact_angle_spin = v == "ON";
+  }
+  if (const Field* f = k.Find("TWOPOINT")) {
+    const std::string v = Upper(f->text);
+    if (v != "ON" && v != "OFF") throw k.Error(*f, "TWOPOINT", "expected ON or OFF");
+    ci.two_point = v == "ON";
   }
   if (ci.wheel_load_n) k.CheckPositive("LOAD", *ci.wheel_load_n);
   return ci;
