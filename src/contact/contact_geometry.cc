@@ -429,9 +429,10 @@ ContactState ContactGeometry::Solve(double y_m, const ContactSearchOptions& opti
   return state;
 }
 
-ContactGeometry::TwoPatches ContactGeometry::RegionContacts(Side side, const ContactState& state,
-                                                            double split_wheel_y_m, double ridge_scale_m,
-                                                            const ContactSearchOptions& options) const {
+ContactGeometry::ContactPatches ContactGeometry::RegionContacts(Side side, const ContactState& state,
+                                                                const std::vector<double>& splits,
+                                                                double ridge_scale_m,
+                                                                const ContactSearchOptions& options) const {
   std::string why;
   if (!options.IsValid(&why)) throw std::invalid_argument("contact regions: " + why);
   if (const double samples = WheelSampleCount(setup_, options.sample_step_m);
@@ -446,9 +447,12 @@ ContactGeometry::TwoPatches ContactGeometry::RegionContacts(Side side, const Con
   // The gap relative to this side's smallest; −m is the side's axle height (state.z_m with
   // the roll solved).
   const double z = -sampled.m;
-  TwoPatches out;
+  const std::size_t parts = splits.size() + 1;
+  ContactPatches out;
+  out.patch.resize(parts);
+  out.depth_m.assign(parts, 0.0);
   const std::size_t n = smp.s.size();
-  std::size_t where[2] = {n, n};
+  std::vector<std::size_t> where(parts, n);
   // Depth of the sampled local minimum k: below the lower of the highest gaps met walking each
   // way until the gap falls below g_k again (a wall to the profile's end counts as infinite).
   auto depth = [&](std::size_t k) {
@@ -468,10 +472,10 @@ ContactGeometry::TwoPatches ContactGeometry::RegionContacts(Side side, const Con
     }
     return std::min(walls[0], walls[1]) - smp.g[k];
   };
-  for (int region = 0; region < 2; ++region) {
-    auto inside = [&](std::size_t k) {
-      return k < n && (region == 0 ? smp.s[k] >= split_wheel_y_m : smp.s[k] < split_wheel_y_m);
-    };
+  for (std::size_t region = 0; region < parts; ++region) {
+    const double lo = region < splits.size() ? splits[region] : -kInf;
+    const double hi = region > 0 ? splits[region - 1] : kInf;
+    auto inside = [&](std::size_t k) { return k < n && smp.s[k] >= lo && smp.s[k] < hi; };
     // The interior local minima (both neighbours in the part, finite, not lower) within 1 mm
     // of the contact; of those the one with the smallest gap + (ridge_scale − depth)_+ (a
     // shallow valley ranks as a farther one).
@@ -497,15 +501,18 @@ ContactGeometry::TwoPatches ContactGeometry::RegionContacts(Side side, const Con
     out.depth_m[region] = best_depth;
     where[region] = best;
   }
-  // Two valleys: each no deeper than the ridge between them, so the two depths are the same
-  // where both gaps are 0 (the contact changes valley there).
-  if (where[0] < n && where[1] < n) {
-    double ridge = -kInf;
-    for (std::size_t k = std::min(where[0], where[1]); k <= std::max(where[0], where[1]); ++k) {
-      if (std::isfinite(smp.g[k])) ridge = std::max(ridge, smp.g[k]);
-    }
-    for (int region = 0; region < 2; ++region) {
-      out.depth_m[region] = std::max(0.0, std::min(out.depth_m[region], ridge - smp.g[where[region]]));
+  // Each valley no deeper than the ridge between it and any other, so two valleys have the
+  // same depth where both gaps are 0 (the contact changes valley there).
+  for (std::size_t a = 0; a < parts; ++a) {
+    for (std::size_t b = a + 1; b < parts; ++b) {
+      if (where[a] == n || where[b] == n) continue;
+      double ridge = -kInf;
+      for (std::size_t k = std::min(where[a], where[b]); k <= std::max(where[a], where[b]); ++k) {
+        if (std::isfinite(smp.g[k])) ridge = std::max(ridge, smp.g[k]);
+      }
+      for (std::size_t r : {a, b}) {
+        out.depth_m[r] = std::max(0.0, std::min(out.depth_m[r], ridge - smp.g[where[r]]));
+      }
     }
   }
   return out;

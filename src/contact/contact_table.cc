@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <utility>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -86,7 +88,7 @@ ContactLookupTable ContactLookupTable::Compute(const ContactGeometry& geometry,
                               1e3 * t.y_[raw.states.size()], raw.message));
   }
   const std::size_t n = t.y_.size();
-  t.channels_.assign(PatchBase(2, 0), Channel{std::vector<double>(n), {}});
+  t.channels_.assign(PatchBase(2, 0), Channel{std::vector<double>(n), {}});   // all patches
   auto common = [&](int q) -> std::vector<double>& { return t.channels_[q].f; };
   // Fills the block at `base` (primary or patch) at node i from a contact point; false with
   // *message if its Hertz solution fails.
@@ -141,25 +143,42 @@ ContactLookupTable ContactLookupTable::Compute(const ContactGeometry& geometry,
       }
     }
   }
-  // Two-point patches: split each wheel's profile in the middle of its largest jump.
+  // Multi-point patches: cut each wheel's profile in the middle of its jumps onto the flange.
   for (int side = 0; o.two_point && side < 2; ++side) {
-    double jump = 0.0;
+    std::vector<std::pair<double, double>> jumps;   // (size, cut)
     for (std::size_t i = 0; i + 1 < n; ++i) {
-      const double a = raw.states[i].wheel[side].primary.wheel_y_m;
-      const double b = raw.states[i + 1].wheel[side].primary.wheel_y_m;
-      if (std::abs(b - a) > jump) {
-        jump = std::abs(b - a);
-        t.split_[side] = 0.5 * (a + b);
+      const ContactPoint& a = raw.states[i].wheel[side].primary;
+      const ContactPoint& b = raw.states[i + 1].wheel[side].primary;
+      if (!(std::abs(b.wheel_y_m - a.wheel_y_m) > kTwoPointJumpM &&
+            std::max(a.contact_angle_rad, b.contact_angle_rad) > kFlangeSplitAngleRad)) {
+        continue;
       }
+      // A jump between two valleys of the gap (both sides of the cut have their own at both
+      // nodes), not one valley sweeping fast across the profile.
+      const double cut = 0.5 * (a.wheel_y_m + b.wheel_y_m);
+      bool two_valleys = true;
+      for (std::size_t j : {i, i + 1}) {
+        const ContactGeometry::ContactPatches v = geometry.RegionContacts(
+            static_cast<Side>(side), raw.states[j], {cut}, kTwoPointRidgeM, o.search);
+        two_valleys = two_valleys && v.patch[0] && v.patch[1];
+      }
+      if (two_valleys) jumps.push_back({std::abs(b.wheel_y_m - a.wheel_y_m), cut});
     }
-    if (!(jump > kTwoPointJumpM)) continue;
-    t.has_patches_[side] = true;
+    std::sort(jumps.begin(), jumps.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    if (jumps.size() > static_cast<std::size_t>(kMaxPatches - 1)) jumps.resize(kMaxPatches - 1);
+    std::vector<double>& cuts = t.splits_[side];
+    for (const auto& j : jumps) cuts.push_back(j.second);
+    std::sort(cuts.begin(), cuts.end(), std::greater<double>());
+    if (cuts.empty()) continue;
+    const int parts = static_cast<int>(cuts.size()) + 1;
     for (std::size_t i = 0; i < n; ++i) {
       const ContactState& s = raw.states[i];
-      const ContactGeometry::TwoPatches two = geometry.RegionContacts(
-          static_cast<Side>(side), s, t.split_[side], kTwoPointRidgeM, o.search);
-      const int holder = s.wheel[side].primary.wheel_y_m >= t.split_[side] ? 0 : 1;
-      for (int k = 0; k < 2; ++k) {
+      const ContactGeometry::ContactPatches two = geometry.RegionContacts(
+          static_cast<Side>(side), s, cuts, kTwoPointRidgeM, o.search);
+      const double held = s.wheel[side].primary.wheel_y_m;
+      int holder = 0;
+      while (holder < parts - 1 && held < cuts[holder]) ++holder;
+      for (int k = 0; k < parts; ++k) {
         // No valley of its own: the primary contact's geometry, with gap 0 and a deep valley
         // for the part holding the contact, else a gap no load closes and no depth.
         ContactPoint p = two.patch[k] ? *two.patch[k] : s.wheel[side].primary;
@@ -175,7 +194,7 @@ ContactLookupTable ContactLookupTable::Compute(const ContactGeometry& geometry,
       }
     }
   }
-  if (!t.has_patches_[0] && !t.has_patches_[1]) t.channels_.resize(PatchBase(0, 0));
+  if (t.splits_[0].empty() && t.splits_[1].empty()) t.channels_.resize(PatchBase(0, 0));
   for (Channel& c : t.channels_) t.Finish(&c);
   return t;
 }
@@ -251,9 +270,8 @@ ContactTableSample ContactLookupTable::Evaluate(double y_m) const {
   };
   for (int side = 0; side < 2; ++side) {
     sample(WheelBase(side), &s.wheel[side], false);
-    s.has_patches[side] = has_patches_[side];
-    if (!has_patches_[side]) continue;
-    for (int k = 0; k < 2; ++k) sample(PatchBase(side, k), &s.patch[side][k], true);
+    s.num_patches[side] = num_patches(side);
+    for (int k = 0; k < s.num_patches[side]; ++k) sample(PatchBase(side, k), &s.patch[side][k], true);
   }
   return s;
 }

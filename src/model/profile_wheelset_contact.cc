@@ -223,16 +223,20 @@ Ad RidgeWeight(const Ad& x) {
 // (exactly: a single patch keeps Q_k = Q); Q_k grows as (p − g_k)^{3/2} when it closes, so the
 // forces are C¹ through the change from one to two points.
 template <class S>
-void SharedLoads(const std::array<contact::WheelTableSample, 2>& patch, const S& load, const S& y_r,
-                 S* patch_load) {
+void SharedLoads(const std::array<contact::WheelTableSample, contact::kMaxPatches>& patch, int m,
+                 const S& load, const S& y_r, S* patch_load) {
   using std::cos;
   using std::sqrt;
-  patch_load[0] = patch_load[1] = S(0.0);
+  constexpr int kMax = contact::kMaxPatches;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < m; ++k) patch_load[k] = S(0.0);
   const double q = Value(load);
   if (!(q > 0.0)) return;
-  S gap[2], stiffness[2];
-  double gv[2], cv[2], p_alone[2];
-  for (int k = 0; k < 2; ++k) {
+  S gap[kMax], stiffness[kMax];
+  double gv[kMax], cv[kMax];
+  int first = -1, smallest_gap = 0;
+  double p = kInf;
+  for (int k = 0; k < m; ++k) {
     const contact::WheelTableSample& t = patch[k];
     gap[k] = Channel(t.gap_m, t.d_gap_dy, y_r);
     const S cos_d = cos(Channel(t.contact_angle_rad, t.d_contact_angle_dy, y_r));
@@ -240,25 +244,29 @@ void SharedLoads(const std::array<contact::WheelTableSample, 2>& patch, const S&
     stiffness[k] = weight * Channel(t.hertz_constant, t.d_hertz_constant_dy, y_r) * cos_d * cos_d * sqrt(cos_d);
     gv[k] = Value(gap[k]);
     cv[k] = Value(stiffness[k]);
-    p_alone[k] = cv[k] > 0.0 ? gv[k] + std::cbrt((q / cv[k]) * (q / cv[k]))
-                             : std::numeric_limits<double>::infinity();
+    if (gv[k] < gv[smallest_gap]) smallest_gap = k;
+    const double alone = cv[k] > 0.0 ? gv[k] + std::cbrt((q / cv[k]) * (q / cv[k])) : kInf;
+    if (alone < p) {
+      p = alone;
+      first = k;
+    }
   }
-  if (!(cv[0] > 0.0) && !(cv[1] > 0.0)) {   // no valley weighs: the smaller gap carries Q
-    patch_load[gv[0] <= gv[1] ? 0 : 1] = load;
-    return;
-  }
-  const int first = p_alone[0] <= p_alone[1] ? 0 : 1;
-  double p = p_alone[first];
-  if (!(p > gv[1 - first]) || !(cv[1 - first] > 0.0)) {   // the other patch stays open
-    patch_load[first] = load;
+  if (first < 0) {   // no valley weighs: the smallest gap carries Q
+    patch_load[smallest_gap] = load;
     return;
   }
   auto active = [&](int k, double at) { return cv[k] > 0.0 && at > gv[k]; };
+  int num_active = 0;
+  for (int k = 0; k < m; ++k) num_active += active(k, p) ? 1 : 0;
+  if (num_active <= 1) {   // the others' gaps stay open
+    patch_load[first] = load;
+    return;
+  }
   double slope = 0.0;
   for (int it = 0; it < 60; ++it) {
     double f = -q;
     slope = 0.0;
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; k < m; ++k) {
       if (!active(k, p)) continue;
       const double u = p - gv[k];
       f += cv[k] * u * std::sqrt(u);
@@ -269,15 +277,15 @@ void SharedLoads(const std::array<contact::WheelTableSample, 2>& patch, const S&
     if (!(std::abs(step) > 1e-16 + 1e-13 * std::abs(p))) break;
   }
   slope = 0.0;
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < m; ++k) {
     if (active(k, p)) slope += 1.5 * cv[k] * std::sqrt(p - gv[k]);
   }
   S residual = -load;
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < m; ++k) {
     if (active(k, p)) residual = residual + stiffness[k] * ThreeHalvesPower<S>(S(p) - gap[k]);
   }
   const S p_s = S(p) - residual / slope;
-  for (int k = 0; k < 2; ++k) {
+  for (int k = 0; k < m; ++k) {
     if (active(k, p)) patch_load[k] = stiffness[k] * ThreeHalvesPower<S>(p_s - gap[k]);
   }
 }
@@ -435,15 +443,15 @@ LocalForces<S> ContactForces(const Constants& c, const LocalState<S>& x,
     f.load[w] = load;
     // The wheel's contacts: its one table contact, or the tread and flange patches sharing
     // the load Q_σ by their Hertz approach (SharedLoads).
-    const bool two_point = p.two_point_contact && gs.has_patches[w];
-    const contact::WheelTableSample* patch[2] = {&gs.wheel[w], nullptr};
-    S patch_load[2] = {load, S(0.0)};
+    const bool two_point = p.two_point_contact && gs.num_patches[w] > 1;
+    const contact::WheelTableSample* patch[contact::kMaxPatches] = {&gs.wheel[w]};
+    S patch_load[contact::kMaxPatches];
+    patch_load[0] = load;
     int num_patches = 1;
     if (two_point) {
-      patch[0] = &gs.patch[w][0];
-      patch[1] = &gs.patch[w][1];
-      num_patches = 2;
-      SharedLoads(gs.patch[w], load, x.y_r, patch_load);
+      num_patches = gs.num_patches[w];
+      for (int k = 0; k < num_patches; ++k) patch[k] = &gs.patch[w][k];
+      SharedLoads(gs.patch[w], num_patches, load, x.y_r, patch_load);
     }
     ProfileWheelContactState* o = out ? &out->wheel[w] : nullptr;
     if (o) {
@@ -455,13 +463,13 @@ LocalForces<S> ContactForces(const Constants& c, const LocalState<S>& x,
       const contact::WheelTableSample& t = *patch[k];
       const S patch_q = patch_load[k];
       if (two_point && !(Value(patch_q) > 0.0) && !(k == 0 && !(Value(load) > 0.0))) {
-        if (o) o->patch[k].kind = k;   // open: no force
+        if (o) o->patch[k].kind = k == 0 ? 0 : 1;   // open: no force
         continue;
       }
       AddPatchForces(c, x, t, patch_q, sign, axle_y, roll_rigid, &f, o ? &o->patch[k] : nullptr);
       if (o) {
         ProfileContactPatchState& pc = o->patch[k];
-        pc.kind = two_point ? k : (std::abs(pc.contact_angle_rad) > kFlangePatchAngleRad ? 1 : 0);
+        pc.kind = two_point ? (k == 0 ? 0 : 1) : (std::abs(pc.contact_angle_rad) > kFlangePatchAngleRad ? 1 : 0);
         pc.gap_m = two_point ? t.gap_m : 0.0;
         pc.weight = two_point ? RidgeWeight(t.prominence_m / contact::kTwoPointRidgeM) : 1.0;
         o->wheel_load_n += pc.wheel_load_n;

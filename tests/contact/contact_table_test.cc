@@ -178,96 +178,107 @@ TEST_F(ContactTableTest, CreepCoefficientsScaleAsHertz) {
 // the primary contact point jumps. A part of the profile off the rail gets an open gap.
 constexpr double kOpenGapForTest = 0.01;   // contact_table.h: the depth and gap cap
 
-TEST_F(ContactTableTest, TwoPointPatchesAreTreadAndFlangeWithTheirGaps) {
+// Multi-point patches. S1002/UIC60's primary contact jumps along the wheel onto the flange
+// twice on each wheel (the left wheel for y > 0): tread → flange root between two valleys of
+// the gap, and root → flank, one valley sweeping across; the table cuts the profile in the
+// first only (and not in the tread jump at 0.55 mm, below 0.2 rad).
+// At every node the patch whose part of the profile holds the rigid contact is the primary
+// contact (gap 0, same r and δ); every other patch, where its part has a valley of the gap, is
+// a local minimum of the vertical gap, here by brute force (every 2 µm along the wheel within
+// ±60 µm, beyond the search's 50 µm samples, through ContactGeometry::Locate at the solved
+// pose; 2 µm sampling misses a minimum by ≤ (1 µm)² g''/2 ≈ 1e-10 m for g'' ≤ 200 1/m), on its
+// side of the cuts, no deeper than the brute-force ridge towards the contact. The gaps below
+// 1 mm are Lipschitz in y (|dg/dy| ≤ tan δ_flange + tan δ_tread < 3) where the primary contact
+// point jumps.
+TEST_F(ContactTableTest, MultiPointPatchesAreTreadAndFlangeWithTheirGaps) {
   const std::vector<double>& y = table_->y();
+  std::vector<ContactState> raw;
+  for (double yi : y) raw.push_back(geometry_->Solve(yi));
   for (int side = 0; side < 2; ++side) {
     SCOPED_TRACE(side);
-    ASSERT_TRUE(table_->has_patches(side));
+    ASSERT_EQ(table_->num_patches(side), 2);
     const Side sd = static_cast<Side>(side);
-    const double split = table_->patch_split_m(side);
-    // The jump: the node pair where the primary contact moves most along the wheel.
-    std::size_t jump = 0;
-    double largest = 0.0;
-    std::vector<ContactState> raw;
-    for (double yi : y) raw.push_back(geometry_->Solve(yi));
-    for (std::size_t i = 0; i + 1 < y.size(); ++i) {
-      const double d = std::abs(raw[i + 1].wheel[side].primary.wheel_y_m - raw[i].wheel[side].primary.wheel_y_m);
-      if (d > largest) {
-        largest = d;
-        jump = i;
+    const std::vector<double>& cuts = table_->patch_splits_m(side);
+    ASSERT_EQ(cuts.size(), 1u);
+    // Each cut lies inside a jump of the primary contact of more than kTwoPointJumpM onto an
+    // angle above kFlangeSplitAngleRad, on the flange side (y > 4 mm for the left wheel).
+    for (double cut : cuts) {
+      bool found = false;
+      for (std::size_t i = 0; i + 1 < y.size(); ++i) {
+        const ContactPoint& a = raw[i].wheel[side].primary;
+        const ContactPoint& b = raw[i + 1].wheel[side].primary;
+        if (std::min(a.wheel_y_m, b.wheel_y_m) < cut && cut < std::max(a.wheel_y_m, b.wheel_y_m) &&
+            std::abs(b.wheel_y_m - a.wheel_y_m) > kTwoPointJumpM) {
+          found = true;
+          EXPECT_GT((side == 0 ? 1.0 : -1.0) * y[i], 0.004);
+          EXPECT_GT(std::max(a.contact_angle_rad, b.contact_angle_rad), kFlangeSplitAngleRad);
+          std::cout << (side == 0 ? "left" : "right") << " wheel: cut at profile y = " << cut * 1e3
+                    << " mm in the jump between y = " << y[i] * 1e3 << " and " << y[i + 1] * 1e3
+                    << " mm (delta " << a.contact_angle_rad << " -> " << b.contact_angle_rad << ")\n";
+        }
       }
+      EXPECT_TRUE(found) << cut;
     }
-    EXPECT_GT(largest, kTwoPointJumpM);
-    // On the flange side (y > 0 for the left wheel) beyond the jump.
-    EXPECT_GT((side == 0 ? 1.0 : -1.0) * y[jump], 0.004);
     double max_gap_slope = 0.0;
     for (std::size_t i = 0; i < y.size(); ++i) {
       const ContactTableSample t = table_->Evaluate(y[i]);
-      ASSERT_TRUE(t.has_patches[side]);
+      ASSERT_EQ(t.num_patches[side], 2);
       const ContactPoint& c = raw[i].wheel[side].primary;
-      const int holder = c.wheel_y_m >= split ? 0 : 1;
+      int holder = 0;
+      while (holder < 1 && c.wheel_y_m < cuts[holder]) ++holder;
       EXPECT_NEAR(t.patch[side][holder].gap_m, 0.0, 1e-12) << y[i];
       EXPECT_NEAR(t.patch[side][holder].contact_angle_rad, c.contact_angle_rad, 1e-12) << y[i];
       EXPECT_NEAR(t.patch[side][holder].rolling_radius_m, c.rolling_radius_m, 1e-12) << y[i];
-      EXPECT_GE(t.patch[side][1 - holder].gap_m, 0.0);
       if (i + 1 < y.size()) {
-        const ContactTableSample n = table_->Evaluate(y[i + 1]);
+        const ContactTableSample nx = table_->Evaluate(y[i + 1]);
         for (int k = 0; k < 2; ++k) {   // gaps a wheel load can close (< 1 mm)
-          if (std::max(n.patch[side][k].gap_m, t.patch[side][k].gap_m) > 1e-3) continue;
-          max_gap_slope = std::max(max_gap_slope, std::abs(n.patch[side][k].gap_m - t.patch[side][k].gap_m) / (y[i + 1] - y[i]));
+          if (std::max(nx.patch[side][k].gap_m, t.patch[side][k].gap_m) > 1e-3) continue;
+          max_gap_slope = std::max(max_gap_slope, std::abs(nx.patch[side][k].gap_m - t.patch[side][k].gap_m) / (y[i + 1] - y[i]));
         }
       }
-      const bool check = true;   // every node
-      if (!check) continue;
-      // The other part's valley, by brute force in a ±60 µm window around it (beyond the
-      // search's 50 µm samples): the smallest gap there is its gap, inside the window (a local
-      // minimum), on its side of the split.
-      const Profile& w = geometry_->wheel(sd);
       const ContactState& st = raw[i];
-      const ContactGeometry::TwoPatches two = geometry_->RegionContacts(sd, st, split, kTwoPointRidgeM);
-      const int other = 1 - holder;
-      if (!two.patch[other]) {   // no valley of its own: an open gap no load closes
-        EXPECT_GE(t.patch[side][other].gap_m, 0.005) << y[i];
-        EXPECT_EQ(t.patch[side][other].prominence_m, 0.0) << y[i];
-        continue;
-      }
-      const double s0 = two.patch[other]->wheel_y_m;
-      EXPECT_EQ(s0 >= split, other == 0) << y[i];
-      EXPECT_NEAR(t.patch[side][other].gap_m, two.patch[other]->gap_m, 1e-13) << y[i];
-      double best = std::numeric_limits<double>::infinity(), at = s0;
-      for (double s = std::max(w.y_min(), s0 - 6e-5); s <= std::min(w.y_max(), s0 + 6e-5); s += 2e-6) {
-        const auto o = geometry_->Locate(sd, s, st.axle_y_m, st.z_m, st.roll_rad);
-        if (o && o->wheel_z_m - o->rail_z_m < best) {
-          best = o->wheel_z_m - o->rail_z_m;
-          at = s;
+      const ContactGeometry::ContactPatches two = geometry_->RegionContacts(sd, st, cuts, kTwoPointRidgeM);
+      const Profile& w = geometry_->wheel(sd);
+      for (int other = 0; other < 2; ++other) {
+        if (other == holder) continue;
+        EXPECT_GE(t.patch[side][other].gap_m, 0.0);
+        if (!two.patch[other]) {   // no valley of its own: an open gap no load closes
+          EXPECT_GE(t.patch[side][other].gap_m, 0.005) << y[i];
+          EXPECT_EQ(t.patch[side][other].prominence_m, 0.0) << y[i];
+          continue;
         }
+        const double s0 = two.patch[other]->wheel_y_m;
+        const double hi = other > 0 ? cuts[other - 1] : 1.0, lo = other < 1 ? cuts[other] : -1.0;
+        EXPECT_TRUE(s0 >= lo && s0 < hi) << y[i];
+        EXPECT_NEAR(t.patch[side][other].gap_m, two.patch[other]->gap_m, 1e-13) << y[i];
+        double best = std::numeric_limits<double>::infinity(), at = s0;
+        for (double s = std::max(w.y_min(), s0 - 6e-5); s <= std::min(w.y_max(), s0 + 6e-5); s += 2e-6) {
+          const auto o = geometry_->Locate(sd, s, st.axle_y_m, st.z_m, st.roll_rad);
+          if (o && o->wheel_z_m - o->rail_z_m < best) {
+            best = o->wheel_z_m - o->rail_z_m;
+            at = s;
+          }
+        }
+        EXPECT_NEAR(two.patch[other]->gap_m, best, 2e-10) << y[i] << " mm";
+        EXPECT_LT(std::abs(at - s0), 5.9e-5) << y[i];
+        double ridge = 0.0;
+        for (double s = std::min(s0, c.wheel_y_m); s <= std::max(s0, c.wheel_y_m); s += 2e-6) {
+          const auto o = geometry_->Locate(sd, s, st.axle_y_m, st.z_m, st.roll_rad);
+          if (o) ridge = std::max(ridge, o->wheel_z_m - o->rail_z_m);
+        }
+        EXPECT_LE(t.patch[side][other].prominence_m, ridge - two.patch[other]->gap_m + 1e-9) << y[i];
+        EXPECT_NEAR(t.patch[side][other].prominence_m, std::min(two.depth_m[other], kOpenGapForTest), 1e-13);
       }
-      EXPECT_NEAR(two.patch[other]->gap_m, best, 2e-10) << y[i] << " mm";
-      EXPECT_LT(std::abs(at - s0), 5.9e-5) << y[i];
-      // Its depth: at most the ridge between the valleys (brute force over the samples between
-      // them at 2 µm: ≥ the search's 50 µm sampled ridge).
-      const double s_hold = c.wheel_y_m;
-      double ridge = 0.0;
-      for (double s = std::min(s0, s_hold); s <= std::max(s0, s_hold); s += 2e-6) {
-        const auto o = geometry_->Locate(sd, s, st.axle_y_m, st.z_m, st.roll_rad);
-        if (o) ridge = std::max(ridge, o->wheel_z_m - o->rail_z_m);
-      }
-      EXPECT_LE(t.patch[side][other].prominence_m, ridge - two.patch[other]->gap_m + 1e-9) << y[i];
-      EXPECT_NEAR(t.patch[side][other].prominence_m, std::min(two.depth_m[other], kOpenGapForTest), 1e-13);
-      EXPECT_GE(t.patch[side][other].prominence_m, 0.0);
     }
-    std::cout << (side == 0 ? "left" : "right") << " wheel: split at profile y = " << split * 1e3
-              << " mm, primary jump " << largest * 1e3 << " mm between y = " << y[jump] * 1e3
-              << " and " << y[jump + 1] * 1e3 << " mm, largest |dg/dy| of a patch " << max_gap_slope << "\n";
+    std::cout << "largest |dg/dy| of a patch below 1 mm: " << max_gap_slope << "\n";
     EXPECT_LT(max_gap_slope, 3.0);
-    EXPECT_GT(largest / (y[1] - y[0]), 20.0);
   }
   // Without two_point no patches.
   ContactTableOptions o;
   o.two_point = false;
   const ContactLookupTable single = ContactLookupTable::Compute(*geometry_, o);
-  EXPECT_FALSE(single.has_patches(0));
-  EXPECT_FALSE(single.Evaluate(0.007).has_patches[0]);
+  EXPECT_EQ(single.num_patches(0), 0);
+  EXPECT_EQ(single.Evaluate(0.007).num_patches[0], 0);
 }
 
 TEST(ContactTableOptionsTest, RejectsBadOptions) {

@@ -216,24 +216,26 @@ class ContactGeometry {
   ContactState Solve(double y_m, const ContactSearchOptions& options = {}) const;
 
 
-  /// The two contact patches of side σ at the solved pose of `state` (status kSuccess), for
-  /// two-point contact (contact_table.h): a valley of the vertical gap (an interior local
-  /// minimum, within 1 mm of the contact) on the wheel points s ≥ split_wheel_y_m (patch[0],
-  /// the tread side of the profile) and on s < split_wheel_y_m (patch[1], the flange side),
-  /// refined as in Solve, with gap_m = g(s) − g_min ≥ 0 (0 for the one holding the contact).
-  /// depth_m: the valley's depth h below the lower of the highest gaps on the way, each side, to
-  /// a lower gap (its topographic prominence; +∞ for the contact's own valley), with two
-  /// valleys at most the ridge between them (the highest sampled gap) minus its gap. Of several
+  /// The contact patches of side σ at the solved pose of `state` (status kSuccess), for
+  /// multi-point contact (contact_table.h): the wheel profile is cut at `splits` (profile y,
+  /// descending) into parts k = 0 … splits.size(), part k holding splits[k] ≤ s < splits[k−1]
+  /// (part 0 the tread side, the last the flange's), and on each part a valley of the
+  /// vertical gap (an interior local minimum within 1 mm of the contact) is refined as in
+  /// Solve, with gap_m = g(s) − g_min ≥ 0 (0 for the one holding the contact).
+  /// depth_m: the valley's depth h below the lower of the highest gaps on the way, each side,
+  /// to a lower gap (its topographic prominence; +∞ for the contact's own valley), and at
+  /// most the ridge between it and any other valley (the highest sampled gap between them)
+  /// minus its gap, so two valleys have the same depth where both gaps are 0. Of several
   /// valleys on one part the one with the smallest g + (ridge_scale_m − h)_+ (a shallow one,
   /// e.g. a wiggle of a measured profile, ranks as farther). nullopt where the part has no
-  /// valley of its own (its gap falls towards the split or an end) or lies off the rail.
+  /// valley of its own (its gap falls towards a cut or an end) or lies off the rail.
   /// @throws std::invalid_argument as Solve (options, sample count).
-  struct TwoPatches {
-    std::array<std::optional<ContactPoint>, 2> patch;
-    std::array<double, 2> depth_m{0.0, 0.0};
+  struct ContactPatches {
+    std::vector<std::optional<ContactPoint>> patch;
+    std::vector<double> depth_m;
   };
-  TwoPatches RegionContacts(Side side, const ContactState& state, double split_wheel_y_m,
-                            double ridge_scale_m, const ContactSearchOptions& options = {}) const;
+  ContactPatches RegionContacts(Side side, const ContactState& state, const std::vector<double>& splits,
+                                double ridge_scale_m, const ContactSearchOptions& options = {}) const;
 
   /// Wheel point s of side σ in the track frame for the pose (y_a = y_m of the axle centre,
   /// z, φ), and the rail height

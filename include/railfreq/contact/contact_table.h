@@ -27,20 +27,27 @@
 /// difference, so at y = 0 it is exactly the tangent of linearize::QuasiLineariseContact
 /// with the same step (Fritsch–Carlson's harmonic mean differs from it by (Δm/m)², 0.3 %
 /// for S1002/UIC60 at the centre, which is why it is not used).
-/// Two-point contact (`two_point`, default on): on each wheel whose primary contact point
-/// jumps along the wheel profile between two nodes by more than kTwoPointJumpM (the tread →
-/// flange-root jump of S1002/UIC60), the profile is split at the middle of the largest jump
-/// into a tread side ([0], profile y ≥ split) and a flange side ([1]), and each side's own
+/// Multi-point contact (`two_point`, default on): on each wheel, every jump of the primary
+/// contact point along the wheel profile between two nodes by more than kTwoPointJumpM onto
+/// a contact angle above kFlangeSplitAngleRad, between two valleys of the gap (both sides of
+/// the jump's middle have one of their own at both nodes), cuts the profile at the middle of
+/// the jump, at most kMaxPatches − 1 cuts (the largest jumps). S1002/UIC60: one cut, tread →
+/// flange root at y = 5.35 mm (δ 0.13 → 0.29 rad); its root → flank jump at 6.95 mm (0.51 →
+/// 1.22 rad) is one valley sweeping 6 mm across the profile in 0.1 mm of y and is not cut. Each part's own
 /// valley of the gap (ContactGeometry::RegionContacts at the rigid pose, ridge scale
-/// kTwoPointRidgeM) is tabulated at every node: the quantities of the primary contact plus
+/// kTwoPointRidgeM) is a patch, tabulated at every node: the quantities of the primary
+/// contact plus
 ///   g_k ≥ 0, its vertical gap (0 for the valley holding the rigid contact),
 ///   K_k = N_ref / δ_ref^{3/2}, its Hertz constant (N = K δ^{3/2}, δ the normal approach),
 ///   h_k ≥ 0, its depth (prominence), at most 0.01 m.
-/// A side without a valley of its own (the gap falls towards the split: one valley only)
-/// gets the primary's geometry with g = 0.01 m and h = 0 (g = 0, h = 0.01 m if it holds the
-/// contact). A valley appears or vanishes with h = 0 (a saddle-node of the gap), which is what
-/// makes the load sharing of ProfileWheelsetContact continuous there. `has_patches(side)` is
-/// false for a wheel without such a jump.
+/// A part without a valley of its own (the gap falls towards a cut: one valley only) gets the
+/// primary's geometry with g = 0.01 m and h = 0 (g = 0, h = 0.01 m if it holds the contact).
+/// A valley appears or vanishes with h = 0 (a saddle-node of the gap), which is what makes the
+/// load sharing of ProfileWheelsetContact continuous there. Jumps on the tread (δ below
+/// kFlangeSplitAngleRad; S1002/UIC60 at y = 0.55 mm) are not cut: there the table keeps its
+/// one contact and the steep PCHIP transition, so the centred wheelset's tangent stays that
+/// of the rigid contact geometry (linearize::QuasiLineariseContact). `num_patches(side)` is 0
+/// for a wheel without a cut.
 /// Outside [−y_max, y_max]: the edge values are returned and `inside` is false; the
 /// caller (ProfileWheelsetContact) adds its stiff edge spring. Derivatives d/dy outside are 0,
 /// except those of the positions that keep moving with y there (axle and contact-point y: 1).
@@ -68,6 +75,10 @@ struct ContactTableOptions {
 /// A primary contact point that moves along the wheel profile by more than this between two
 /// table nodes marks the tread → flange jump of two-point contact (m).
 inline constexpr double kTwoPointJumpM = 2e-3;
+/// A cut is made only where the contact jumps onto an angle above this (rad; the flange).
+inline constexpr double kFlangeSplitAngleRad = 0.2;
+/// Most patches per wheel (tread, flange root, flank).
+inline constexpr int kMaxPatches = 3;
 
 /// The valley depth below which a two-point patch's Hertz constant is faded out (m;
 /// model/profile_wheelset_contact.h); also the ridge scale of the valley ranking.
@@ -106,9 +117,9 @@ struct ContactTableSample {
   double d_roll_dy = 0.0, d_z_dy = 0.0, d_axle_y_dy = 0.0;   ///< their d/dy (rad/m, 1, 1)
   double d2_roll_dy2 = 0.0, d2_z_dy2 = 0.0;   ///< d²/dy² (piecewise linear; rad/m², 1/m)
   std::array<WheelTableSample, 2> wheel;   ///< indexed by Side
-  /// patch[side][0] tread, [1] flange side (file comment); only where has_patches[side].
-  std::array<std::array<WheelTableSample, 2>, 2> patch;
-  std::array<bool, 2> has_patches{false, false};
+  /// patch[side][k], k < num_patches[side]: 0 the tread, then towards the flange (file comment).
+  std::array<std::array<WheelTableSample, kMaxPatches>, 2> patch;
+  std::array<int, 2> num_patches{0, 0};
   double DeltaR() const { return wheel[0].rolling_radius_m - wheel[1].rolling_radius_m; }
 };
 
@@ -136,10 +147,10 @@ class ContactLookupTable {
   const ContactTableOptions& options() const { return options_; }
   int num_clamped_curvatures() const { return num_clamped_; }
   int num_two_point_nodes() const { return num_two_point_; }
-  /// Whether wheel `side` (0 left, 1 right) has tread and flange patches, and its split
-  /// (profile y, m).
-  bool has_patches(int side) const { return has_patches_[side]; }
-  double patch_split_m(int side) const { return split_[side]; }
+  /// The patches of wheel `side` (0 left, 1 right; 0: none), and the cuts between them
+  /// (profile y, m, descending).
+  int num_patches(int side) const { return static_cast<int>(splits_[side].empty() ? 0 : splits_[side].size() + 1); }
+  const std::vector<double>& patch_splits_m(int side) const { return splits_[side]; }
   /// kSuccess, or why the table could not be computed (message() says where).
   core::SolveStatus status() const { return status_; }
   const std::string& message() const { return message_; }
@@ -163,7 +174,7 @@ class ContactLookupTable {
   void Finish(Channel* c) const;
   // First channel of wheel `side`'s primary block, and of its patch k.
   static int WheelBase(int side) { return kNumCommon + side * kNumWheel; }
-  static int PatchBase(int side, int k) { return kNumCommon + 2 * kNumWheel + (2 * side + k) * kNumPatch; }
+  static int PatchBase(int side, int k) { return kNumCommon + 2 * kNumWheel + (kMaxPatches * side + k) * kNumPatch; }
   const Channel& WheelChannel(int side, int q) const { return channels_[WheelBase(side) + q]; }
 
   ContactTableOptions options_;
@@ -171,8 +182,7 @@ class ContactLookupTable {
   double step_ = 0.0;
   std::vector<Channel> channels_;
   int num_clamped_ = 0, num_two_point_ = 0;
-  std::array<bool, 2> has_patches_{false, false};
-  std::array<double, 2> split_{0.0, 0.0};
+  std::array<std::vector<double>, 2> splits_;
   core::SolveStatus status_ = core::SolveStatus::kSuccess;
   std::string message_;
 };

@@ -97,8 +97,9 @@
 /// beyond the clearance); beyond the table's ±y_max the look-up is clamped at the edge and
 /// a lateral spring k_e (default 1e8 N/m, of the order of a rail's lateral stiffness;
 /// assumed) takes over, continuous in force at the edge.
-/// Two-point contact (`two_point_contact`, default, where the table has tread and flange
-///   patches: contact_table.h): each wheel has a tread patch and a flange patch k, each with
+/// Two-point contact (`two_point_contact`, default, where the table has patches:
+///   contact_table.h; S1002/UIC60 has three per wheel, tread, flange root and flank): each
+///   wheel has a tread patch and flange patches k, each with
 ///   its own r_k, δ_k, d_k, x_k, creepages, spin, Hertz ellipse and f_ij; every formula above
 ///   holds per patch with Q_k in place of Q_σ, and the wheel's forces are the patches' sums.
 ///   The wheel load Q_σ is shared by a common vertical approach p of the wheel below its rigid
@@ -159,9 +160,10 @@ struct ProfileWheelsetContactParameters {
 /// table has no tread/flange patches (S1002's tread is below 0.1 rad, its flange root above 0.5).
 inline constexpr double kFlangePatchAngleRad = 0.35;
 
-/// One contact patch of a wheel (two-point contact: patch 0 tread, 1 flange side).
+/// One contact patch of a wheel (multi-point contact: patch 0 the tread, 1 … the flange root
+/// and flank, contact_table.h).
 struct ProfileContactPatchState {
-  int kind = 0;                   ///< 0 tread, 1 flange
+  int kind = 0;                   ///< 0 tread, 1 flange (root or flank)
   bool active = false;            ///< carries load (the gap closed)
   double gap_m = 0.0;             ///< g_k at the rigid pose
   double weight = 1.0;            ///< w_k of the valley's depth (1: a full Hertz contact)
@@ -187,8 +189,8 @@ struct ProfileWheelContactState {
   double fx_n = 0.0, ft_n = 0.0, mn_nm = 0.0;        ///< creep forces (after saturation)
   double saturation = 1.0;        ///< ε
   double lateral_force_n = 0.0;   ///< F_y,σ in the track frame
-  int num_patches = 1;            ///< 2 with two-point contact
-  std::array<ProfileContactPatchState, 2> patch;
+  int num_patches = 1;            ///< the table's patches (contact_table.h) with multi-point contact
+  std::array<ProfileContactPatchState, contact::kMaxPatches> patch;
 };
 
 struct ProfileContactEvaluation {
