@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -81,63 +82,222 @@ double PressureShapeSum(const FastsimInput& in) {
   return sum;
 }
 
-/// Creepages divided by the scale `scale` (so that the marched tractions cannot overflow),
-/// and the traction bound factor μ p_s / scale.
-struct ScaledProblem {
-  double xi, eta, phi;  ///< ξ/S, η/S, φ/S (1/m)
-  double inv_l1, inv_l2, inv_l3;
-  double bound;         ///< μ p_s / S, Pa
-  double scale;         ///< S
+/// Forward-mode dual number: a value and its derivatives with respect to the six
+/// FastsimVariable inputs. The value is computed by the same operations as with double, so
+/// the forces do not depend on whether the Jacobian is requested.
+struct Dual {
+  double v = 0.0;
+  double d[kNumFastsimVariables] = {};
+  Dual() = default;
+  Dual(double value) : v(value) {}  // NOLINT: a constant, implicit like a double
+  static Dual Variable(double value, int index, double seed = 1.0) {
+    Dual x(value);
+    x.d[index] = seed;
+    return x;
+  }
+  Dual& operator-=(const Dual& y) {
+    v -= y.v;
+    for (int i = 0; i < kNumFastsimVariables; ++i) d[i] -= y.d[i];
+    return *this;
+  }
+  Dual& operator+=(const Dual& y) {
+    v += y.v;
+    for (int i = 0; i < kNumFastsimVariables; ++i) d[i] += y.d[i];
+    return *this;
+  }
+  Dual& operator*=(const Dual& y) {
+    for (int i = 0; i < kNumFastsimVariables; ++i) d[i] = d[i] * y.v + v * y.d[i];
+    v *= y.v;
+    return *this;
+  }
 };
 
+inline Dual operator+(Dual x, const Dual& y) { return x += y; }
+inline Dual operator-(Dual x, const Dual& y) { return x -= y; }
+inline Dual operator*(Dual x, const Dual& y) { return x *= y; }
+inline Dual operator*(double x, Dual y) {
+  y.v = x * y.v;
+  for (double& di : y.d) di *= x;
+  return y;
+}
+inline Dual operator*(Dual x, double y) {
+  x.v = x.v * y;
+  for (double& di : x.d) di *= y;
+  return x;
+}
+inline Dual operator/(const Dual& x, const Dual& y) {
+  Dual q(x.v / y.v);
+  const double inv = 1.0 / y.v;
+  for (int i = 0; i < kNumFastsimVariables; ++i) q.d[i] = (x.d[i] - q.v * y.d[i]) * inv;
+  return q;
+}
+inline Dual operator/(const Dual& x, double y) {
+  Dual q(x.v / y);
+  for (int i = 0; i < kNumFastsimVariables; ++i) q.d[i] = x.d[i] / y;
+  return q;
+}
+inline Dual operator/(double x, const Dual& y) { return Dual(x) / y; }
+inline Dual sqrt(const Dual& x) {
+  Dual r(std::sqrt(x.v));
+  const double k = r.v > 0.0 ? 0.5 / r.v : 0.0;
+  for (int i = 0; i < kNumFastsimVariables; ++i) r.d[i] = k * x.d[i];
+  return r;
+}
+/// |(x, y)| by std::hypot; derivative (x dx + y dy)/|(x, y)| (0 at the origin, where it is
+/// not used: the projection needs |p| > bound ≥ 0).
+inline Dual hypot(const Dual& x, const Dual& y) {
+  Dual r(std::hypot(x.v, y.v));
+  if (r.v > 0.0) {
+    const double cx = x.v / r.v, cy = y.v / r.v;
+    for (int i = 0; i < kNumFastsimVariables; ++i) r.d[i] = cx * x.d[i] + cy * y.d[i];
+  }
+  return r;
+}
+
+inline double Value(double x) { return x; }
+inline double Value(const Dual& x) { return x.v; }
+
+/// Creepages divided by the scale `scale` (so that the marched tractions cannot overflow),
+/// and the traction bound factor μ p_s / scale. The forces are homogeneous of degree 0 in S
+/// (tractions and bound both scale with 1/S), so S carries no derivative.
+template <typename T>
+struct ScaledProblem {
+  T xi, eta, phi;  ///< ξ/S, η/S, φ/S (1/m)
+  T inv_l1, inv_l2, inv_l3;
+  T bound;         ///< μ p_s / S, Pa
+  double scale;    ///< S
+};
+
+template <typename T>
 struct Sums {
-  double fx = 0.0, fy = 0.0, mz = 0.0, adhesion_area = 0.0, area = 0.0;
+  T fx = 0.0, fy = 0.0, mz = 0.0;
+  double adhesion_area = 0.0, area = 0.0;
 };
 
 /// One strip at y = y_j (t = y_j/b), marched from the leading edge; adds to `sums`.
-void MarchStrip(const FastsimInput& in, const ScaledProblem& sp, double t, double dy,
-                Sums* sums) {
-  const double y = t * in.b_m;
+template <typename T>
+void MarchStrip(const FastsimInput& in, const ScaledProblem<T>& sp, const T& a_m,
+                const T& b_m, double t, const T& dy, Sums<T>* sums) {
+  using std::hypot;
+  using std::sqrt;
+  const T y = t * b_m;
   const double c = std::max(0.0, 1.0 - t * t);
-  const double half = in.a_m * std::sqrt(c);
-  const double dx = 2.0 * half / in.nx;
-  const double da = dx * dy;
+  const T half = a_m * std::sqrt(c);
+  const T dx = 2.0 * half / in.nx;
+  const T da = dx * dy;
   // Rigid-slip gradient dp/dx in adhesion: (ξ/L1 − φ y/L3, η/L2 + φ x/L3).
-  const double gx = sp.xi * sp.inv_l1 - sp.phi * y * sp.inv_l3;
-  double px = 0.0, py = 0.0, x_prev = half;
+  const T gx = sp.xi * sp.inv_l1 - sp.phi * y * sp.inv_l3;
+  const T gy = sp.eta * sp.inv_l2;
+  T px = 0.0, py = 0.0, x_prev = half;
   for (int k = 0; k < in.nx; ++k) {
     const double s = 1.0 - (k + 0.5) * (2.0 / in.nx);
-    const double x = s * half;
-    const double step = x_prev - x;
-    const double x_mid = 0.5 * (x_prev + x);
+    const T x = s * half;
+    const T step = x_prev - x;
+    const T x_mid = 0.5 * (x_prev + x);
     px -= step * gx;
-    py -= step * (sp.eta * sp.inv_l2 + sp.phi * x_mid * sp.inv_l3);
-    const double g = sp.bound * c * (1.0 - s * s);
-    const double norm = std::hypot(px, py);
-    if (norm > g) {
-      px *= g / norm;
-      py *= g / norm;
+    py -= step * (gy + sp.phi * x_mid * sp.inv_l3);
+    const T g = sp.bound * c * (1.0 - s * s);
+    const T norm = hypot(px, py);
+    if (Value(norm) > Value(g)) {
+      const T ratio = g / norm;
+      px *= ratio;
+      py *= ratio;
     } else {
-      sums->adhesion_area += da;
+      sums->adhesion_area += Value(da);
     }
     sums->fx += px * da;
     sums->fy += py * da;
     sums->mz += (x * py - y * px) * da;
-    sums->area += da;
+    sums->area += Value(da);
     x_prev = x;
   }
 }
 
+/// Kalker's coefficient C (value `c`, ∂C/∂(a/b) `dc`) as a function of the inputs a, b.
+template <typename T>
+T CoefficientOf(double c, double dc, double a, double b);
+template <>
+double CoefficientOf<double>(double c, double, double, double) { return c; }
+template <>
+Dual CoefficientOf<Dual>(double c, double dc, double a, double b) {
+  Dual r(c);
+  r.d[kFastsimA] = dc / b;            // ∂(a/b)/∂a = 1/b
+  r.d[kFastsimB] = -dc * a / (b * b);  // ∂(a/b)/∂b = −a/b²
+  return r;
+}
+
+/// The inputs ξ, η, φ, N, a, b as T: constants for double, seeded variables for Dual.
+template <typename T>
+T Input(double value, FastsimVariable) { return value; }
+template <>
+Dual Input<Dual>(double value, FastsimVariable v) { return Dual::Variable(value, v); }
+
+/// L1, L2, L3 (m/Pa; header) from C_ij(a/b) with ∂C_ij/∂(a/b) `dc`.
+template <typename T>
+void Flexibilities(const FastsimInput& in, const KalkerCoefficients& c,
+                   const KalkerCoefficients& dc, T* l1, T* l2, T* l3) {
+  using std::sqrt;
+  const double g = in.shear_modulus_pa;
+  const T a = Input<T>(in.a_m, kFastsimA), b = Input<T>(in.b_m, kFastsimB);
+  const T c11 = CoefficientOf<T>(c.c11, dc.c11, in.a_m, in.b_m);
+  const T c22 = CoefficientOf<T>(c.c22, dc.c22, in.a_m, in.b_m);
+  const T c23 = CoefficientOf<T>(c.c23, dc.c23, in.a_m, in.b_m);
+  *l1 = 8.0 * a / (3.0 * g * c11);
+  *l2 = 8.0 * a / (3.0 * g * c22);
+  *l3 = kPi * a * sqrt(a / b) / (4.0 * g * c23);
+}
+
+/// The creep forces and moment (fx, fy, mz); sets r's flexibilities and adhesion fraction.
+/// `scale` > 0 (see ScaledProblem); `shape_sum` is PressureShapeSum(in).
+template <typename T>
+void Solve(const FastsimInput& in, const KalkerCoefficients& dc, double scale,
+           double shape_sum, FastsimResult* r, T* fx, T* fy, T* mz) {
+  const T a = Input<T>(in.a_m, kFastsimA), b = Input<T>(in.b_m, kFastsimB);
+  T l1, l2, l3;
+  Flexibilities(in, r->coefficients, dc, &l1, &l2, &l3);
+  r->l1_m_per_pa = Value(l1);
+  r->l2_m_per_pa = Value(l2);
+  r->l3_m_per_pa = Value(l3);
+
+  ScaledProblem<T> sp;
+  sp.scale = scale;
+  sp.xi = Input<T>(in.xi, kFastsimXi) / scale;
+  sp.eta = Input<T>(in.eta, kFastsimEta) / scale;
+  sp.phi = Input<T>(in.phi_per_m, kFastsimPhi) / scale;
+  sp.inv_l1 = 1.0 / l1;
+  sp.inv_l2 = 1.0 / l2;
+  sp.inv_l3 = 1.0 / l3;
+  // The shape sum is a b times a constant of the grid: ∂/∂a = sum/a, ∂/∂b = sum/b.
+  T sum = shape_sum;
+  if constexpr (std::is_same_v<T, Dual>) {
+    sum.d[kFastsimA] = shape_sum / in.a_m;
+    sum.d[kFastsimB] = shape_sum / in.b_m;
+  }
+  const T p_s = Input<T>(in.normal_force_n, kFastsimNormal) / sum;
+  sp.bound = in.friction_coefficient * p_s / scale;
+
+  Sums<T> sums;
+  const T dy = 2.0 * b / in.ny;
+  for (int j = 0; j < in.ny; ++j) {
+    MarchStrip(in, sp, a, b, -1.0 + (j + 0.5) * (2.0 / in.ny), dy, &sums);
+  }
+  *fx = sums.fx * scale;
+  *fy = sums.fy * scale;
+  *mz = sums.mz * scale;
+  r->adhesion_fraction = sums.area > 0.0 ? sums.adhesion_area / sums.area : 1.0;
+}
+
 }  // namespace
 
-FastsimResult Fastsim(const FastsimInput& in) {
+FastsimResult Fastsim(const FastsimInput& in) { return Fastsim(in, nullptr); }
+
+FastsimResult Fastsim(const FastsimInput& in, FastsimJacobian* jacobian) {
   Validate(in);
   FastsimResult r;
-  const double a = in.a_m, b = in.b_m, g = in.shear_modulus_pa;
-  r.coefficients = KalkerLinearCoefficients(a / b, in.poisson_ratio);
-  r.l1_m_per_pa = 8.0 * a / (3.0 * g * r.coefficients.c11);
-  r.l2_m_per_pa = 8.0 * a / (3.0 * g * r.coefficients.c22);
-  r.l3_m_per_pa = kPi * a * std::sqrt(a / b) / (4.0 * g * r.coefficients.c23);
+  const double a = in.a_m, b = in.b_m;
+  KalkerCoefficients dc;
+  r.coefficients = KalkerLinearCoefficients(a / b, in.poisson_ratio, &dc);
+  if (jacobian != nullptr) *jacobian = FastsimJacobian{};
 
   const double scale =
       std::max({std::abs(in.xi), std::abs(in.eta), std::abs(in.phi_per_m) * std::max(a, b)});
@@ -146,28 +306,29 @@ FastsimResult Fastsim(const FastsimInput& in) {
         fmt::format("Fastsim: phi_per_m × max(a_m, b_m) overflows ({} × {})", in.phi_per_m,
                     std::max(a, b)));
   }
-  if (scale == 0.0) return r;  // no creepage: no traction, full adhesion
-
-  ScaledProblem sp;
-  sp.scale = scale;
-  sp.xi = in.xi / scale;
-  sp.eta = in.eta / scale;
-  sp.phi = in.phi_per_m / scale;
-  sp.inv_l1 = 1.0 / r.l1_m_per_pa;
-  sp.inv_l2 = 1.0 / r.l2_m_per_pa;
-  sp.inv_l3 = 1.0 / r.l3_m_per_pa;
-  const double p_s = in.normal_force_n / PressureShapeSum(in);
-  sp.bound = in.friction_coefficient * p_s / scale;
-
-  Sums sums;
-  const double dy = 2.0 * b / in.ny;
-  for (int j = 0; j < in.ny; ++j) {
-    MarchStrip(in, sp, -1.0 + (j + 0.5) * (2.0 / in.ny), dy, &sums);
+  if (jacobian == nullptr) {
+    if (scale == 0.0) {  // no creepage: no traction, full adhesion
+      Flexibilities(in, r.coefficients, dc, &r.l1_m_per_pa, &r.l2_m_per_pa, &r.l3_m_per_pa);
+      return r;
+    }
+    Solve<double>(in, dc, scale, PressureShapeSum(in), &r, &r.fx_n, &r.fy_n, &r.mz_nm);
+  } else {
+    // At zero creepage every element is in adhesion (p = 0 ≤ bound): F = 0, adhesion
+    // fraction 1, and the creepage columns are the linear ones (zero if μN = 0).
+    Dual f[3];
+    Solve<Dual>(in, dc, scale == 0.0 ? 1.0 : scale, PressureShapeSum(in), &r, &f[0], &f[1],
+                &f[2]);
+    r.fx_n = f[0].v;
+    r.fy_n = f[1].v;
+    r.mz_nm = f[2].v;
+    for (int i = 0; i < 3; ++i) {
+      for (int k = 0; k < kNumFastsimVariables; ++k) jacobian->d[i][k] = f[i].d[k];
+    }
+    if (scale == 0.0) {
+      r.adhesion_fraction = 1.0;
+      if (!(in.friction_coefficient * in.normal_force_n > 0.0)) *jacobian = FastsimJacobian{};
+    }
   }
-  r.fx_n = sums.fx * scale;
-  r.fy_n = sums.fy * scale;
-  r.mz_nm = sums.mz * scale;
-  r.adhesion_fraction = sums.area > 0.0 ? sums.adhesion_area / sums.area : 1.0;
   if (!(std::isfinite(r.fx_n) && std::isfinite(r.fy_n) && std::isfinite(r.mz_nm))) {
     throw std::invalid_argument(
         "Fastsim: inputs outside the representable range (a non-finite force resulted)");

@@ -80,6 +80,11 @@ const std::array<KalkerTableRow, 10>& KalkerTableAOverBAtMostOne() { return kAOv
 const std::array<KalkerTableRow, 10>& KalkerTableBOverAAtMostOne() { return kBOverAAtMostOne; }
 
 KalkerCoefficients KalkerLinearCoefficients(double a_over_b, double poisson_ratio) {
+  return KalkerLinearCoefficients(a_over_b, poisson_ratio, nullptr);
+}
+
+KalkerCoefficients KalkerLinearCoefficients(double a_over_b, double poisson_ratio,
+                                            KalkerCoefficients* d_da_over_b) {
   CheckArguments(a_over_b, poisson_ratio);
   const std::array<KalkerTableRow, 10>& table =
       a_over_b <= 1.0 ? kAOverBAtMostOne : kBOverAAtMostOne;
@@ -99,6 +104,20 @@ KalkerCoefficients KalkerLinearCoefficients(double a_over_b, double poisson_rati
   int lower = std::clamp(static_cast<int>(std::floor(10.0 * g + 1e-12)) - 1, 0, 9);
   if (lower < 9 && g < table[lower].g) --lower;  // floor rounding just above a node
   lower = std::max(lower, 0);
+  if (d_da_over_b != nullptr) {
+    // Slope in g of the interval the value is computed on ([0.9, 1] at g = 1), times dg/d(a/b).
+    const int i0 = std::min(lower, 8);
+    const AtNu s0 = RowAtPoisson(table[i0], poisson_ratio);
+    const AtNu s1 = RowAtPoisson(table[i0 + 1], poisson_ratio);
+    const double dg = out.clamped ? 0.0 : a_over_b <= 1.0 ? 1.0 : -g * g;
+    const double k = dg / (table[i0 + 1].g - table[i0].g);
+    *d_da_over_b = KalkerCoefficients{};
+    d_da_over_b->c11 = (s1.c11 - s0.c11) * k;
+    d_da_over_b->c22 = (s1.c22 - s0.c22) * k;
+    d_da_over_b->c23 = (s1.c23 - s0.c23) * k;
+    d_da_over_b->c33 = (s1.c33 - s0.c33) * k;
+    d_da_over_b->clamped = out.clamped;
+  }
   if (lower == 9) {
     const AtNu v = RowAtPoisson(table[9], poisson_ratio);
     out.c11 = v.c11;

@@ -1,6 +1,8 @@
 #include "railfreq/contact/fastsim.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <stdexcept>
@@ -220,6 +222,252 @@ TEST(FastsimTest, PartialSlipConvergesToStripTheory) {
       const double ratio = -r.fx_n / (in.friction_coefficient * in.normal_force_n);
       const double error = std::abs(ratio / StripTheoryForceRatio(s) - 1.0);
       EXPECT_LE(error, 1.0 / (n * n)) << "s = " << s << ", n = " << n;
+    }
+  }
+}
+
+// ---- Jacobian (Fastsim(input, &jacobian)) -------------------------------------------------
+
+double& VariableOf(FastsimInput& in, int k) {
+  switch (k) {
+    case kFastsimXi: return in.xi;
+    case kFastsimEta: return in.eta;
+    case kFastsimPhi: return in.phi_per_m;
+    case kFastsimNormal: return in.normal_force_n;
+    case kFastsimA: return in.a_m;
+    default: return in.b_m;
+  }
+}
+
+// Central differences of Fastsim itself, step h_k = 1e-6 of the variable's scale (the
+// creepage scale S = max(|ξ|, |η|, |φ| max(a, b)) for ξ, η, φ; N, a, b themselves): the
+// truncation error is O(h²) ~ 1e-12 relative and the round-off ~ 1e-16/1e-6.
+FastsimJacobian CentralDifferences(const FastsimInput& in) {
+  const double lmax = std::max(in.a_m, in.b_m);
+  const double s = std::max({std::abs(in.xi), std::abs(in.eta), std::abs(in.phi_per_m) * lmax});
+  const double h[kNumFastsimVariables] = {1e-6 * s, 1e-6 * s, 1e-6 * s / lmax,
+                                          1e-6 * in.normal_force_n, 1e-6 * in.a_m,
+                                          1e-6 * in.b_m};
+  FastsimJacobian j;
+  for (int k = 0; k < kNumFastsimVariables; ++k) {
+    FastsimInput plus = in, minus = in;
+    VariableOf(plus, k) += h[k];
+    VariableOf(minus, k) -= h[k];
+    const FastsimResult rp = Fastsim(plus), rm = Fastsim(minus);
+    const double step = VariableOf(plus, k) - VariableOf(minus, k);  // as represented
+    j.d[0][k] = (rp.fx_n - rm.fx_n) / step;
+    j.d[1][k] = (rp.fy_n - rm.fy_n) / step;
+    j.d[2][k] = (rp.mz_nm - rm.mz_nm) / step;
+  }
+  return j;
+}
+
+// Worst |J_ik − FD_ik| / scale_k over the 18 entries, scale_k = max(|FD_xk|, |FD_yk|,
+// |FD_zk|/max(a, b)) (the Mz row compared in N·m / max(a, b)).
+double WorstRelativeDifference(const FastsimInput& in, const FastsimJacobian& j,
+                               const FastsimJacobian& fd, std::string* where) {
+  const double lmax = std::max(in.a_m, in.b_m);
+  double worst = 0.0;
+  for (int k = 0; k < kNumFastsimVariables; ++k) {
+    const double scale = std::max({std::abs(fd.d[0][k]), std::abs(fd.d[1][k]),
+                                   std::abs(fd.d[2][k]) / lmax});
+    for (int i = 0; i < 3; ++i) {
+      const double d = std::abs(j.d[i][k] - fd.d[i][k]) / (scale * (i == 2 ? lmax : 1.0));
+      if (!(d <= worst)) {
+        worst = d;
+        *where = "row " + std::to_string(i) + ", column " + std::to_string(k) + ": " +
+                 std::to_string(j.d[i][k]) + " vs " + std::to_string(fd.d[i][k]);
+      }
+    }
+  }
+  return worst;
+}
+
+FastsimInput Ellipse(double a, double b, double xi, double eta, double phi, int nx, int ny) {
+  FastsimInput in;
+  in.a_m = a;
+  in.b_m = b;
+  in.normal_force_n = 80e3;
+  in.friction_coefficient = 0.3;
+  in.shear_modulus_pa = 80e9;
+  in.poisson_ratio = 0.28;  // between the ν nodes
+  in.xi = xi;
+  in.eta = eta;
+  in.phi_per_m = phi;
+  in.nx = nx;
+  in.ny = ny;
+  return in;
+}
+
+// a/b from 0.31 to 2.9, none at a node of Kalker's table (where ∂C/∂(a/b) is one-sided).
+// The adhesion fraction and |F|/(μN) of each state are asserted so that the states stay
+// what they are meant to be. Measured worst difference: see kJacobianFdTol.
+constexpr double kJacobianFdTol = 1e-6;
+
+TEST(FastsimJacobianTest, AgreesWithCentralDifferencesOfFastsim) {
+  struct State {
+    const char* name;
+    FastsimInput in;
+    double adhesion_min, adhesion_max, force_ratio_min, force_ratio_max;
+  };
+  const std::vector<State> states = {
+      {"adhesion", Ellipse(5e-3, 6.5e-3, 2e-6, -1e-6, 1e-3, 20, 20), 1.0, 1.0, 0.0, 0.01},
+      {"partial slip", Ellipse(4e-3, 9e-3, 8e-4, 6e-4, 0.6, 20, 20), 0.2, 0.8, 0.4, 0.6},
+      {"partial slip odd grid", Ellipse(4e-3, 9e-3, 8e-4, 6e-4, 0.6, 17, 23), 0.2, 0.8, 0.4,
+       0.6},
+      {"near full sliding", Ellipse(7e-3, 4.4e-3, 8e-3, 4e-3, 0.2, 20, 20), 0.0, 0.05, 0.99,
+       1.0},
+      {"spin dominated", Ellipse(6.1e-3, 2.1e-3, 1e-4, -1e-4, 3.0, 20, 20), 0.05, 0.5, 0.3,
+       0.9},
+      {"slender a/b = 0.31", Ellipse(2.2e-3, 7.1e-3, -6e-4, 2e-4, -0.4, 20, 20), 0.5, 0.95,
+       0.05, 0.5},
+      {"nearly round", Ellipse(6e-3, 6.3e-3, 3e-4, -2e-4, 0.1, 20, 20), 0.5, 0.99, 0.05, 0.5},
+  };
+  for (const State& st : states) {
+    FastsimJacobian j;
+    const FastsimResult r = Fastsim(st.in, &j);
+    const double ratio = std::hypot(r.fx_n, r.fy_n) /
+                         (st.in.friction_coefficient * st.in.normal_force_n);
+    EXPECT_GE(r.adhesion_fraction, st.adhesion_min) << st.name;
+    EXPECT_LE(r.adhesion_fraction, st.adhesion_max) << st.name;
+    EXPECT_GE(ratio, st.force_ratio_min) << st.name;
+    EXPECT_LE(ratio, st.force_ratio_max) << st.name;
+    std::string where;
+    const double worst = WorstRelativeDifference(st.in, j, CentralDifferences(st.in), &where);
+    EXPECT_LE(worst, kJacobianFdTol) << st.name << ": " << where;
+    std::printf("[ %s ] worst relative difference %.2e (%s)\n", st.name, worst, where.c_str());
+  }
+}
+
+// Fastsim before the Jacobian was added, at Ellipse(5e-3, 4e-3, 1.5e-3, −0.8e-3, 0.7, 20, 23)
+// with N = 90 kN, ν = 0.27 (printed with %.17g).
+constexpr double kPreviousFx = -7984.0743267659736;
+constexpr double kPreviousFy = -4151.3460581662694;
+constexpr double kPreviousMz = -18.837623639586749;
+
+// The forces do not depend on whether the Jacobian is requested (bit for bit), at the
+// states of the tests above; and a null Jacobian is the plain call.
+TEST(FastsimJacobianTest, SameForcesWithAndWithoutJacobian) {
+  std::vector<FastsimInput> inputs;
+  for (int n : {1, 5, 20, 60}) {
+    FastsimInput in = Circle(n);
+    in.xi = 1e-6;
+    inputs.push_back(in);
+    in.xi = 0.1;
+    in.eta = 0.05;
+    inputs.push_back(in);
+    in.xi = 2e-3;
+    in.eta = 1e-3;
+    in.phi_per_m = 0.5;
+    inputs.push_back(in);
+    in.b_m = 4e-3;
+    in.xi = 1.5e-3;
+    in.eta = -0.8e-3;
+    in.phi_per_m = 0.7;
+    inputs.push_back(in);
+  }
+  inputs.push_back(Circle(10));  // no creepage
+  for (const FastsimInput& in : inputs) {
+    FastsimJacobian j;
+    const FastsimResult plain = Fastsim(in);
+    const FastsimResult null_jacobian = Fastsim(in, nullptr);
+    const FastsimResult with = Fastsim(in, &j);
+    for (const FastsimResult* r : {&null_jacobian, &with}) {
+      EXPECT_EQ(r->fx_n, plain.fx_n);
+      EXPECT_EQ(r->fy_n, plain.fy_n);
+      EXPECT_EQ(r->mz_nm, plain.mz_nm);
+      EXPECT_EQ(r->adhesion_fraction, plain.adhesion_fraction);
+      EXPECT_EQ(r->l1_m_per_pa, plain.l1_m_per_pa);
+      EXPECT_EQ(r->l2_m_per_pa, plain.l2_m_per_pa);
+      EXPECT_EQ(r->l3_m_per_pa, plain.l3_m_per_pa);
+    }
+  }
+  // The values of the implementation before the Jacobian was added (a regression check, to
+  // round-off so that it does not depend on the compiler's floating-point contraction).
+  FastsimInput in = Ellipse(5e-3, 4e-3, 1.5e-3, -0.8e-3, 0.7, 20, 23);
+  in.normal_force_n = 90e3;
+  in.poisson_ratio = 0.27;
+  FastsimJacobian j;
+  const FastsimResult r = Fastsim(in, &j);
+  EXPECT_TRUE(CompareRelative(r.fx_n, kPreviousFx, 1e-14));
+  EXPECT_TRUE(CompareRelative(r.fy_n, kPreviousFy, 1e-14));
+  EXPECT_TRUE(CompareRelative(r.mz_nm, kPreviousMz, 1e-14));
+}
+
+// Linear limit (full adhesion): F is linear in the creepages, so the derivatives are the
+// creep coefficients of the grid: ∂Fx/∂ξ = −G a b C11 (1 + 1/(2ny²)) and ∂Fy/∂η =
+// −G a b C22 (1 + 1/(2ny²)) exactly (file comment of fastsim.h), ∂Fy/∂φ → −G (ab)^{3/2} C23
+// as O(1/n²) (asserted: |∂Fy/∂φ / (−f23) − 1| ≤ 1/n², measured n²·error ≈ 0.3).
+// Also at zero creepage (the linear columns, F = 0).
+TEST(FastsimJacobianTest, LinearLimitGivesKalkersCoefficients) {
+  for (int n : {20, 40, 80}) {
+    FastsimInput in = Circle(n);
+    const double g = in.shear_modulus_pa, ab = Ab(in);
+    const double grid = 1.0 + 0.5 / (n * n);
+    for (double creepage : {0.0, 1e-7}) {
+      in.xi = creepage;
+      in.eta = -0.5 * creepage;
+      in.phi_per_m = 0.3 * creepage / in.a_m;
+      FastsimJacobian j;
+      const FastsimResult r = Fastsim(in, &j);
+      ASSERT_EQ(r.adhesion_fraction, 1.0);
+      const KalkerCoefficients& c = r.coefficients;
+      EXPECT_TRUE(CompareRelative(j.d[0][kFastsimXi], -g * ab * c.c11 * grid, kSumTol)) << n;
+      EXPECT_TRUE(CompareRelative(j.d[1][kFastsimEta], -g * ab * c.c22 * grid, kSumTol)) << n;
+      const double f23 = g * std::pow(ab, 1.5) * c.c23;
+      EXPECT_LE(std::abs(j.d[1][kFastsimPhi] / -f23 - 1.0), 1.0 / (n * n)) << n;
+      // By symmetry ξ does not couple to Fy, Mz and η, φ not to Fx.
+      EXPECT_LE(std::abs(j.d[0][kFastsimEta]), kSumTol * std::abs(j.d[1][kFastsimEta]));
+      EXPECT_LE(std::abs(j.d[1][kFastsimXi]), kSumTol * std::abs(j.d[0][kFastsimXi]));
+      // Linearity: F = J (ξ, η, φ).
+      const double fy = j.d[1][kFastsimEta] * in.eta + j.d[1][kFastsimPhi] * in.phi_per_m;
+      EXPECT_NEAR(r.fy_n, fy, kSumTol * std::abs(j.d[1][kFastsimEta]) * creepage);
+      // N does not enter in adhesion; a, b do (through f11 ∝ a b C11(a/b)).
+      EXPECT_EQ(j.d[0][kFastsimNormal], 0.0);
+      if (creepage == 0.0) {
+        EXPECT_EQ(r.fx_n, 0.0);
+        EXPECT_EQ(j.d[0][kFastsimA], 0.0);
+      }
+    }
+  }
+  // Unloaded at zero creepage: F ≡ 0 near there, the Jacobian is 0.
+  FastsimInput in = Circle(10);
+  in.normal_force_n = 0.0;
+  FastsimJacobian j;
+  Fastsim(in, &j);
+  for (const auto& row : j.d) {
+    for (double v : row) EXPECT_EQ(v, 0.0);
+  }
+}
+
+// Full sliding without spin: every element slides in the direction u = (ξ/L1, η/L2), so
+// F = −μN u/|u|: ∂|F|/∂N = μ, and the creepage derivatives are tangent to the circle,
+// ∂F/∂ξ = −μN (I − ûûᵀ) e_x/(L1 |u|), ∂F/∂η = −μN (I − ûûᵀ) e_y/(L2 |u|).
+TEST(FastsimJacobianTest, FullSlidingDerivativesAreOnTheFrictionCircle) {
+  for (int n : {5, 20, 40}) {
+    FastsimInput in = Ellipse(5e-3, 7.3e-3, 0.1, -0.04, 0.0, n, n);
+    FastsimJacobian j;
+    const FastsimResult r = Fastsim(in, &j);
+    ASSERT_EQ(r.adhesion_fraction, 0.0);
+    const double mu = in.friction_coefficient, mu_n = mu * in.normal_force_n;
+    const double f = std::hypot(r.fx_n, r.fy_n);
+    EXPECT_TRUE(CompareRelative(f, mu_n, kSumTol));
+    const double df_dn = (r.fx_n * j.d[0][kFastsimNormal] + r.fy_n * j.d[1][kFastsimNormal]) / f;
+    EXPECT_TRUE(CompareRelative(df_dn, mu, kSumTol)) << n;
+    const double ux = in.xi / r.l1_m_per_pa, uy = in.eta / r.l2_m_per_pa;
+    const double u = std::hypot(ux, uy), hx = ux / u, hy = uy / u;
+    // (I − ûûᵀ) e_x = (hy², −hx hy), (I − ûûᵀ) e_y = (−hx hy, hx²).
+    const double kx = -mu_n / (r.l1_m_per_pa * u), ky = -mu_n / (r.l2_m_per_pa * u);
+    const double scale = std::abs(kx);
+    EXPECT_NEAR(j.d[0][kFastsimXi], kx * hy * hy, kSumTol * scale) << n;
+    EXPECT_NEAR(j.d[1][kFastsimXi], -kx * hx * hy, kSumTol * scale) << n;
+    EXPECT_NEAR(j.d[0][kFastsimEta], -ky * hx * hy, kSumTol * scale) << n;
+    EXPECT_NEAR(j.d[1][kFastsimEta], ky * hx * hx, kSumTol * scale) << n;
+    // Radial components vanish: F · ∂F/∂ξ = F · ∂F/∂η = 0.
+    for (int k : {kFastsimXi, kFastsimEta, kFastsimPhi}) {
+      const double radial = (r.fx_n * j.d[0][k] + r.fy_n * j.d[1][k]) / f;
+      const double size = std::hypot(j.d[0][k], j.d[1][k]);
+      EXPECT_LE(std::abs(radial), kSumTol * size) << n << " " << k;
     }
   }
 }

@@ -74,10 +74,55 @@ struct FastsimResult {
   KalkerCoefficients coefficients;  ///< C11 … C33 used (clamped flag as in kalker.h)
 };
 
-/// FASTSIM (see the file comment).
+/// FASTSIM (see the file comment); the same as Fastsim(input, nullptr).
 /// @throws std::invalid_argument naming the field if a value is not finite or out of range,
 ///         a grid size is outside 1 … kFastsimMaxGrid, a/b is not finite, or φ·max(a, b)
 ///         overflows.
 FastsimResult Fastsim(const FastsimInput& input);
+
+/// The inputs FastsimJacobian differentiates with respect to: ξ, η, φ (1/m), N (N), a, b (m).
+enum FastsimVariable : int {
+  kFastsimXi,
+  kFastsimEta,
+  kFastsimPhi,
+  kFastsimNormal,
+  kFastsimA,
+  kFastsimB,
+  kNumFastsimVariables
+};
+
+/// ∂(Fx, Fy, Mz)/∂(ξ, η, φ, N, a, b): rows fx, fy, mz; columns in the order of
+/// FastsimVariable; units N (or N·m for mz) per unit of the variable.
+struct FastsimJacobian {
+  double d[3][kNumFastsimVariables] = {};
+};
+
+/// FASTSIM and, if `jacobian` is not null, the exact derivatives of its result on the same
+/// grid, by forward-mode differentiation (a dual number with six derivatives) through the
+/// one marching loop; the forces are the same bit for bit with and without the Jacobian.
+/// The derivatives pass through
+///   - C_ij(a/b): ∂C/∂(a/b) of the interpolant of KalkerLinearCoefficients (exact: linear
+///     in g between table rows; kalker.h), ∂(a/b)/∂a = 1/b, ∂(a/b)/∂b = −a/b²;
+///   - L1 = 8a/(3 G C11), L2 = 8a/(3 G C22), L3 = π a √(a/b)/(4 G C23) on a, b;
+///   - the strips: y_j = t_j b, a(y_j) = a √(1 − t_j²), x_k = s_k a(y_j), ΔA = Δx Δy with
+///     Δx = 2a(y_j)/nx, Δy = 2b/ny (t_j, s_k fixed grid fractions);
+///   - p_s = N / Σ(1 − x²/a² − y²/b²)ΔA, the sum being a b times a grid constant, so
+///     ∂p_s/∂N = p_s/N, ∂p_s/∂a = −p_s/a, ∂p_s/∂b = −p_s/b; bound g = μ p_s (1 − s_k²)(1 − t_j²);
+///   - adhesion: p(x_k) = p(x_{k−1}) − (x_{k−1} − x_k) (rigid-slip gradient), linear in the
+///     creepages, 1/L and the geometry;
+///   - sliding, |p| > g: p ← g p/|p|, ∂(g p/|p|) = (g/|p|)(I − p̂ p̂ᵀ) ∂p + p̂ ∂g
+///     (p̂ = p/|p|, the traction of the previous elements entering through ∂p);
+///   - F = Σ p ΔA, Mz = Σ (x p_y − y p_x) ΔA.
+/// The internal creepage scale S (ScaledProblem in fastsim.cc) leaves the forces unchanged
+/// and carries no derivative. FASTSIM's result is piecewise smooth: where a change of a
+/// variable moves an element between adhesion and sliding (|p| = g at that element), the
+/// result is continuous with a kink, and the derivative returned is that of the side the
+/// element is on (sliding only if |p| > g strictly), i.e. one-sided. Likewise at the nodes
+/// of Kalker's table in a/b (a/b = 1 included; kalker.h says which side) and where a/b is
+/// clamped (derivative 0 in a/b beyond the table). At zero creepage the creepage columns are
+/// the linear ones (all elements in adhesion) and the N, a, b columns are 0; with μN = 0 the
+/// whole Jacobian is 0 at zero creepage.
+/// @throws std::invalid_argument as Fastsim(input).
+FastsimResult Fastsim(const FastsimInput& input, FastsimJacobian* jacobian);
 
 }  // namespace railfreq::contact

@@ -62,6 +62,17 @@ const std::array<KalkerTableRow, 10>& KalkerTableBOverAAtMostOne();
 /// @throws std::invalid_argument if a/b is not positive and finite or ν is outside [0, 0.5].
 KalkerCoefficients KalkerLinearCoefficients(double a_over_b, double poisson_ratio);
 
+/// As above, and if `d_da_over_b` is not null the exact derivative of that interpolant,
+/// ∂C_ij/∂(a/b) (c11 … c33; `clamped` copied): linear in g between the tabulated g, so
+///   ∂C/∂(a/b) = (C(g_{i+1}) − C(g_i)) / (g_{i+1} − g_i) · dg/d(a/b),
+///   dg/d(a/b) = 1 (a/b ≤ 1, g = a/b) or −g² (a/b > 1, g = b/a),
+/// and 0 when clamped. The interpolant is only continuous at the nodes g = 0.1, …, 1.0: there
+/// the derivative returned is that of the interval [g_i, g_{i+1}] the value is computed on,
+/// i.e. the side of larger g, and at a/b = 1 that of [0.9, 1] on the a/b ≤ 1 branch (the
+/// derivative for a/b → 1 from below).
+KalkerCoefficients KalkerLinearCoefficients(double a_over_b, double poisson_ratio,
+                                            KalkerCoefficients* d_da_over_b);
+
 /// Kalker's asymptotes for a slender ellipse, g = min(a/b, b/a) → 0 (Kalker 1990, App. E,
 /// as in CONTACT linrol), Λ = ln(16/g²):
 ///   a/b → 0:  C11 = π²/(4(1 − ν)),  C22 = π²/4,
