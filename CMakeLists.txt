@@ -184,6 +184,10 @@ if(RAILFREQ_BUILD_BENCH)
   # One timed run of the FE track per process (bench/track_fe_scaling.sh: peak RSS per size).
   add_executable(railfreq_track_fe_scaling ${PROJECT_SOURCE_DIR}/bench/track_fe_scaling.cc)
   target_link_libraries(railfreq_track_fe_scaling PRIVATE railfreq::railfreq)
+  # FASTSIM's exact Jacobian against 13 plain calls of central differences (ratio printed).
+  add_executable(railfreq_fastsim_jacobian_bench
+                 ${PROJECT_SOURCE_DIR}/bench/fastsim_jacobian_bench.cc)
+  target_link_libraries(railfreq_fastsim_jacobian_bench PRIVATE railfreq::railfreq)
 endif()
 
 # --- libFuzzer targets (fuzz/; README "Fuzzing and sanitizers") ------------------------------

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include <Eigen/Core>
+#include <unsupported/Eigen/AutoDiff>
 #include <fmt/format.h>
 
 namespace railfreq::contact {
@@ -82,80 +84,24 @@ double PressureShapeSum(const FastsimInput& in) {
   return sum;
 }
 
-/// Forward-mode dual number: a value and its derivatives with respect to the six
-/// FastsimVariable inputs. The value is computed by the same operations as with double, so
-/// the forces do not depend on whether the Jacobian is requested.
-struct Dual {
-  double v = 0.0;
-  double d[kNumFastsimVariables] = {};
-  Dual() = default;
-  Dual(double value) : v(value) {}  // NOLINT: a constant, implicit like a double
-  static Dual Variable(double value, int index, double seed = 1.0) {
-    Dual x(value);
-    x.d[index] = seed;
-    return x;
-  }
-  Dual& operator-=(const Dual& y) {
-    v -= y.v;
-    for (int i = 0; i < kNumFastsimVariables; ++i) d[i] -= y.d[i];
-    return *this;
-  }
-  Dual& operator+=(const Dual& y) {
-    v += y.v;
-    for (int i = 0; i < kNumFastsimVariables; ++i) d[i] += y.d[i];
-    return *this;
-  }
-  Dual& operator*=(const Dual& y) {
-    for (int i = 0; i < kNumFastsimVariables; ++i) d[i] = d[i] * y.v + v * y.d[i];
-    v *= y.v;
-    return *this;
-  }
-};
+/// Forward mode: a value and its derivatives with respect to the six FastsimVariable inputs.
+/// Its value is computed by the same operations as with double, so the forces do not depend
+/// on whether the Jacobian is requested. (Measured at 20 × 20 against hand-written dual
+/// numbers: with double[6] derivatives 5.4 times slower at -O2 and 1.06 at -O3, with an
+/// Eigen::Array<double, 6, 1> 1.4 and 1.1 times slower.)
+using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, kNumFastsimVariables, 1>>;
 
-inline Dual operator+(Dual x, const Dual& y) { return x += y; }
-inline Dual operator-(Dual x, const Dual& y) { return x -= y; }
-inline Dual operator*(Dual x, const Dual& y) { return x *= y; }
-inline Dual operator*(double x, Dual y) {
-  y.v = x * y.v;
-  for (double& di : y.d) di *= x;
-  return y;
-}
-inline Dual operator*(Dual x, double y) {
-  x.v = x.v * y;
-  for (double& di : x.d) di *= y;
-  return x;
-}
-inline Dual operator/(const Dual& x, const Dual& y) {
-  Dual q(x.v / y.v);
-  const double inv = 1.0 / y.v;
-  for (int i = 0; i < kNumFastsimVariables; ++i) q.d[i] = (x.d[i] - q.v * y.d[i]) * inv;
-  return q;
-}
-inline Dual operator/(const Dual& x, double y) {
-  Dual q(x.v / y);
-  for (int i = 0; i < kNumFastsimVariables; ++i) q.d[i] = x.d[i] / y;
-  return q;
-}
-inline Dual operator/(double x, const Dual& y) { return Dual(x) / y; }
-inline Dual sqrt(const Dual& x) {
-  Dual r(std::sqrt(x.v));
-  const double k = r.v > 0.0 ? 0.5 / r.v : 0.0;
-  for (int i = 0; i < kNumFastsimVariables; ++i) r.d[i] = k * x.d[i];
-  return r;
-}
-/// |(x, y)| by std::hypot; derivative (x dx + y dy)/|(x, y)| (0 at the origin, where it is
-/// not used: the projection needs |p| > bound ≥ 0).
-inline Dual hypot(const Dual& x, const Dual& y) {
-  Dual r(std::hypot(x.v, y.v));
-  if (r.v > 0.0) {
-    const double cx = x.v / r.v, cy = y.v / r.v;
-    for (int i = 0; i < kNumFastsimVariables; ++i) r.d[i] = cx * x.d[i] + cy * y.d[i];
-  }
-  return r;
+/// |(x, y)| by std::hypot; for Dual the derivative (x dx + y dy)/|(x, y)|, 0 at the origin,
+/// where it is not used (the projection needs |p| > bound ≥ 0).
+double Norm(double x, double y) { return std::hypot(x, y); }
+Dual Norm(const Dual& x, const Dual& y) {
+  const double r = std::hypot(x.value(), y.value());
+  if (!(r > 0.0)) return Dual(r, Dual::DerType::Zero());
+  return Dual(r, (x.value() / r) * x.derivatives() + (y.value() / r) * y.derivatives());
 }
 
-inline double Value(double x) { return x; }
-inline double Value(const Dual& x) { return x.v; }
+double Value(double x) { return x; }
+double Value(const Dual& x) { return x.value(); }
 
 /// Creepages divided by the scale `scale` (so that the marched tractions cannot overflow),
 /// and the traction bound factor μ p_s / scale. The forces are homogeneous of degree 0 in S
@@ -178,8 +124,6 @@ struct Sums {
 template <typename T>
 void MarchStrip(const FastsimInput& in, const ScaledProblem<T>& sp, const T& a_m,
                 const T& b_m, double t, const T& dy, Sums<T>* sums) {
-  using std::hypot;
-  using std::sqrt;
   const T y = t * b_m;
   const double c = std::max(0.0, 1.0 - t * t);
   const T half = a_m * std::sqrt(c);
@@ -197,7 +141,7 @@ void MarchStrip(const FastsimInput& in, const ScaledProblem<T>& sp, const T& a_m
     px -= step * gx;
     py -= step * (gy + sp.phi * x_mid * sp.inv_l3);
     const T g = sp.bound * c * (1.0 - s * s);
-    const T norm = hypot(px, py);
+    const T norm = Norm(px, py);
     if (Value(norm) > Value(g)) {
       const T ratio = g / norm;
       px *= ratio;
@@ -220,9 +164,9 @@ template <>
 double CoefficientOf<double>(double c, double, double, double) { return c; }
 template <>
 Dual CoefficientOf<Dual>(double c, double dc, double a, double b) {
-  Dual r(c);
-  r.d[kFastsimA] = dc / b;            // ∂(a/b)/∂a = 1/b
-  r.d[kFastsimB] = -dc * a / (b * b);  // ∂(a/b)/∂b = −a/b²
+  Dual r(c, Dual::DerType::Zero());
+  r.derivatives()[kFastsimA] = dc / b;            // ∂(a/b)/∂a = 1/b
+  r.derivatives()[kFastsimB] = -dc * a / (b * b);  // ∂(a/b)/∂b = −a/b²
   return r;
 }
 
@@ -230,7 +174,9 @@ Dual CoefficientOf<Dual>(double c, double dc, double a, double b) {
 template <typename T>
 T Input(double value, FastsimVariable) { return value; }
 template <>
-Dual Input<Dual>(double value, FastsimVariable v) { return Dual::Variable(value, v); }
+Dual Input<Dual>(double value, FastsimVariable v) {
+  return Dual(value, kNumFastsimVariables, v);  // derivative 1 in column v
+}
 
 /// L1, L2, L3 (m/Pa; header) from C_ij(a/b) with ∂C_ij/∂(a/b) `dc`.
 template <typename T>
@@ -270,8 +216,8 @@ void Solve(const FastsimInput& in, const KalkerCoefficients& dc, double scale,
   // The shape sum is a b times a constant of the grid: ∂/∂a = sum/a, ∂/∂b = sum/b.
   T sum = shape_sum;
   if constexpr (std::is_same_v<T, Dual>) {
-    sum.d[kFastsimA] = shape_sum / in.a_m;
-    sum.d[kFastsimB] = shape_sum / in.b_m;
+    sum.derivatives()[kFastsimA] = shape_sum / in.a_m;
+    sum.derivatives()[kFastsimB] = shape_sum / in.b_m;
   }
   const T p_s = Input<T>(in.normal_force_n, kFastsimNormal) / sum;
   sp.bound = in.friction_coefficient * p_s / scale;
@@ -318,11 +264,11 @@ FastsimResult Fastsim(const FastsimInput& in, FastsimJacobian* jacobian) {
     Dual f[3];
     Solve<Dual>(in, dc, scale == 0.0 ? 1.0 : scale, PressureShapeSum(in), &r, &f[0], &f[1],
                 &f[2]);
-    r.fx_n = f[0].v;
-    r.fy_n = f[1].v;
-    r.mz_nm = f[2].v;
+    r.fx_n = f[0].value();
+    r.fy_n = f[1].value();
+    r.mz_nm = f[2].value();
     for (int i = 0; i < 3; ++i) {
-      for (int k = 0; k < kNumFastsimVariables; ++k) jacobian->d[i][k] = f[i].d[k];
+      for (int k = 0; k < kNumFastsimVariables; ++k) jacobian->d[i][k] = f[i].derivatives()[k];
     }
     if (scale == 0.0) {
       r.adhesion_fraction = 1.0;

@@ -397,7 +397,8 @@ TEST(FastsimJacobianTest, SameForcesWithAndWithoutJacobian) {
 // Linear limit (full adhesion): F is linear in the creepages, so the derivatives are the
 // creep coefficients of the grid: ∂Fx/∂ξ = −G a b C11 (1 + 1/(2ny²)) and ∂Fy/∂η =
 // −G a b C22 (1 + 1/(2ny²)) exactly (file comment of fastsim.h), ∂Fy/∂φ → −G (ab)^{3/2} C23
-// as O(1/n²) (asserted: |∂Fy/∂φ / (−f23) − 1| ≤ 1/n², measured n²·error ≈ 0.3).
+// as O(1/n²) (asserted: |∂Fy/∂φ / (−f23) − 1| ≤ 1/n²; measured n²·(ratio − 1) = 0.60 at
+// n = 20, 0.55 at n = 80).
 // Also at zero creepage (the linear columns, F = 0).
 TEST(FastsimJacobianTest, LinearLimitGivesKalkersCoefficients) {
   for (int n : {20, 40, 80}) {

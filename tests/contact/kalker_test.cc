@@ -169,6 +169,45 @@ TEST(KalkerTest, ClampsOutsideTheTableWithFlag) {
   EXPECT_FALSE(edge_hi.clamped);
 }
 
+// ∂C/∂(a/b) of the interpolant: inside a table interval the interpolant is linear in g (so
+// in a/b for a/b ≤ 1, in b/a above), and a difference with a step of 1e-7 of a/b agrees to
+// round-off (~1e-9 relative; the O(h) curvature of b/a on a/b > 1 is ~1e-7 relative in a
+// one-sided difference). At a node the derivative is that of the larger-g interval, i.e. a
+// one-sided difference towards larger g: towards larger a/b on a/b < 1, smaller a/b on
+// a/b > 1 and at a/b = 1. Clamped: 0.
+TEST(KalkerTest, DerivativeInAOverBIsThatOfTheInterpolant) {
+  const double nu = 0.3;
+  // (C(q + h) − C(q − h'))/(h + h') with h' = h (central) or h' = 0 (one-sided, h of any sign).
+  auto expect_slope = [nu](double q, double h, bool central) {
+    KalkerCoefficients d;
+    const KalkerCoefficients c = KalkerLinearCoefficients(q, nu, &d);
+    const KalkerCoefficients plain = KalkerLinearCoefficients(q, nu);
+    EXPECT_EQ(c.c11, plain.c11);
+    EXPECT_EQ(c.c33, plain.c33);
+    EXPECT_FALSE(d.clamped);
+    const double back = central ? h : 0.0;
+    const std::array<double, 4> dv = AsArray(d);
+    const std::array<double, 4> pv = AsArray(KalkerLinearCoefficients(q + h, nu));
+    const std::array<double, 4> mv = AsArray(KalkerLinearCoefficients(q - back, nu));
+    for (int i = 0; i < 4; ++i) {
+      const double fd = (pv[i] - mv[i]) / (h + back);
+      EXPECT_NEAR(dv[i], fd, 1e-6 * std::abs(fd)) << "a/b = " << q << ", coefficient " << i;
+      EXPECT_NE(dv[i], 0.0);
+    }
+  };
+  for (double q : {0.13, 0.37, 0.55, 0.96, 1.04, 1.6, 2.9, 7.3}) expect_slope(q, 1e-7 * q, true);
+  expect_slope(0.5, 1e-7, false);    // g = 0.5 on [0.5, 0.6]
+  expect_slope(1.0, -1e-7, false);   // [0.9, 1] of a/b ≤ 1
+  expect_slope(2.0, -2e-7, false);   // g = b/a = 0.5 on [0.5, 0.6]
+  for (double q : {0.05, 25.0}) {
+    KalkerCoefficients d;
+    EXPECT_TRUE(KalkerLinearCoefficients(q, nu, &d).clamped);
+    EXPECT_EQ(d.c11, 0.0);
+    EXPECT_EQ(d.c23, 0.0);
+    EXPECT_TRUE(d.clamped);
+  }
+}
+
 TEST(KalkerTest, C11AgreesWithContactExactTheoryAtSmallCreepage) {
   // eve70a/CONTACT examples/tractcurv.ref_out, case 1: Kalker's exact theory solved
   // numerically (1384 elements in contact) for a = 6.304 mm, b = 12.61 mm, G = 82000 N/mm²,
