@@ -301,7 +301,10 @@ FastsimInput Ellipse(double a, double b, double xi, double eta, double phi, int 
 
 // a/b from 0.31 to 2.9, none at a node of Kalker's table (where ∂C/∂(a/b) is one-sided).
 // The adhesion fraction and |F|/(μN) of each state are asserted so that the states stay
-// what they are meant to be. Measured worst difference: see kJacobianFdTol.
+// what they are meant to be. An element switching between adhesion and sliding within ±h
+// would show as an error of up to half the change of its contribution's slope (of the order
+// of 1/(nx ny) of the column scale); none does at these states. Measured worst differences (the
+// test prints them): 2.5e-8 (near full sliding, ∂Fx/∂a), ≤ 4e-9 at the other states.
 constexpr double kJacobianFdTol = 1e-6;
 
 TEST(FastsimJacobianTest, AgreesWithCentralDifferencesOfFastsim) {

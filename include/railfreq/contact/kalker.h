@@ -66,7 +66,7 @@ KalkerCoefficients KalkerLinearCoefficients(double a_over_b, double poisson_rati
 /// ∂C_ij/∂(a/b) (c11 … c33; `clamped` copied): linear in g between the tabulated g, so
 ///   ∂C/∂(a/b) = (C(g_{i+1}) − C(g_i)) / (g_{i+1} − g_i) · dg/d(a/b),
 ///   dg/d(a/b) = 1 (a/b ≤ 1, g = a/b) or −g² (a/b > 1, g = b/a),
-/// and 0 when clamped. The interpolant is only continuous at the nodes g = 0.1, …, 1.0: there
+/// and 0 when clamped. At the nodes g = 0.1, …, 1.0 the interpolant has a kink: there
 /// the derivative returned is that of the interval [g_i, g_{i+1}] the value is computed on,
 /// i.e. the side of larger g, and at a/b = 1 that of [0.9, 1] on the a/b ≤ 1 branch (the
 /// derivative for a/b → 1 from below).
