@@ -26,7 +26,7 @@ namespace {
 struct CurvingArgs {
   std::string deck, out_dir, radius, speed;
   double cant_m = 0.0, mu = 0.4, rail_distance = 1.5;
-  std::string creep_law = "she";
+  std::string creep_law = "fastsim";
   bool cant_given = false, rail_distance_given = false;
 };
 
@@ -130,7 +130,7 @@ int CurvingCommand(int argc, char** argv) {
       ->each([&](const std::string&) { args.cant_given = true; });
   app.add_option("--speed", args.speed, "speed(s): 4.4 (m/s), 16km/h, a list v1,v2,...; default the deck's SPEED");
   app.add_option("--mu", args.mu, "wheel-rail friction coefficient (default 0.4)")->check(FiniteRange(0.01, 1.5));
-  app.add_option("--creep-law", args.creep_law, "she (Shen-Hedrick-Elkins, default), fastsim (Kalker's FASTSIM) or polach (Polach 1999)")
+  app.add_option("--creep-law", args.creep_law, "fastsim (Kalker's FASTSIM with spin, default), she (Shen-Hedrick-Elkins) or polach (Polach 1999)")
       ->check(CLI::IsMember({"she", "fastsim", "polach"}));
   app.add_option("--rail-distance", args.rail_distance, "distance 2b over which the cant is measured (m, default 1.5)")
       ->check(FiniteRange(0.5, 3.0))

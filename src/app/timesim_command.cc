@@ -34,7 +34,7 @@ struct TimesimArgs {
   std::vector<std::string> initial;
   bool compare_decay = false, linear_contact = false, compare_psd = false;
   double mu = 0.4;
-  std::string creep_law = "she";
+  std::string creep_law = "fastsim";
   bool critical_ramp = false, no_gravity = false;
   std::string ramp_speeds, ramp_signal, ramp_only, critical_range, method = "bdf";
   std::optional<double> ramp_rate, ramp_hold;
@@ -72,8 +72,8 @@ void AddOptions(CLI::App& app, TimesimArgs* a) {
   app.add_option("--mu", a->mu, "wheel-rail friction coefficient of the nonlinear contact (default 0.4)")
       ->check(FiniteRange(0.01, 1.5));
   app.add_option("--creep-law", a->creep_law,
-                 "creep law of the nonlinear contact: she (Shen-Hedrick-Elkins, default), fastsim (Kalker's "
-                 "FASTSIM) or polach (Polach 1999)")
+                 "creep law of the nonlinear contact: fastsim (Kalker's FASTSIM with spin, default), she "
+                 "(Shen-Hedrick-Elkins) or polach (Polach 1999)")
       ->check(CLI::IsMember({"she", "fastsim", "polach"}));
   app.add_flag("--critical-ramp", a->critical_ramp,
                "nonlinear critical speed by ramping speed down from a hunting limit cycle and up from a "

@@ -256,8 +256,8 @@ ContactTableSample ContactLookupTable::Evaluate(double y_m) const {
     w->track_z_m = value(ch(kTrackZ), &unused);
     w->wheel_curvature_per_m = value(ch(kWheelCurv), &unused);
     w->rail_curvature_per_m = value(ch(kRailCurv), &unused);
-    w->hertz_a_m = value(ch(kA), &unused);
-    w->hertz_b_m = value(ch(kB), &unused);
+    w->hertz_a_m = value(ch(kA), &w->d_hertz_a_dy);
+    w->hertz_b_m = value(ch(kB), &w->d_hertz_b_dy);
     w->creep.f11_n = value(ch(kF11), &w->d_creep_dy.f11_n);
     w->creep.f22_n = value(ch(kF22), &w->d_creep_dy.f22_n);
     w->creep.f23_nm = value(ch(kF23), &w->d_creep_dy.f23_nm);

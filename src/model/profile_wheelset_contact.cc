@@ -180,6 +180,34 @@ void FastsimForces(const Constants& c, const contact::WheelTableSample& t, doubl
   *mn = r.mz_nm;
 }
 
+// FASTSIM for Ad: the forces at the values and their exact derivatives (fastsim.h's
+// Jacobian) chained through ξ, η, ϕ, N and the ellipse a, b = a_ref(y_r), b_ref(y_r) ·
+// (N/N_ref)^{1/3}.
+void FastsimForces(const Constants& c, const contact::WheelTableSample& t, const Ad& y_r, const Ad& normal,
+                   const Ad& xi, const Ad& eta, const Ad& phi, Ad* fx, Ad* ft, Ad* mn, Ad* saturation) {
+  contact::FastsimInput in =
+      CreepLawInput<contact::FastsimInput>(c, t, normal.value(), xi.value(), eta.value(), phi.value());
+  in.nx = in.ny = c.p.fastsim_grid;
+  contact::FastsimJacobian jac;
+  const contact::FastsimResult r = contact::Fastsim(in, &jac);
+  const double scale = std::cbrt(normal.value() / c.table.reference_normal_load_n());
+  // a = a_ref(y_r) s(N), s = (N/N_ref)^{1/3}: ∂a = s a_ref' ∂y_r + a/(3N) ∂N.
+  const Gradient da = scale * t.d_hertz_a_dy * y_r.derivatives() + in.a_m / (3.0 * normal.value()) * normal.derivatives();
+  const Gradient db = scale * t.d_hertz_b_dy * y_r.derivatives() + in.b_m / (3.0 * normal.value()) * normal.derivatives();
+  auto row = [&](int i, double value) {
+    const double* d = jac.d[i];
+    return Ad(value, Gradient(d[contact::kFastsimXi] * xi.derivatives() + d[contact::kFastsimEta] * eta.derivatives() +
+                              d[contact::kFastsimPhi] * phi.derivatives() +
+                              d[contact::kFastsimNormal] * normal.derivatives() + d[contact::kFastsimA] * da +
+                              d[contact::kFastsimB] * db));
+  };
+  const double linear = std::hypot(fx->value(), ft->value());
+  *saturation = Ad(linear > 0.0 ? std::hypot(r.fx_n, r.fy_n) / linear : 1.0);
+  *fx = row(0, r.fx_n);
+  *ft = row(1, r.fy_n);
+  *mn = row(2, r.mz_nm);
+}
+
 // Polach's method (contact/polach.h, the 1999 method: k_A = k_S = 1, constant μ) in place of
 // the linear forces of one wheel, on CreepLawInput. Polach gives no spin moment: M_n is the
 // linear one times *saturation = |F|/|F_linear| (as Shen–Hedrick–Elkins scales it), a choice
@@ -336,10 +364,14 @@ void AddPatchForces(const Constants& c, const LocalState<S>& x, const contact::W
     ft = ft * saturation;
     mn = mn * saturation;
   }
-  if constexpr (std::is_same_v<S, double>) {   // (AddJacobians differences FASTSIM, Polach)
-    if (p.law == contact::CreepLaw::kFastsim && normal > 0.0) {
+  if (p.law == contact::CreepLaw::kFastsim && Value(normal) > 0.0) {
+    if constexpr (std::is_same_v<S, double>) {
       FastsimForces(c, t, normal, xi, eta, phi, &fx, &ft, &mn, &saturation);
+    } else {
+      FastsimForces(c, t, x.y_r, normal, xi, eta, phi, &fx, &ft, &mn, &saturation);
     }
+  }
+  if constexpr (std::is_same_v<S, double>) {   // (AddJacobians differences Polach)
     if (p.law == contact::CreepLaw::kPolach && normal > 0.0) {
       PolachForces(c, t, normal, xi, eta, phi, &fx, &ft, &mn, &saturation);
     }
@@ -573,9 +605,7 @@ ProfileContactEvaluation ProfileWheelsetContact::Compute(const Vehicle& v, const
 
 bool ProfileWheelsetContact::AddJacobians(const Vehicle& v, const ElementState& s,
                                           ForceJacobians* jac) const {
-  if (p_.law == contact::CreepLaw::kFastsim || p_.law == contact::CreepLaw::kPolach) {
-    return false;   // central differences of FASTSIM and Polach
-  }
+  if (p_.law == contact::CreepLaw::kPolach) return false;   // central differences of Polach
   WheelsetDofs ix;
   double theta = 0.0, theta_d = 0.0;
   Prepare(v, s, &ix, &theta, &theta_d);

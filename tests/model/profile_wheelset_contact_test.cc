@@ -396,56 +396,63 @@ TEST(ProfileWheelsetContactTest, AnalyticJacobiansMatchCentralDifferences) {
       {"six DOFs, flange", -6.92e-3, -1e-3, 0.02, 0.01, true},
       {"six DOFs, contact damping", 3.07e-3, 1.5e-3, 0.04, -0.03, true, 1e5},
       {"six DOFs, flange, contact damping", -6.92e-3, -1e-3, 0.02, 0.01, true, 1e5},
+      {"two-point (tread and flange root loaded)", 5.437e-3, 1e-3, 0.01, 0.02, false},
   };
   constexpr double kStep = 1e-8;
-  ProfileWheelsetContactParameters p = Params();
-  p.spin_inertia_kg_m2 = 112.0;
-  p.normal_contact_stiffness_n_per_m = 1e9;
-  for (const Case& c : cases) {
-    SCOPED_TRACE(c.what);
-    p.normal_contact_damping_n_s_per_m = c.contact_damping;
-    const auto r = c.six ? MakeRig(p, {Axis::kX, Axis::kY, Axis::kZ, Axis::kRoll, Axis::kPitch,
-                                       Axis::kYaw})
-                         : MakeRig(p);
-    const auto* e = static_cast<const ProfileWheelsetContact*>(r->element);
-    const int n = r->v.num_dofs();
-    Eigen::VectorXd q = Eigen::VectorXd::Zero(n), qd = q;
-    const WheelsetDofs ix = ResolveWheelsetDofs(r->v, r->ws, "test");
-    q[ix.y] = c.y;
-    q[ix.yaw] = c.psi;
-    qd[ix.y] = c.yd;
-    qd[ix.yaw] = c.psid;
-    Eigen::VectorXd u(r->v.num_inputs()), ud(r->v.num_inputs());
-    u << 2e-5, 1e-5;    // alignment (m), cross-level (rad): the rails ±7.5 µm
-    ud << 3e-3, -2e-3;
-    if (c.six) {   // near the rigid pose at y_r, both springs compressed by a few µm
-      const double y_r = c.y + e->rolling_radius_m() * u[1] - u[0];
-      const contact::ContactTableSample g = SharedTable()->Evaluate(y_r);
-      q[ix.z] = g.z_m - SharedTable()->Evaluate(0.0).z_m - 2e-6;
-      q[ix.roll] = g.roll_rad - 3e-6;
-      qd[ix.x] = 0.01;
-      qd[ix.pitch] = -0.02;
-      qd[ix.roll] = 0.01;
-      qd[ix.z] = -0.005;
+  // Shen–Hedrick–Elkins, and FASTSIM through its exact Jacobian (fastsim.h) chained through the
+  // creepages, the loads and the ellipse (states away from elements switching between
+  // adhesion and sliding within the step).
+  for (const contact::CreepLaw law : {contact::CreepLaw::kShenHedrickElkins, contact::CreepLaw::kFastsim}) {
+    ProfileWheelsetContactParameters p = Params(law);
+    p.spin_inertia_kg_m2 = 112.0;
+    p.normal_contact_stiffness_n_per_m = 1e9;
+    for (const Case& c : cases) {
+      SCOPED_TRACE(c.what);
+      SCOPED_TRACE(law == contact::CreepLaw::kFastsim ? "FASTSIM" : "Shen-Hedrick-Elkins");
+      p.normal_contact_damping_n_s_per_m = c.contact_damping;
+      const auto r = c.six ? MakeRig(p, {Axis::kX, Axis::kY, Axis::kZ, Axis::kRoll, Axis::kPitch,
+                                         Axis::kYaw})
+                           : MakeRig(p);
+      const auto* e = static_cast<const ProfileWheelsetContact*>(r->element);
+      const int n = r->v.num_dofs();
+      Eigen::VectorXd q = Eigen::VectorXd::Zero(n), qd = q;
+      const WheelsetDofs ix = ResolveWheelsetDofs(r->v, r->ws, "test");
+      q[ix.y] = c.y;
+      q[ix.yaw] = c.psi;
+      qd[ix.y] = c.yd;
+      qd[ix.yaw] = c.psid;
+      Eigen::VectorXd u(r->v.num_inputs()), ud(r->v.num_inputs());
+      u << 2e-5, 1e-5;    // alignment (m), cross-level (rad): the rails ±7.5 µm
+      ud << 3e-3, -2e-3;
+      if (c.six) {   // near the rigid pose at y_r, both springs compressed by a few µm
+        const double y_r = c.y + e->rolling_radius_m() * u[1] - u[0];
+        const contact::ContactTableSample g = SharedTable()->Evaluate(y_r);
+        q[ix.z] = g.z_m - SharedTable()->Evaluate(0.0).z_m - 2e-6;
+        q[ix.roll] = g.roll_rad - 3e-6;
+        qd[ix.x] = 0.01;
+        qd[ix.pitch] = -0.02;
+        qd[ix.roll] = 0.01;
+        qd[ix.z] = -0.005;
+      }
+      const ElementState s{q, qd, u, ud, kSpeed};
+      const ProfileContactEvaluation ev = e->Evaluate(r->v, s);
+      ForceJacobians an = ForceJacobians::Zero(n, r->v.num_inputs());
+      ASSERT_TRUE(r->element->AddJacobians(r->v, s, &an));
+      const ForceJacobians fd = linearize::FiniteDifferenceJacobians(r->v, r->element, s, kStep);
+      std::cout << c.what << ": y_r " << ev.y_r_m * 1e3 << " mm, saturation "
+                << ev.wheel[0].saturation << " / " << ev.wheel[1].saturation << ", loads "
+                << ev.wheel[0].wheel_load_n << " / " << ev.wheel[1].wheel_load_n << " N, inside "
+                << ev.inside_table << "\n";
+      if (c.six) {   // the springs' branch, not a lifted wheel
+        EXPECT_GT(ev.wheel[0].wheel_load_n, 0.0);
+        EXPECT_GT(ev.wheel[1].wheel_load_n, 0.0);
+        EXPECT_NE(ev.wheel[0].wheel_load_n, kWheelLoad);
+      }
+      EXPECT_TRUE(CompareMatrices(an.dq, fd.dq, kFiniteDifferenceTol));
+      EXPECT_TRUE(CompareMatrices(an.dqd, fd.dqd, kFiniteDifferenceTol));
+      EXPECT_TRUE(CompareMatrices(an.du, fd.du, kFiniteDifferenceTol));
+      EXPECT_TRUE(CompareMatrices(an.dud, fd.dud, kFiniteDifferenceTol));
     }
-    const ElementState s{q, qd, u, ud, kSpeed};
-    const ProfileContactEvaluation ev = e->Evaluate(r->v, s);
-    ForceJacobians an = ForceJacobians::Zero(n, r->v.num_inputs());
-    ASSERT_TRUE(r->element->AddJacobians(r->v, s, &an));
-    const ForceJacobians fd = linearize::FiniteDifferenceJacobians(r->v, r->element, s, kStep);
-    std::cout << c.what << ": y_r " << ev.y_r_m * 1e3 << " mm, saturation "
-              << ev.wheel[0].saturation << " / " << ev.wheel[1].saturation << ", loads "
-              << ev.wheel[0].wheel_load_n << " / " << ev.wheel[1].wheel_load_n << " N, inside "
-              << ev.inside_table << "\n";
-    if (c.six) {   // the springs' branch, not a lifted wheel
-      EXPECT_GT(ev.wheel[0].wheel_load_n, 0.0);
-      EXPECT_GT(ev.wheel[1].wheel_load_n, 0.0);
-      EXPECT_NE(ev.wheel[0].wheel_load_n, kWheelLoad);
-    }
-    EXPECT_TRUE(CompareMatrices(an.dq, fd.dq, kFiniteDifferenceTol));
-    EXPECT_TRUE(CompareMatrices(an.dqd, fd.dqd, kFiniteDifferenceTol));
-    EXPECT_TRUE(CompareMatrices(an.du, fd.du, kFiniteDifferenceTol));
-    EXPECT_TRUE(CompareMatrices(an.dud, fd.dud, kFiniteDifferenceTol));
   }
 }
 
@@ -655,9 +662,10 @@ TEST(ProfileWheelsetContactTest, FastsimIsTheLinearLawAtSmallCreepageAndSlidesAt
   for (const ProfileWheelContactState& w : ev.wheel) {
     EXPECT_TRUE(CompareRelative(std::hypot(w.fx_n, w.ft_n), kMu * w.normal_force_n, 1e-9));
   }
-  // No analytic Jacobian: the linearizer differences the element (and gets a finite tangent).
+  // The analytic Jacobian (FASTSIM's exact one) is finite in full sliding too.
   ForceJacobians jac = ForceJacobians::Zero(3, 2);
-  EXPECT_FALSE(e->AddJacobians(fr->v, {q, qd, zu, zu, kSpeed}, &jac));
+  EXPECT_TRUE(e->AddJacobians(fr->v, {q, qd, zu, zu, kSpeed}, &jac));
+  EXPECT_TRUE(jac.dq.allFinite() && jac.dqd.allFinite());
   linearize::LinearizeOptions o = linearize::LinearizeOptions::AtSpeed(kSpeed);
   const linearize::LinearSystem s = linearize::Linearize(fr->v, o);
   EXPECT_TRUE(s.K.allFinite() && s.C.allFinite());
@@ -816,6 +824,18 @@ TEST(ProfileWheelsetContactTest, GaugeWideningKeepsEachWheelsAxleHeight) {
 namespace railfreq::model {
 namespace {
 
+// The element's analytic Jacobians against central differences of AddForces (the FD test's
+// step 1e-8 and kFiniteDifferenceTol).
+void ExpectJacobiansMatchCentralDifferences(const Rig& r, const ElementState& s) {
+  ForceJacobians an = ForceJacobians::Zero(r.v.num_dofs(), r.v.num_inputs());
+  ASSERT_TRUE(r.element->AddJacobians(r.v, s, &an));
+  const ForceJacobians fd = linearize::FiniteDifferenceJacobians(r.v, r.element, s, 1e-8);
+  EXPECT_TRUE(CompareMatrices(an.dq, fd.dq, kFiniteDifferenceTol));
+  EXPECT_TRUE(CompareMatrices(an.dqd, fd.dqd, kFiniteDifferenceTol));
+  EXPECT_TRUE(CompareMatrices(an.du, fd.du, kFiniteDifferenceTol));
+  EXPECT_TRUE(CompareMatrices(an.dud, fd.dud, kFiniteDifferenceTol));
+}
+
 // The nodes y_i (left wheel flanging, y > 0) where the left wheel's flange patch carries part
 // of the load in rigid-pose contact (no springs): Q shared with the tread.
 std::vector<double> SharedLoadNodes(const Rig& r) {
@@ -946,13 +966,7 @@ TEST(ProfileWheelsetContactTest, TwoPointTransitionIsContinuousAndDifferentiable
   const ProfileContactEvaluation ev = e->Evaluate(r->v, s);
   ASSERT_GT(ev.wheel[0].patch[1].wheel_load_n, 0.0);
   ASSERT_GT(ev.wheel[0].patch[0].wheel_load_n, 0.0);
-  ForceJacobians an = ForceJacobians::Zero(2, r->v.num_inputs());
-  ASSERT_TRUE(r->element->AddJacobians(r->v, s, &an));
-  const ForceJacobians fd = linearize::FiniteDifferenceJacobians(r->v, r->element, s, 1e-8);
-  EXPECT_TRUE(CompareMatrices(an.dq, fd.dq, kFiniteDifferenceTol));
-  EXPECT_TRUE(CompareMatrices(an.dqd, fd.dqd, kFiniteDifferenceTol));
-  EXPECT_TRUE(CompareMatrices(an.du, fd.du, kFiniteDifferenceTol));
-  EXPECT_TRUE(CompareMatrices(an.dud, fd.dud, kFiniteDifferenceTol));
+  ExpectJacobiansMatchCentralDifferences(*r, s);
 }
 
 }  // namespace

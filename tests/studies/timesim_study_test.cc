@@ -314,6 +314,7 @@ TEST(TimesimPresetTest, CurveCardRunsIntoTheQuasiStaticCurvingState) {
   const TimesimRun run = RunTimesim(in, o);
   general_vehicle::GeneralVehicleOptions go;
   go.nonlinear_profile_contact = true;
+  go.creep_law = TimesimOptions{}.creep_law;   // the same law as the run (FASTSIM by default)
   const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(in, go);
   const general_vehicle::CurvingEquilibrium eq = general_vehicle::SolveCurvingEquilibrium(gv, {800.0, 0.02, 20.0});
   ASSERT_EQ(eq.wheelsets.size(), 1u);
@@ -355,6 +356,7 @@ TEST(TimesimPresetTest, LayoutRunsThroughATransitionIntoTheQuasiStaticState) {
   EXPECT_NEAR(run.path_m.back(), 120.0, 1e-9);
   general_vehicle::GeneralVehicleOptions go;
   go.nonlinear_profile_contact = true;
+  go.creep_law = TimesimOptions{}.creep_law;   // the same law as the run (FASTSIM by default)
   const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(in, go);
   const general_vehicle::CurvingEquilibrium eq = general_vehicle::SolveCurvingEquilibrium(gv, {800.0, 0.02, 20.0});
   for (size_t i = 0; i < run.dof_names.size(); ++i) {
@@ -384,6 +386,7 @@ TEST(TimesimPresetTest, TrackCase1MidCurveIsTheQuasiStaticCurvingState) {
   ASSERT_TRUE(run.layout_run);
   general_vehicle::GeneralVehicleOptions go;
   go.nonlinear_profile_contact = true;
+  go.creep_law = TimesimOptions{}.creep_law;   // the same law as the run (FASTSIM by default)
   const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(in, go);
   const general_vehicle::CurvingEquilibrium eq = general_vehicle::SolveCurvingEquilibrium(gv, {150.0, 0.1, 4.4});
   std::vector<Eigen::Index> window;

@@ -94,6 +94,7 @@ struct WheelTableSample {
   double rail_curvature_per_m = 0.0;
   double hertz_a_m = 0.0;            ///< a at N_ref (rolling direction)
   double hertz_b_m = 0.0;            ///< b at N_ref
+  double d_hertz_a_dy = 0.0, d_hertz_b_dy = 0.0;   ///< their slopes (1)
   CreepCoefficients creep;           ///< f_ij at N_ref
   double d_rolling_radius_dy = 0.0;  ///< dr_σ/dy of the interpolant
   double d_contact_angle_dy = 0.0;   ///< dδ_σ/dy, 1/m

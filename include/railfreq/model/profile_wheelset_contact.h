@@ -137,7 +137,8 @@ struct ProfileWheelsetContactParameters {
   double friction_coefficient = 0.4;      ///< μ > 0
   contact::CreepLaw law = contact::CreepLaw::kShenHedrickElkins;
   /// kFastsim: FASTSIM's elements per strip and strips (nx = ny; force error ~1/(2 n²)),
-  /// 1 … contact::kFastsimMaxGrid; its Jacobian is by central differences.
+  /// 1 … contact::kFastsimMaxGrid; its Jacobian is FASTSIM's exact one (fastsim.h) chained
+  /// through the creepages, N and the ellipse.
   int fastsim_grid = 20;
   double creep_factor = 1.0;              ///< scales all f_ij (the deck's CREEP), > 0
   bool contact_angle_spin = true;         ///< include −s_σ sin δ_σ / r0 in ϕ_σ
@@ -241,7 +242,9 @@ class ProfileWheelsetContact final : public ForceElement {
   /// Analytic ∂f/∂q, ∂f/∂q̇, ∂f/∂u, ∂f/∂u̇ of AddForces: forward-mode derivatives of the same
   /// computation (the C¹ table interpolant's slopes, the saturation's derivative; at F_R = 0
   /// the slope of F ε is ε = 1), exact where the forces are differentiable (not at lift-off
-  /// Q_σ = 0 or at the table edge, where it is one-sided). Returns true.
+  /// Q_σ = 0 or at the table edge, where it is one-sided); FASTSIM's through its exact
+  /// Jacobian (one-sided where an element switches between adhesion and sliding). Returns
+  /// true, false with Polach's method (the caller differences it).
   /// @throws as AddForces.
   bool AddJacobians(const Vehicle& vehicle, const ElementState& state,
                     ForceJacobians* jac) const override;

@@ -34,14 +34,14 @@ struct CurvingOptions {
   double cant_m = 0.0;               ///< h ≥ 0
   std::vector<double> speeds_mps;    ///< each > 0
   double friction_coefficient = 0.4;   ///< μ of the creep-force saturation
-  contact::CreepLaw creep_law = contact::CreepLaw::kShenHedrickElkins;   ///< or FASTSIM
+  contact::CreepLaw creep_law = contact::CreepLaw::kFastsim;   ///< FASTSIM (default), SHE or Polach
   double rail_distance_m = 1.5;      ///< 2b of the cant
 };
 
 struct CurvingRun {
   std::string title, deck;
   double friction_coefficient = 0.4;
-  contact::CreepLaw creep_law = contact::CreepLaw::kShenHedrickElkins;
+  contact::CreepLaw creep_law = contact::CreepLaw::kFastsim;
   std::vector<general_vehicle::CurvingEquilibrium> cases;
   std::vector<std::pair<general_vehicle::CurveCase, std::string>> failures;
   core::PhaseTimings timings;

@@ -71,7 +71,7 @@ struct TimesimOptions {
   bool compare_psd = false;
   double frf_amplitude = 1e-3;
   double friction_coefficient = 0.4;                   ///< --mu
-  contact::CreepLaw creep_law = contact::CreepLaw::kShenHedrickElkins;   ///< --creep-law
+  contact::CreepLaw creep_law = contact::CreepLaw::kFastsim;   ///< --creep-law (FASTSIM default)
   double decay_amplitude = 1e-3;                       ///< largest component of the mode (m or rad)
   std::string decay_mode_filter;                       ///< --mode: label must contain this (case-insensitive)
   /// --critical-ramp (or a RAMP card): the ramp method of studies/critical_ramp.h; `ramp`
