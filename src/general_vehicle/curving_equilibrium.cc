@@ -86,6 +86,7 @@ void FillWheelsets(const model::Vehicle& v, const std::vector<ContactOf>& contac
           wheel.contacts.push_back(ContactOfPatch(ws.patch[k]));
         }
       }
+      if (wheel.contacts.empty()) wheel.contacts.push_back(ContactOfPatch(ws.patch[0]));   // lifted
       sum_fy += wheel.lateral_on_wheel_n;
     }
     // The force on the track is −Σ F_y; the outside is −y in a left curve (and on straight

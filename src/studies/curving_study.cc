@@ -102,7 +102,7 @@ std::string WheelsCsv(const CurvingRun& run) {
   for (const CurvingEquilibrium& c : run.cases) {
     for (const CurvingWheelset& w : c.wheelsets) {
       for (const CurvingWheel& h : w.wheels) {
-        const general_vehicle::CurvingContact& k = h.contacts.front();
+        for (const general_vehicle::CurvingContact& k : h.contacts) {   // a row per loaded patch
         s += fmt::format("{:.10g},{:.10g},{:.10g},{},{},{},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{},{:.8g},"
                          "{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g}\n",
                          c.curve.radius_m, c.curve.cant_m, c.curve.speed_mps, core::CsvField(w.name), h.side,
@@ -110,6 +110,7 @@ std::string WheelsCsv(const CurvingRun& run) {
                          YOverQ(h), 1e-3 * h.longitudinal_n, k.kind, 1e-3 * k.normal_n,
                          1e3 * k.contact_angle_rad, k.creepage_long, k.creepage_lat, k.spin_1_per_m,
                          1e-3 * k.creep_long_n, 1e-3 * k.creep_lat_n);
+        }
       }
     }
   }
@@ -259,6 +260,12 @@ void PrintCurvingReport(std::ostream& out, const CurvingRun& run) {
         fmt::print(out, "{} | {:<5} {:>3} {:>8.2f} {:>8.2f} {:>6.3f} {:>8.2f} {:>7.1f} {:>6} {:>9.2e} {:>9.2e}\n", head,
                    h.side, h.outer ? "yes" : "", 1e-3 * h.q_n, 1e-3 * h.y_n, YOverQ(h), 1e-3 * h.longitudinal_n,
                    1e3 * k.contact_angle_rad, k.kind, k.creepage_long, k.creepage_lat);
+        for (size_t i = 1; i < h.contacts.size(); ++i) {   // the other loaded patch (two-point)
+          const general_vehicle::CurvingContact& o = h.contacts[i];
+          fmt::print(out, "  {:<14} {:>9} {:>9} {:>8} | {:<5} {:>3} {:>8} {:>8} {:>6} {:>8} {:>7.1f} {:>6} {:>9.2e} {:>9.2e}\n",
+                     "", "", "", "", "", "", fmt::format("N {:.2f}", 1e-3 * o.normal_n), "", "", "",
+                     1e3 * o.contact_angle_rad, o.kind, o.creepage_long, o.creepage_lat);
+        }
       }
     }
     for (const std::string& n : c.notes) fmt::print(out, "  note: {}\n", n);
@@ -266,7 +273,9 @@ void PrintCurvingReport(std::ostream& out, const CurvingRun& run) {
   for (const auto& [c, why] : run.failures) {
     fmt::print(out, "\nR = {} m, V = {} m/s: no steady state ({})\n", c.radius_m, c.speed_mps, why);
   }
-  fmt::print(out, "\n(delta: contact angle, mrad; a contact is 'flange' above {:.0f} mrad)\n",
+  fmt::print(out, "\n(delta: contact angle, mrad; a wheel in two-point contact has a second line with its other "
+                  "patch's normal force N (kN), angle, kind and creepages; without patches a contact is 'flange' "
+                  "above {:.0f} mrad)\n",
              1e3 * general_vehicle::kFlangeContactAngleRad);
 }
 

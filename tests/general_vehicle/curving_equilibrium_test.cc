@@ -48,9 +48,29 @@ TEST(CurvingEquilibriumTest, WheelRailForcesBalanceTheBodyForcesOfTheWholeVehicl
   double mass = 0.0;
   for (const model::Body& b : gv.vehicle.bodies()) mass += b.mass_kg;
   const double weight = mass * gv.vehicle.gravity_mps2();
+  // R = 1500 m without cant at 30 m/s: the leading outer wheel in two-point contact (tread and
+  // flange root both loaded).
   for (const CurveCase& c : {CurveCase{1000.0, 0.05, 30.0}, CurveCase{-600.0, 0.08, 20.0},
-                             CurveCase{150.0, 0.1, 4.4}}) {
+                             CurveCase{150.0, 0.1, 4.4}, CurveCase{1500.0, 0.0, 30.0}}) {
     const CurvingEquilibrium eq = SolveCurvingEquilibrium(gv, c);
+    int two_point = 0;
+    for (const CurvingWheelset& w : eq.wheelsets) {
+      for (int side = 0; side < 2; ++side) {
+        const CurvingWheel& h = w.wheels[side];
+        if (h.contacts.size() < 2) continue;
+        ++two_point;
+        // The wheel's vertical force is its patches' N cos δ + s F_t sin δ.
+        double q = 0.0;
+        for (const CurvingContact& k : h.contacts) {
+          q += k.normal_n * std::cos(k.contact_angle_rad) +
+               (side == 0 ? 1.0 : -1.0) * k.creep_lat_n * std::sin(k.contact_angle_rad);
+        }
+        EXPECT_TRUE(CompareRelative(q, h.q_n, 1e-9)) << w.name << " " << h.side;
+        EXPECT_EQ(h.contacts[0].kind, "tread");
+        EXPECT_EQ(h.contacts[1].kind, "flange");
+      }
+    }
+    if (c.radius_m == 1500.0) EXPECT_GE(two_point, 1);
     const model::Vehicle v = VehicleInCurve(gv, c);
     const Eigen::Vector2d a = c.Curve().Acceleration(c.speed_mps, v.gravity_mps2());
     Eigen::Vector2d sum(eq.traction_n, 0.0);   // the car body's frame is the vehicle frame (x = 0)

@@ -65,7 +65,7 @@ struct CurvingWheel {
   double y_n = 0.0;          ///< Y, wheel on rail, towards the field side
   double longitudinal_n = 0.0;   ///< F_x on the wheel, forward
   double lateral_on_wheel_n = 0.0;   ///< F_y of the rail on the wheel, track frame (+ left)
-  std::vector<CurvingContact> contacts;
+  std::vector<CurvingContact> contacts;   ///< the patches carrying load (at least one)
 };
 
 struct CurvingWheelset {
