@@ -205,6 +205,7 @@ CurvingRun RunCurving(const general_vehicle::VehicleInputs& inputs, const Curvin
           run.failures.emplace_back(c, e.what());
           continue;
         }
+        bool smooth_solved = false;
         try {
           if (!smooth) {
             general_vehicle::GeneralVehicleOptions so = go;
@@ -212,6 +213,7 @@ CurvingRun RunCurving(const general_vehicle::VehicleInputs& inputs, const Curvin
             smooth = general_vehicle::BuildGeneralVehicle(inputs, so);
           }
           const general_vehicle::CurvingEquilibrium start = general_vehicle::SolveCurvingEquilibrium(*smooth, c);
+          smooth_solved = true;
           c.q_start = start.q;
           c.qd_start = start.qd;
           general_vehicle::CurvingEquilibrium eq = general_vehicle::SolveCurvingEquilibrium(gv, c);
@@ -219,7 +221,11 @@ CurvingRun RunCurving(const general_vehicle::VehicleInputs& inputs, const Curvin
                                          "straight track)", contact::CreepLawName(o.creep_law)));
           run.cases.push_back(std::move(eq));
         } catch (const core::NumericalError&) {
-          run.failures.emplace_back(c, e.what());
+          run.failures.emplace_back(
+              c, smooth_solved ? fmt::format("{}; also from the Shen-Hedrick-Elkins state of the same case, which "
+                                             "exists (--creep-law she solves it)",
+                                             e.what())
+                               : std::string(e.what()));
         }
       }
     }
