@@ -166,15 +166,28 @@ Input CreepLawInput(const Constants& c, const contact::WheelTableSample& t, doub
   return in;
 }
 
-// FASTSIM (contact/fastsim.h) in place of the linear forces of one wheel, on CreepLawInput;
-// *saturation gets |F| over the linear |F|.
+// FASTSIM (contact/fastsim.h) on CreepLawInput with the element's grid; *jacobian (if not
+// null) gets its exact derivatives; *ellipse the a, b used.
+contact::FastsimResult FastsimAt(const Constants& c, const contact::WheelTableSample& t, double normal, double xi,
+                                 double eta, double phi, contact::FastsimJacobian* jacobian,
+                                 contact::FastsimInput* input) {
+  *input = CreepLawInput<contact::FastsimInput>(c, t, normal, xi, eta, phi);
+  input->nx = input->ny = c.p.fastsim_grid;
+  return contact::Fastsim(*input, jacobian);
+}
+
+// |F| over the linear |F| (1 at zero linear force).
+double SaturationOf(double fx, double ft, double linear_fx, double linear_ft) {
+  const double linear = std::hypot(linear_fx, linear_ft);
+  return linear > 0.0 ? std::hypot(fx, ft) / linear : 1.0;
+}
+
+// FASTSIM in place of the linear forces of one wheel; *saturation gets |F| over the linear |F|.
 void FastsimForces(const Constants& c, const contact::WheelTableSample& t, double normal, double xi,
                    double eta, double phi, double* fx, double* ft, double* mn, double* saturation) {
-  contact::FastsimInput in = CreepLawInput<contact::FastsimInput>(c, t, normal, xi, eta, phi);
-  in.nx = in.ny = c.p.fastsim_grid;
-  const contact::FastsimResult r = contact::Fastsim(in);
-  const double linear = std::hypot(*fx, *ft);
-  *saturation = linear > 0.0 ? std::hypot(r.fx_n, r.fy_n) / linear : 1.0;
+  contact::FastsimInput in;
+  const contact::FastsimResult r = FastsimAt(c, t, normal, xi, eta, phi, nullptr, &in);
+  *saturation = SaturationOf(r.fx_n, r.fy_n, *fx, *ft);
   *fx = r.fx_n;
   *ft = r.fy_n;
   *mn = r.mz_nm;
@@ -185,11 +198,10 @@ void FastsimForces(const Constants& c, const contact::WheelTableSample& t, doubl
 // (N/N_ref)^{1/3}.
 void FastsimForces(const Constants& c, const contact::WheelTableSample& t, const Ad& y_r, const Ad& normal,
                    const Ad& xi, const Ad& eta, const Ad& phi, Ad* fx, Ad* ft, Ad* mn, Ad* saturation) {
-  contact::FastsimInput in =
-      CreepLawInput<contact::FastsimInput>(c, t, normal.value(), xi.value(), eta.value(), phi.value());
-  in.nx = in.ny = c.p.fastsim_grid;
+  contact::FastsimInput in;
   contact::FastsimJacobian jac;
-  const contact::FastsimResult r = contact::Fastsim(in, &jac);
+  const contact::FastsimResult r =
+      FastsimAt(c, t, normal.value(), xi.value(), eta.value(), phi.value(), &jac, &in);
   const double scale = std::cbrt(normal.value() / c.table.reference_normal_load_n());
   // a = a_ref(y_r) s(N), s = (N/N_ref)^{1/3}: ∂a = s a_ref' ∂y_r + a/(3N) ∂N.
   const Gradient da = scale * t.d_hertz_a_dy * y_r.derivatives() + in.a_m / (3.0 * normal.value()) * normal.derivatives();
@@ -201,8 +213,7 @@ void FastsimForces(const Constants& c, const contact::WheelTableSample& t, const
                               d[contact::kFastsimNormal] * normal.derivatives() + d[contact::kFastsimA] * da +
                               d[contact::kFastsimB] * db));
   };
-  const double linear = std::hypot(fx->value(), ft->value());
-  *saturation = Ad(linear > 0.0 ? std::hypot(r.fx_n, r.fy_n) / linear : 1.0);
+  *saturation = Ad(SaturationOf(r.fx_n, r.fy_n, fx->value(), ft->value()));
   *fx = row(0, r.fx_n);
   *ft = row(1, r.fy_n);
   *mn = row(2, r.mz_nm);
@@ -217,8 +228,7 @@ void PolachForces(const Constants& c, const contact::WheelTableSample& t, double
   contact::PolachInput in = CreepLawInput<contact::PolachInput>(c, t, normal, xi, eta, phi);
   in.speed_m_per_s = c.speed;
   const contact::PolachResult r = contact::Polach(in);
-  const double linear = std::hypot(*fx, *ft);
-  *saturation = linear > 0.0 ? std::hypot(r.fx_n, r.fy_n) / linear : 1.0;
+  *saturation = SaturationOf(r.fx_n, r.fy_n, *fx, *ft);
   *fx = r.fx_n;
   *ft = r.fy_n;
   *mn *= *saturation;
@@ -494,7 +504,8 @@ LocalForces<S> ContactForces(const Constants& c, const LocalState<S>& x,
     for (int k = 0; k < num_patches; ++k) {
       const contact::WheelTableSample& t = *patch[k];
       const S patch_q = patch_load[k];
-      if (two_point && !(Value(patch_q) > 0.0) && !(k == 0 && !(Value(load) > 0.0))) {
+      // An open patch carries nothing (a lifted wheel keeps patch 0's zero-load entry).
+      if (two_point && !(Value(patch_q) > 0.0) && (k > 0 || Value(load) > 0.0)) {
         if (o) o->patch[k].kind = k == 0 ? 0 : 1;   // open: no force
         continue;
       }

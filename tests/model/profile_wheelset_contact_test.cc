@@ -81,6 +81,18 @@ Eigen::VectorXd Forces(const Rig& r, const Eigen::VectorXd& q, const Eigen::Vect
   return f;
 }
 
+// The element's analytic Jacobians against central differences of AddForces, kFiniteDifferenceTol
+// of the largest entry of each matrix, step 1e-8 (AnalyticJacobiansMatchCentralDifferences says why).
+void ExpectJacobiansMatchCentralDifferences(const Rig& r, const ElementState& s) {
+  ForceJacobians an = ForceJacobians::Zero(r.v.num_dofs(), r.v.num_inputs());
+  ASSERT_TRUE(r.element->AddJacobians(r.v, s, &an));
+  const ForceJacobians fd = linearize::FiniteDifferenceJacobians(r.v, r.element, s, 1e-8);
+  EXPECT_TRUE(CompareMatrices(an.dq, fd.dq, kFiniteDifferenceTol));
+  EXPECT_TRUE(CompareMatrices(an.dqd, fd.dqd, kFiniteDifferenceTol));
+  EXPECT_TRUE(CompareMatrices(an.du, fd.du, kFiniteDifferenceTol));
+  EXPECT_TRUE(CompareMatrices(an.dud, fd.dud, kFiniteDifferenceTol));
+}
+
 Eigen::VectorXd Vec2(double a, double b) {
   Eigen::VectorXd x(2);
   x << a, b;
@@ -398,7 +410,6 @@ TEST(ProfileWheelsetContactTest, AnalyticJacobiansMatchCentralDifferences) {
       {"six DOFs, flange, contact damping", -6.92e-3, -1e-3, 0.02, 0.01, true, 1e5},
       {"two-point (tread and flange root loaded)", 5.437e-3, 1e-3, 0.01, 0.02, false},
   };
-  constexpr double kStep = 1e-8;
   // Shen–Hedrick–Elkins, and FASTSIM through its exact Jacobian (fastsim.h) chained through the
   // creepages, the loads and the ellipse (states away from elements switching between
   // adhesion and sliding within the step).
@@ -436,9 +447,6 @@ TEST(ProfileWheelsetContactTest, AnalyticJacobiansMatchCentralDifferences) {
       }
       const ElementState s{q, qd, u, ud, kSpeed};
       const ProfileContactEvaluation ev = e->Evaluate(r->v, s);
-      ForceJacobians an = ForceJacobians::Zero(n, r->v.num_inputs());
-      ASSERT_TRUE(r->element->AddJacobians(r->v, s, &an));
-      const ForceJacobians fd = linearize::FiniteDifferenceJacobians(r->v, r->element, s, kStep);
       std::cout << c.what << ": y_r " << ev.y_r_m * 1e3 << " mm, saturation "
                 << ev.wheel[0].saturation << " / " << ev.wheel[1].saturation << ", loads "
                 << ev.wheel[0].wheel_load_n << " / " << ev.wheel[1].wheel_load_n << " N, inside "
@@ -448,10 +456,7 @@ TEST(ProfileWheelsetContactTest, AnalyticJacobiansMatchCentralDifferences) {
         EXPECT_GT(ev.wheel[1].wheel_load_n, 0.0);
         EXPECT_NE(ev.wheel[0].wheel_load_n, kWheelLoad);
       }
-      EXPECT_TRUE(CompareMatrices(an.dq, fd.dq, kFiniteDifferenceTol));
-      EXPECT_TRUE(CompareMatrices(an.dqd, fd.dqd, kFiniteDifferenceTol));
-      EXPECT_TRUE(CompareMatrices(an.du, fd.du, kFiniteDifferenceTol));
-      EXPECT_TRUE(CompareMatrices(an.dud, fd.dud, kFiniteDifferenceTol));
+      ExpectJacobiansMatchCentralDifferences(*r, s);
     }
   }
 }
@@ -823,18 +828,6 @@ TEST(ProfileWheelsetContactTest, GaugeWideningKeepsEachWheelsAxleHeight) {
 
 namespace railfreq::model {
 namespace {
-
-// The element's analytic Jacobians against central differences of AddForces (the FD test's
-// step 1e-8 and kFiniteDifferenceTol).
-void ExpectJacobiansMatchCentralDifferences(const Rig& r, const ElementState& s) {
-  ForceJacobians an = ForceJacobians::Zero(r.v.num_dofs(), r.v.num_inputs());
-  ASSERT_TRUE(r.element->AddJacobians(r.v, s, &an));
-  const ForceJacobians fd = linearize::FiniteDifferenceJacobians(r.v, r.element, s, 1e-8);
-  EXPECT_TRUE(CompareMatrices(an.dq, fd.dq, kFiniteDifferenceTol));
-  EXPECT_TRUE(CompareMatrices(an.dqd, fd.dqd, kFiniteDifferenceTol));
-  EXPECT_TRUE(CompareMatrices(an.du, fd.du, kFiniteDifferenceTol));
-  EXPECT_TRUE(CompareMatrices(an.dud, fd.dud, kFiniteDifferenceTol));
-}
 
 // The nodes y_i (left wheel flanging, y > 0) where the left wheel's flange patch carries part
 // of the load in rigid-pose contact (no springs): Q shared with the tread.
