@@ -198,6 +198,13 @@ class Builder {
                 throw core::NumericalError(gc->table->status(), gc->table->message());
               }
             }
+            const bool widened = options_.min_gauge_widening_m != 0.0 || options_.max_gauge_widening_m != 0.0;
+            if (widened && gc->gauge_tables.empty()) {
+              gc->gauge_tables = contact::ComputeGaugeWideningTables(
+                  ci.profile->setup, std::min(0.0, options_.min_gauge_widening_m),
+                  std::max(0.0, options_.max_gauge_widening_m), gc->table->options(),
+                  options_.contact_table_threads);
+            }
             model::ProfileWheelsetContactParameters np;
             np.wheel_load_n = gc->wheel_load_n;
             np.friction_coefficient = options_.friction_coefficient;
@@ -212,6 +219,7 @@ class Builder {
             auto contact = std::make_shared<model::ProfileWheelsetContact>(
                 b.name + ".contact", index, ti.alignment, ti.cross_level, gc->table, np);
             contact->SetVerticalProfileInput(ti.vertical);
+            if (!gc->gauge_tables.empty()) contact->SetGaugeWideningTables(gc->gauge_tables);
             v.AddElement(contact);
           } else {
             auto contact = std::make_shared<model::WheelsetContact>(

@@ -11,6 +11,7 @@
 
 #include "railfreq/contact/fastsim.h"
 #include "railfreq/contact/polach.h"
+#include "model/internal/gauge_table_blend.h"
 #include "railfreq/model/vehicle.h"
 
 namespace railfreq::model {
@@ -537,6 +538,20 @@ LocalForces<S> ContactForces(const Constants& c, const LocalState<S>& x,
   return f;
 }
 
+
+template <class S>
+LocalForces<S> Blend(const LocalForces<S>& a, const LocalForces<S>& b, double wa, double wb) {
+  LocalForces<S> f;
+  f.q_y = wa * a.q_y + wb * b.q_y;
+  f.q_yaw = wa * a.q_yaw + wb * b.q_yaw;
+  f.q_x = wa * a.q_x + wb * b.q_x;
+  f.q_pitch = wa * a.q_pitch + wb * b.q_pitch;
+  f.q_roll = wa * a.q_roll + wb * b.q_roll;
+  f.q_z_creep = wa * a.q_z_creep + wb * b.q_z_creep;
+  for (int w = 0; w < 2; ++w) f.load[w] = wa * a.load[w] + wb * b.load[w];
+  return f;
+}
+
 }  // namespace
 
 void ProfileWheelsetContact::Prepare(const Vehicle& v, const ElementState& s, WheelsetDofs* ix,
@@ -590,10 +605,17 @@ ProfileContactEvaluation ProfileWheelsetContact::Compute(const Vehicle& v, const
       x.rail_d[1] += t.right * s.ud[t.input];
     }
   }
+  const internal::TableBlend tb = internal::PickTables(*table_, gauge_tables_, frame.gauge_widening_m);
+  auto constants = [&](int k) {
+    return Constants{*tb.table[k], p_, r0_, l_, z_centre_, speed, springs, frame.curvature_1_per_m, tb.half_residual[k]};
+  };
   ProfileContactEvaluation out;
-  const LocalForces<double> q =
-      ContactForces(Constants{*table_, p_, r0_, l_, z_centre_, speed, springs, frame.curvature_1_per_m, 0.5 * frame.gauge_widening_m},
-                    x, &out);
+  LocalForces<double> q = ContactForces(constants(0), x, &out);
+  if (tb.n == 2) {
+    ProfileContactEvaluation other;
+    q = Blend(q, ContactForces(constants(1), x, &other), tb.weight[0], tb.weight[1]);
+    out = internal::BlendEvaluations(out, other, tb.weight[0], tb.weight[1]);
+  }
   if (f) {
     const double i0_omega = p_.spin_inertia_kg_m2 * speed / r0_;
     (*f)[ix.y] += q.q_y;
@@ -652,9 +674,12 @@ bool ProfileWheelsetContact::AddJacobians(const Vehicle& v, const ElementState& 
   x.rail[1] = seed(rail[1], kRailR);
   x.rail_d[0] = seed(rail_d[0], kRailLD);
   x.rail_d[1] = seed(rail_d[1], kRailRD);
-  const LocalForces<Ad> q =
-      ContactForces(Constants{*table_, p_, r0_, l_, z_centre_, speed, springs, frame.curvature_1_per_m, 0.5 * frame.gauge_widening_m},
-                    x, nullptr);
+  const internal::TableBlend tb = internal::PickTables(*table_, gauge_tables_, frame.gauge_widening_m);
+  auto constants = [&](int k) {
+    return Constants{*tb.table[k], p_, r0_, l_, z_centre_, speed, springs, frame.curvature_1_per_m, tb.half_residual[k]};
+  };
+  LocalForces<Ad> q = ContactForces(constants(0), x, nullptr);
+  if (tb.n == 2) q = Blend(q, ContactForces(constants(1), x, nullptr), tb.weight[0], tb.weight[1]);
   // Chain rule from the local variables to q, q̇, u, u̇ (file comment: y_r, v_c, ψ_r).
   auto add = [&](int row, const Gradient& g) {
     jac->dq(row, ix.y) += g[kYr];
@@ -702,6 +727,32 @@ bool ProfileWheelsetContact::AddJacobians(const Vehicle& v, const ElementState& 
     jac->dqd(ix.roll, ix.yaw) += i0_omega;
   }
   return true;
+}
+
+void ProfileWheelsetContact::SetGaugeWideningTables(std::vector<contact::GaugeWideningTable> tables) {
+  std::sort(tables.begin(), tables.end(),
+            [](const contact::GaugeWideningTable& a, const contact::GaugeWideningTable& b) {
+              return a.widening_m < b.widening_m;
+            });
+  for (std::size_t k = 0; k < tables.size(); ++k) {
+    const contact::GaugeWideningTable& g = tables[k];
+    auto fail = [&](const std::string& why) {
+      throw std::invalid_argument(fmt::format("{}: the table of the gauge widened by {:.4g} mm: {}", context_,
+                                              1e3 * g.widening_m, why));
+    };
+    if (!std::isfinite(g.widening_m) || g.widening_m == 0.0) fail("the widening must be finite and not 0");
+    if (k > 0 && g.widening_m == tables[k - 1].widening_m) fail("given twice");
+    if (!g.table) fail("no table");
+    if (g.table->status() != core::SolveStatus::kSuccess) fail("it failed (" + g.table->message() + ")");
+    const contact::CombinedElasticity a = contact::CombinedElasticConstants(g.table->options().kalker),
+                                      b = contact::CombinedElasticConstants(table_->options().kalker);
+    if (g.table->reference_normal_load_n() != table_->reference_normal_load_n() ||
+        g.table->options().kalker.kalker_factor != table_->options().kalker.kalker_factor ||
+        a.shear_modulus_pa != b.shear_modulus_pa || a.poisson_ratio != b.poisson_ratio) {
+      fail("its reference load or elastic constants differ from the nominal table's");
+    }
+  }
+  gauge_tables_ = std::move(tables);
 }
 
 void ProfileWheelsetContact::AddForces(const Vehicle& v, const ElementState& s,

@@ -308,6 +308,11 @@ TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOpt
   gvo.nonlinear_profile_contact = !o.linear_contact;
   gvo.friction_coefficient = o.friction_coefficient;
   gvo.creep_law = o.creep_law;
+  // A track layout (LAYOUT, SECTION, RAIL cards) takes precedence over a CURVE card: the
+  // vehicle starts from its straight-track equilibrium and the moving frames carry it through
+  // the layout; its gauge widening range gives the profile contacts their widened tables.
+  const std::shared_ptr<const track::TrackLayout> layout = internal::MakeLayout(in);
+  if (layout) layout->GaugeWideningBounds(&gvo.min_gauge_widening_m, &gvo.max_gauge_widening_m);
   const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(in, gvo);
   const bool nonlinear_contact = gvo.nonlinear_profile_contact && AnyProfileContact(in);
   SetUpRun(in, o, nonlinear_contact, &run);
@@ -320,9 +325,6 @@ TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOpt
   // A CURVE card: the plain run is in that steady curve from t = 0 (entered at once: the
   // transitions of track layouts are not yet modelled), the car body's x held as in
   // quasi-static curving (the speed kept against the curving resistance).
-  // A track layout (LAYOUT, SECTION, RAIL cards) takes precedence: the vehicle starts from its
-  // straight-track equilibrium and the moving frames carry it through the layout.
-  const std::shared_ptr<const track::TrackLayout> layout = internal::MakeLayout(in);
   const bool steady_curve = in.curve.given && !layout;
   const model::Vehicle v = steady_curve
                                ? general_vehicle::VehicleInCurve(gv, {in.curve.radius_m, in.curve.cant_m, 0.0,

@@ -261,6 +261,29 @@ RailOffsets TrackLayout::Rails(double s) const {
   return o;
 }
 
+void TrackLayout::GaugeWideningBounds(double* min_m, double* max_m) const {
+  double lo = 0.0, hi = 0.0;
+  for (const RailIrregularity& r : irregularities_) {
+    if (r.direction != RailDirection::kLateral || r.rail == RailSide::kBoth) continue;
+    const double c = r.rail == RailSide::kRight ? -1.0 : 1.0;
+    const double a = c * r.amplitude_m;
+    if (r.shape == IrregularityShape::kSine) {
+      lo -= std::abs(a);
+      hi += std::abs(a);
+    } else {
+      lo += std::min(0.0, a);
+      hi += std::max(0.0, a);
+    }
+  }
+  double table_lo = 0.0, table_hi = 0.0;
+  for (const Eigen::Vector4d& o : table_.offsets_m) {
+    table_lo = std::min(table_lo, o[0] - o[2]);
+    table_hi = std::max(table_hi, o[0] - o[2]);
+  }
+  *min_m = lo + table_lo;
+  *max_m = hi + table_hi;
+}
+
 std::string TrackLayout::Describe() const {
   std::string out;
   for (size_t i = 0; i + 1 < points_.size(); ++i) {

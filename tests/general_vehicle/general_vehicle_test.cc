@@ -14,6 +14,7 @@
 #include "railfreq/linearize/linearize.h"
 #include "railfreq/general_vehicle/vehicle_deck.h"
 #include "railfreq/general_vehicle/vehicle_system.h"
+#include "railfreq/model/profile_wheelset_contact.h"
 #include "support/compare_matrices.h"
 #include "support/deck_error.h"
 
@@ -108,6 +109,43 @@ TEST(GeneralVehicleTest, BlockingTheWheelsetsOfAWheelsetOnlyModelIsAUsageError) 
     EXPECT_NE(std::string(e.what()).find("--block-wheelsets: every one of the model's 2 DOFs"),
               std::string::npos)
         << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace railfreq::general_vehicle
+
+namespace railfreq::general_vehicle {
+namespace {
+
+// A gauge widening range gives every nonlinear profile contact the widened-gauge tables of
+// that range (one set shared by the wheelsets of a CONTACT), and none without it.
+TEST(GeneralVehicleTest, GaugeWideningRangeGivesTheProfileContactsTheirTables) {
+  const VehicleInputs in =
+      ReadVehicleDeck(std::string(RAILFREQ_SOURCE_DIR) + "/inputs/stability/manchester_vehicle1.deck");
+  GeneralVehicleOptions o;
+  o.nonlinear_profile_contact = true;
+  o.min_gauge_widening_m = 0.0;
+  o.max_gauge_widening_m = 0.003;   // tables at 2 and 4 mm
+  const GeneralVehicle gv = BuildGeneralVehicle(in, o);
+  int contacts = 0;
+  const std::vector<contact::GaugeWideningTable>* first = nullptr;
+  for (const auto& e : gv.vehicle.elements()) {
+    const auto* c = dynamic_cast<const model::ProfileWheelsetContact*>(e.get());
+    if (!c) continue;
+    ++contacts;
+    ASSERT_EQ(c->gauge_widening_tables().size(), 2u);
+    EXPECT_NEAR(c->gauge_widening_tables()[1].widening_m, 0.004, 1e-15);
+    if (!first) first = &c->gauge_widening_tables();
+    EXPECT_EQ(c->gauge_widening_tables()[0].table, (*first)[0].table);   // shared, computed once
+  }
+  EXPECT_EQ(contacts, 4);
+  o.max_gauge_widening_m = 0.0;
+  const GeneralVehicle plain = BuildGeneralVehicle(in, o);
+  for (const auto& e : plain.vehicle.elements()) {
+    if (const auto* c = dynamic_cast<const model::ProfileWheelsetContact*>(e.get())) {
+      EXPECT_TRUE(c->gauge_widening_tables().empty());
+    }
   }
 }
 

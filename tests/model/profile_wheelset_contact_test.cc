@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -53,13 +54,16 @@ struct Rig {
 };
 
 std::unique_ptr<Rig> MakeRig(const ProfileWheelsetContactParameters& p,
-                             std::vector<Axis> dofs = {Axis::kY, Axis::kYaw}) {
+                             std::vector<Axis> dofs = {Axis::kY, Axis::kYaw},
+                             std::vector<contact::GaugeWideningTable> gauge_tables = {},
+                             std::shared_ptr<const contact::ContactLookupTable> table = SharedTable()) {
   auto r = std::make_unique<Rig>();
   r->ws = r->v.AddRigidBody("ws", 1813.0, {1120.0, 112.0, 1120.0}, {0, 0, 0.46}, dofs);
   r->align = r->v.AddTrackInput("align", 0.0, Axis::kY);
   r->cross = r->v.AddTrackInput("cross", 0.0, Axis::kRoll);
   auto e = std::make_shared<ProfileWheelsetContact>("contact", r->ws, r->align, r->cross,
-                                                    SharedTable(), p);
+                                                    std::move(table), p);
+  if (!gauge_tables.empty()) e->SetGaugeWideningTables(std::move(gauge_tables));
   r->element = e.get();
   r->v.AddElement(e);
   return r;
@@ -960,6 +964,133 @@ TEST(ProfileWheelsetContactTest, TwoPointTransitionIsContinuousAndDifferentiable
   ASSERT_GT(ev.wheel[0].patch[1].wheel_load_n, 0.0);
   ASSERT_GT(ev.wheel[0].patch[0].wheel_load_n, 0.0);
   ExpectJacobiansMatchCentralDifferences(*r, s);
+}
+
+}  // namespace
+}  // namespace railfreq::model
+
+namespace railfreq::model {
+namespace {
+
+// Widened-gauge tables at 4, 6, 12, 14, 24 and 26 mm (the nominal one is 0): enough to blend
+// at w = 5, 13 and 25.4 mm.
+const std::vector<contact::GaugeWideningTable>& SomeGaugeTables() {
+  static const std::vector<contact::GaugeWideningTable> tables = [] {
+    std::vector<contact::GaugeWideningTable> t;
+    for (double w : {0.005, 0.013, 0.025}) {
+      for (auto& g : contact::ComputeGaugeWideningTables(S1002OnUic60(), w - 1e-3, w + 1e-3)) t.push_back(g);
+    }
+    return t;
+  }();
+  return tables;
+}
+
+// The contact of a wheelset on the gauge widened by w (an independent table of G + w, computed
+// directly, not one of the tabulated widenings).
+std::shared_ptr<const contact::ContactLookupTable> DirectWidenedTable(double w) {
+  contact::WheelsetTrackSetup s = S1002OnUic60();
+  s.track_gauge_m += w;
+  contact::ContactTableOptions o;
+  o.half_range_m = 0.025;
+  return std::make_shared<const contact::ContactLookupTable>(
+      contact::ContactLookupTable::Compute(contact::ContactGeometry(s), o));
+}
+
+// With widened-gauge tables, a frame's widening w between two of them gives each wheel the
+// geometry of the track of gauge G + w: against a table computed directly at G + w, over the
+// tread and the flange root (|y| < 6 mm + w/2, before the root → flank jump) the contact angles
+// agree to 1e-4 rad and the rolling radii to 2 µm (measured: 6e-5 rad, 0.9 µm; each wheel is
+// at most 0.5 mm from a node of widening). The nominal table alone, each wheel at y ∓ w/2 with
+// the other wheel's flange rolling the sample's pose, misses by 4 mrad (w = 5 mm) to 38 mrad
+// (25.4 mm). At a node the tabulated table's values are taken as they are.
+TEST(ProfileWheelsetContactTest, WidenedGaugeTablesGiveTheGeometryOfTheWidenedTrack) {
+  const auto blended = MakeRig(Params(), {Axis::kY, Axis::kYaw}, SomeGaugeTables());
+  const auto plain = MakeRig(Params());
+  const auto* eb = static_cast<const ProfileWheelsetContact*>(blended->element);
+  const auto* ep = static_cast<const ProfileWheelsetContact*>(plain->element);
+  ASSERT_EQ(eb->gauge_widening_tables().size(), 6u);
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(2), u = Eigen::VectorXd::Zero(2);
+  std::vector<CurveBodyFrame> frames(1);
+  for (double w : {0.005, 0.013, 0.0254}) {
+    const auto direct = MakeRig(Params(), {Axis::kY, Axis::kYaw}, {}, DirectWidenedTable(w));
+    const auto* ed = static_cast<const ProfileWheelsetContact*>(direct->element);
+    frames[0].gauge_widening_m = w;
+    double angle = 0.0, radius = 0.0, angle_plain = 0.0;
+    for (double y = -0.006 - w / 2; y <= 0.006 + w / 2; y += 2.5e-4) {
+      const Eigen::VectorXd q = Vec2(y, 0.0);
+      const ProfileContactEvaluation b = eb->Evaluate(blended->v, {q, z, u, u, kSpeed, &frames});
+      const ProfileContactEvaluation p = ep->Evaluate(plain->v, {q, z, u, u, kSpeed, &frames});
+      const ProfileContactEvaluation d = ed->Evaluate(direct->v, {q, z, u, u, kSpeed});
+      for (int k = 0; k < 2; ++k) {
+        angle = std::max(angle, std::abs(b.wheel[k].contact_angle_rad - d.wheel[k].contact_angle_rad));
+        radius = std::max(radius, std::abs(b.wheel[k].rolling_radius_m - d.wheel[k].rolling_radius_m));
+        angle_plain = std::max(angle_plain, std::abs(p.wheel[k].contact_angle_rad - d.wheel[k].contact_angle_rad));
+      }
+    }
+    EXPECT_LT(angle, 1e-4) << w;
+    EXPECT_LT(radius, 2e-6) << w;
+    EXPECT_GT(angle_plain, 4e-3) << w;
+  }
+  // At the node w = 12 mm: that table's values at y.
+  frames[0].gauge_widening_m = SomeGaugeTables()[2].widening_m;
+  const contact::ContactLookupTable& t12 = *SomeGaugeTables()[2].table;
+  for (double y : {-0.004, 0.0013, 0.009}) {
+    const ProfileContactEvaluation b = eb->Evaluate(blended->v, {Vec2(y, 0.0), z, u, u, kSpeed, &frames});
+    const contact::ContactTableSample g = t12.Evaluate(y);
+    // (the tread patch of two-point contact: its own channel of the same nodes)
+    EXPECT_NEAR(b.wheel[0].rolling_radius_m, g.wheel[0].rolling_radius_m, 1e-12) << y;
+    EXPECT_NEAR(b.wheel[1].contact_angle_rad, g.wheel[1].contact_angle_rad, 1e-12) << y;
+  }
+}
+
+// The blend is continuous in w (at a node and in between), its Jacobians are the central
+// differences of its forces, and Evaluate's blended wheel forces add up to AddForces' Q_y.
+TEST(ProfileWheelsetContactTest, GaugeTableBlendIsContinuousAndDifferentiable) {
+  const auto r = MakeRig(Params(contact::CreepLaw::kFastsim), {Axis::kY, Axis::kYaw}, SomeGaugeTables());
+  const auto* e = static_cast<const ProfileWheelsetContact*>(r->element);
+  const Eigen::VectorXd u = Eigen::VectorXd::Zero(2);
+  // y off the nodes of every table's residual shifts (a central difference across a node of the
+  // C¹ interpolant differs from its one derivative by h·Δf''/2, 1e-5 here).
+  const Eigen::VectorXd q = Vec2(0.00413, 1e-3), qd = Vec2(0.02, 0.005);
+  std::vector<CurveBodyFrame> frames(1);
+  auto forces = [&](double w) {
+    frames[0].gauge_widening_m = w;
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(2);
+    r->element->AddForces(r->v, {q, qd, u, u, kSpeed, &frames}, &f);
+    return f;
+  };
+  for (double node : {0.004, 0.006, 0.012}) {
+    const Eigen::VectorXd below = forces(node - 1e-9), at = forces(node), above = forces(node + 1e-9);
+    EXPECT_LT((below - at).norm(), 1e-5 * at.norm()) << node;
+    EXPECT_LT((above - at).norm(), 1e-5 * at.norm()) << node;
+  }
+  for (double w : {0.005, 0.0093, 0.013}) {
+    frames[0].gauge_widening_m = w;
+    ExpectJacobiansMatchCentralDifferences(*r, {q, qd, u, u, kSpeed, &frames});
+    const ProfileContactEvaluation ev = e->Evaluate(r->v, {q, qd, u, u, kSpeed, &frames});
+    const Eigen::VectorXd f = forces(w);
+    EXPECT_NEAR(ev.LateralForceOnWheel(0) + ev.LateralForceOnWheel(1), f[0], 1e-9 * f.norm()) << w;
+  }
+}
+
+TEST(ProfileWheelsetContactTest, GaugeTablesAreChecked) {
+  const auto r = MakeRig(Params());
+  auto e = std::make_shared<ProfileWheelsetContact>("c", r->ws, r->align, r->cross, SharedTable(), Params());
+  const contact::GaugeWideningTable g = SomeGaugeTables()[0];
+  EXPECT_THROW(e->SetGaugeWideningTables({{0.0, g.table}}), std::invalid_argument);
+  EXPECT_THROW(e->SetGaugeWideningTables({g, g}), std::invalid_argument);
+  EXPECT_THROW(e->SetGaugeWideningTables({{0.004, nullptr}}), std::invalid_argument);
+  EXPECT_THROW(e->SetGaugeWideningTables({{std::numeric_limits<double>::quiet_NaN(), g.table}}),
+               std::invalid_argument);
+  contact::ContactTableOptions other;
+  other.reference_normal_load_n = 5e4;
+  contact::WheelsetTrackSetup s = S1002OnUic60();
+  s.track_gauge_m += 0.004;
+  auto t = std::make_shared<const contact::ContactLookupTable>(
+      contact::ContactLookupTable::Compute(contact::ContactGeometry(s), other));
+  EXPECT_THROW(e->SetGaugeWideningTables({{0.004, t}}), std::invalid_argument);
+  e->SetGaugeWideningTables({SomeGaugeTables()[1], g});   // sorted by the element
+  EXPECT_LT(e->gauge_widening_tables()[0].widening_m, e->gauge_widening_tables()[1].widening_m);
 }
 
 }  // namespace

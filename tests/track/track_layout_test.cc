@@ -143,6 +143,46 @@ TEST(TrackLayoutTest, RailShapes) {
   EXPECT_NEAR(t.Rails(95.0).alignment(), 0.0, 1e-16);
 }
 
+// The gauge widening bounds against the widening sampled every 1 mm of s: sound, and exact
+// for shapes that do not overlap; the rail file's rows count, BOTH does not.
+TEST(TrackLayoutTest, GaugeWideningBoundsHoldTheSampledRange) {
+  TrackLayout t({{0.0, 0.0, 0.0}}, 0.0);
+  double lo = 1.0, hi = -1.0;
+  t.GaugeWideningBounds(&lo, &hi);
+  EXPECT_EQ(lo, 0.0);
+  EXPECT_EQ(hi, 0.0);
+  auto add = [&](RailSide side, IrregularityShape shape, double a, double s0) {
+    RailIrregularity r;
+    r.rail = side;
+    r.shape = shape;
+    r.amplitude_m = a;
+    r.start_m = s0;
+    r.length_m = 10.0;
+    r.wavelength_m = 5.0;
+    t.AddIrregularity(r);
+  };
+  add(RailSide::kGauge, IrregularityShape::kCosineRamp, 0.0254, 0.0);
+  add(RailSide::kBoth, IrregularityShape::kSine, 0.01, 20.0);     // moves both rails: no widening
+  add(RailSide::kLeft, IrregularityShape::kSine, 0.003, 40.0);    // ±3 mm
+  add(RailSide::kRight, IrregularityShape::kDip, 0.004, 60.0);    // the right rail out: −4 mm
+  RailTable file;
+  file.s_m = {80.0, 85.0, 90.0};
+  file.offsets_m = {Eigen::Vector4d::Zero(), Eigen::Vector4d(0.001, 0.0, -0.002, 0.0), Eigen::Vector4d::Zero()};
+  t.SetRailTable(file);
+  t.GaugeWideningBounds(&lo, &hi);
+  double sampled_lo = 0.0, sampled_hi = 0.0;
+  for (double s = -5.0; s <= 100.0; s += 1e-3) {
+    sampled_lo = std::min(sampled_lo, t.Rails(s).gauge_widening());
+    sampled_hi = std::max(sampled_hi, t.Rails(s).gauge_widening());
+  }
+  EXPECT_LE(lo, sampled_lo);
+  EXPECT_GE(hi, sampled_hi);
+  EXPECT_NEAR(sampled_hi, 0.0254 + 0.003, 1e-9);   // the left sine's crest on the widened gauge
+  EXPECT_NEAR(hi, 0.0254 + 0.003 + 0.003, 1e-15);  // the bound adds the file's 3 mm (not overlapping)
+  EXPECT_NEAR(lo, -0.003 - 0.004, 1e-15);          // the sine's trough and the dip: a sound bound
+  EXPECT_NEAR(sampled_lo, 0.0, 1e-12);             // (they lie on the widened gauge)
+}
+
 TEST(TrackLayoutTest, BadValuesAreRejected) {
   EXPECT_THROW(TrackLayout({}, 1.0), std::invalid_argument);
   EXPECT_THROW(TrackLayout({{0, 0, 0}, {0, 0.01, 0}}, 1.0), std::invalid_argument);   // s repeats

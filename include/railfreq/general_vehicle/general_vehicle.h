@@ -35,6 +35,7 @@
 #include "railfreq/linearize/linear_system.h"
 #include "railfreq/analysis/mode_labels.h"
 #include "railfreq/contact/contact_table.h"
+#include "railfreq/contact/gauge_widening_tables.h"
 #include "railfreq/contact/creep_force_law.h"
 #include "railfreq/linearize/quasi_linear_contact.h"
 #include "railfreq/model/vehicle.h"
@@ -54,6 +55,8 @@ struct GeneralContact {
   bool load_from_equilibrium = false;   ///< Q from the static equilibrium (vehicle_equilibrium.h)
   std::optional<linearize::QuasiLinearContact> quasi_linear;   ///< profile contacts
   std::shared_ptr<const contact::ContactLookupTable> table;    ///< nonlinear profile contacts
+  /// Their tables at widened gauges (GeneralVehicleOptions::{min,max}_gauge_widening_m).
+  std::vector<contact::GaugeWideningTable> gauge_tables;
   std::vector<std::string> wheelsets;
   bool contact_angle_spin = true;   ///< the CONTACT's SPINCREEP (σ = 0 when false)
 };
@@ -104,6 +107,11 @@ struct GeneralVehicleOptions {
   /// when an earlier build had equal contact inputs. The model is the same either way.
   int contact_table_threads = 0;
   contact::ContactTableCache* contact_table_cache = nullptr;
+  /// The range of the track's gauge widening (m, track::TrackLayout::GaugeWideningBounds) that
+  /// the nonlinear profile contacts must meet: beyond 0 they get the tables of the widened
+  /// gauges (contact/gauge_widening_tables.h, ProfileWheelsetContact::SetGaugeWideningTables).
+  double min_gauge_widening_m = 0.0;
+  double max_gauge_widening_m = 0.0;
 };
 
 /// @throws deck::DeckError for inconsistencies found only when building (a BLOCK of an

@@ -50,7 +50,8 @@
 ///   (Vehicle::Frame): on a track layout (timesim/track_frames.h) it varies along the track.
 /// A gauge widening w of the wheelset's frame (layouts: the rails' y_L − y_R) puts each wheel
 ///   against its own rail: the left wheel's table quantities (r, δ, d, f_ij, ellipse) at
-///   y_r − w/2, the right wheel's at y_r + w/2; the rigid pose from the axle heights each
+///   y_r − w/2, the right wheel's at y_r + w/2 (w − w_j of the widened-gauge table j with
+///   SetGaugeWideningTables); the rigid pose from the axle heights each
 ///   wheel's own sample gives at its plane, H_σ = z0 + s_σ ℓ φ0: z0 = (H_L + H_R)/2,
 ///   φ0 = (H_L − H_R)/(2ℓ) (the other wheel's flange in that sample does not lift it; exact
 ///   for each wheel–rail pair, the pose to the small-angle order); the edge spring acts per wheel,
@@ -127,6 +128,7 @@
 
 #include "railfreq/contact/contact_table.h"
 #include "railfreq/contact/creep_force_law.h"
+#include "railfreq/contact/gauge_widening_tables.h"
 #include "railfreq/model/force_element.h"
 #include "railfreq/model/wheelset_track_terms.h"
 
@@ -231,6 +233,23 @@ class ProfileWheelsetContact final : public ForceElement {
       const contact::WheelsetTrackSetup& setup, const ProfileWheelsetContactParameters& parameters,
       const contact::ContactTableOptions& table_options = {});
 
+  /// Tables of the same profile pair at widened gauges G + w_j (contact/gauge_widening_tables.h)
+  /// for frames with a gauge widening w. Without them every w is met by the nominal table,
+  /// each wheel at y_r ∓ w/2 (file comment), which holds while that stays within the table and
+  /// the other wheel's flange does not roll the sample's pose. With them, w between two
+  /// tabulated widenings w_j ≤ w ≤ w_{j+1} (the nominal one is w = 0) gives the forces
+  ///   f = (1 − t) f_j + t f_{j+1},   t = (w − w_j)/(w_{j+1} − w_j),
+  /// f_j those of table j with the residual widening w − w_j (each wheel at ∓(w − w_j)/2 from
+  /// its node, at most kGaugeTableStepM/2); exactly table j's at a node, the end table's
+  /// beyond the range. Continuous in w and in the state; Jacobians blended alike. Evaluate
+  /// blends the per-wheel values the same way; the patches where both tables have as many,
+  /// else those of the table with the larger weight.
+  /// @throws std::invalid_argument if a widening is 0 or repeated or not finite, a table is
+  ///         null or failed, or its Kalker options or reference load differ from the nominal table's.
+  void SetGaugeWideningTables(std::vector<contact::GaugeWideningTable> tables);
+  /// The widened-gauge tables, sorted by widening (the nominal table not among them).
+  const std::vector<contact::GaugeWideningTable>& gauge_widening_tables() const { return gauge_tables_; }
+
   /// As WheelsetContact::SetVerticalRailInputs / SetVerticalProfileInput.
   void SetVerticalRailInputs(int left_input, int right_input);
   void SetVerticalProfileInput(int input);
@@ -272,6 +291,7 @@ class ProfileWheelsetContact final : public ForceElement {
   ProfileWheelsetContactParameters p_;
   double r0_ = 0.0, l_ = 0.0, z_centre_ = 0.0;
   WheelsetTrackTerms terms_;
+  std::vector<contact::GaugeWideningTable> gauge_tables_;   // sorted by widening, no w = 0
 };
 
 }  // namespace railfreq::model

@@ -102,6 +102,11 @@ class TrackLayout {
   /// The centre line at s1 in the frame of s0 (its heading; planar, m).
   Eigen::Vector2d RelativePosition(double s0_m, double s1_m) const;
   RailOffsets Rails(double s_m) const;
+  /// Bounds of the gauge widening y_L − y_R over all s (m; min ≤ 0 ≤ max): the sums of each
+  /// lateral irregularity's own extremes (a sine ±|a|, the other shapes between 0 and a; a
+  /// LEFT one counts +1, a RIGHT one −1, GAUGE +1, BOTH 0) and of the file's rows (0 outside
+  /// them). Sound (never narrower than the true range) and exact for one shape at a time.
+  void GaugeWideningBounds(double* min_m, double* max_m) const;
 
   bool HasCentreLine() const { return !points_.empty(); }
   bool HasRails() const { return !irregularities_.empty() || !table_.s_m.empty(); }
