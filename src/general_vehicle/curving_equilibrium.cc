@@ -186,30 +186,57 @@ CurvingEquilibrium SolveCurvingEquilibrium(const GeneralVehicle& gv, const Curve
   linearize::StaticEquilibrium eq;
   model::Vehicle v = straight;
   // A given start at the full curve first; then continuation: 1, 4, 16 steps from straight.
-  if (curve.q_start.size() == straight.num_dofs() && curve.qd_start.size() == straight.num_dofs()) {
-    o.q_start = curve.q_start;
-    o.qd_start = curve.qd_start;
-    v.SetSteadyCurve(target);
-    eq = linearize::SolveStaticEquilibrium(v, o);
-    out.continuation_steps = 0;
-  }
-  for (int steps : {1, 4, 16}) {
-    if (eq.status == core::SolveStatus::kSuccess && out.continuation_steps == 0) break;
-    o.q_start = Eigen::VectorXd();
-    o.qd_start = Eigen::VectorXd();
-    bool ok = true;
-    for (int k = 1; k <= steps && ok; ++k) {
-      model::SteadyCurve c = target;
-      c.curvature_1_per_m = target.curvature_1_per_m * k / steps;
-      c.cant_m = target.cant_m * k / steps;
-      v.SetSteadyCurve(c);
+  auto solve = [&](const model::Vehicle& base) {
+    v = base;
+    if (curve.q_start.size() == base.num_dofs() && curve.qd_start.size() == base.num_dofs()) {
+      o.q_start = curve.q_start;
+      o.qd_start = curve.qd_start;
+      v.SetSteadyCurve(target);
       eq = linearize::SolveStaticEquilibrium(v, o);
-      ok = eq.status == core::SolveStatus::kSuccess;
-      o.q_start = eq.q;
-      o.qd_start = eq.qd;
+      out.continuation_steps = 0;
+      if (eq.status == core::SolveStatus::kSuccess) return;
     }
-    out.continuation_steps = steps;
-    if (ok) break;
+    for (int steps : {1, 4, 16}) {
+      o.q_start = Eigen::VectorXd();
+      o.qd_start = Eigen::VectorXd();
+      bool ok = true;
+      for (int k = 1; k <= steps && ok; ++k) {
+        model::SteadyCurve c = target;
+        c.curvature_1_per_m = target.curvature_1_per_m * k / steps;
+        c.cant_m = target.cant_m * k / steps;
+        v.SetSteadyCurve(c);
+        eq = linearize::SolveStaticEquilibrium(v, o);
+        ok = eq.status == core::SolveStatus::kSuccess;
+        o.q_start = eq.q;
+        o.qd_start = eq.qd;
+      }
+      out.continuation_steps = steps;
+      if (ok) return;
+    }
+  };
+  solve(straight);
+  // The last resort with FASTSIM: its contacts' tangents by central differences
+  // (ProfileWheelsetContactParameters::analytic_jacobian says why); the forces are the same.
+  if (eq.status != core::SolveStatus::kSuccess) {
+    model::Vehicle differenced = straight;
+    bool any = false;
+    for (std::size_t i = 0; i < straight.elements().size(); ++i) {
+      const auto* c = dynamic_cast<const model::ProfileWheelsetContact*>(straight.elements()[i].get());
+      if (!c || c->parameters().law != contact::CreepLaw::kFastsim || !c->parameters().analytic_jacobian) continue;
+      model::ProfileWheelsetContactParameters p = c->parameters();
+      p.analytic_jacobian = false;
+      differenced.ReplaceElement(i, c->WithParameters(p));
+      any = true;
+    }
+    if (any) {
+      const std::string first = eq.message;
+      solve(differenced);
+      if (eq.status == core::SolveStatus::kSuccess) {
+        out.notes.push_back(fmt::format(
+            "Newton converged with the FASTSIM contacts' tangents by central differences (with FASTSIM's "
+            "exact tangent: {})", first));
+      }
+    }
   }
   if (eq.status != core::SolveStatus::kSuccess) {
     throw core::NumericalError(

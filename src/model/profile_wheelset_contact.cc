@@ -76,6 +76,15 @@ std::shared_ptr<ProfileWheelsetContact> ProfileWheelsetContact::FromGeometry(
                                                   cross_level_input, std::move(table), parameters);
 }
 
+std::shared_ptr<ProfileWheelsetContact> ProfileWheelsetContact::WithParameters(
+    const ProfileWheelsetContactParameters& parameters) const {
+  std::string why;
+  if (!parameters.IsValid(&why)) throw std::invalid_argument(context_ + ": " + why);
+  auto copy = std::make_shared<ProfileWheelsetContact>(*this);
+  copy->p_ = parameters;
+  return copy;
+}
+
 void ProfileWheelsetContact::SetVerticalRailInputs(int left_input, int right_input) {
   terms_.AddVerticalRails(left_input, right_input, l_);
 }
@@ -638,7 +647,7 @@ ProfileContactEvaluation ProfileWheelsetContact::Compute(const Vehicle& v, const
 
 bool ProfileWheelsetContact::AddJacobians(const Vehicle& v, const ElementState& s,
                                           ForceJacobians* jac) const {
-  if (p_.law == contact::CreepLaw::kPolach) return false;   // central differences of Polach
+  if (p_.law == contact::CreepLaw::kPolach || !p_.analytic_jacobian) return false;   // differenced
   WheelsetDofs ix;
   double theta = 0.0, theta_d = 0.0;
   Prepare(v, s, &ix, &theta, &theta_d);

@@ -147,6 +147,11 @@ void Vehicle::AddElement(std::shared_ptr<const ForceElement> element) {
   elements_.push_back(std::move(element));
 }
 
+void Vehicle::ReplaceElement(std::size_t i, std::shared_ptr<const ForceElement> element) {
+  if (!element) throw std::invalid_argument("null force element");
+  elements_.at(i) = std::move(element);
+}
+
 int Vehicle::DofIndex(const std::string& name) const {
   for (int i = 0; i < num_dofs(); ++i) {
     if (dofs_[i].name == name) return i;

@@ -42,12 +42,53 @@ const GeneralVehicle& SharedManchester() {
 
 // Σ over the wheelsets of the rails' forces (each in its own track frame, turned into the vehicle
 // frame), plus the body forces m a in each body's frame, plus the traction on the held DOF: zero
-// for a steady state (the internal forces cancel as vectors). Vertical: Σ Q against Σ m (−a_z).
-TEST(CurvingEquilibriumTest, WheelRailForcesBalanceTheBodyForcesOfTheWholeVehicle) {
-  const GeneralVehicle& gv = SharedManchester();
+// for a steady state (the internal forces cancel as vectors), to 1e-6 of the weight. Vertical:
+// Σ Q against Σ m (−a_z).
+void ExpectForcesBalance(const GeneralVehicle& gv, const CurveCase& c, const CurvingEquilibrium& eq) {
   double mass = 0.0;
   for (const model::Body& b : gv.vehicle.bodies()) mass += b.mass_kg;
   const double weight = mass * gv.vehicle.gravity_mps2();
+  const model::Vehicle v = VehicleInCurve(gv, c);
+  const Eigen::Vector2d a = c.Curve().Acceleration(c.speed_mps, v.gravity_mps2());
+  Eigen::Vector2d sum(eq.traction_n, 0.0);   // the car body's frame is the vehicle frame (x = 0)
+  double vertical = 0.0;
+  for (const model::Body& b : v.bodies()) {
+    sum += b.curve_frame.rotation.topLeftCorner<2, 2>() * Eigen::Vector2d(0.0, b.mass_kg * a[0]);
+  }
+  for (const CurvingWheelset& w : eq.wheelsets) {
+    const double yaw = c.Curve().curvature_1_per_m * w.x_m;
+    const Eigen::Rotation2Dd frame(yaw);
+    // ΣY is the force on the track along the outside; the rails' force on the wheelset, + left:
+    const double lateral = c.radius_m < 0.0 ? -w.sum_y_n : w.sum_y_n;
+    sum += frame * Eigen::Vector2d(w.wheels[0].longitudinal_n + w.wheels[1].longitudinal_n, lateral);
+    vertical += w.wheels[0].q_n + w.wheels[1].q_n;
+  }
+  EXPECT_LT(sum.cwiseAbs().maxCoeff(), 1e-6 * weight) << c.radius_m << ": " << sum.transpose();
+  EXPECT_TRUE(CompareRelative(vertical, -mass * a[1], 1e-6)) << c.radius_m;
+  // The scalar form, Σ ΣY = m (V²/R − g h/2b): each ΣY is in its own wheelset's
+  // frame, so it differs from the outward body force m |a_y| (exact, track plane) by at most
+  // the longitudinal wheel forces' and the bodies' turn, Σ |F_x| |sin κ x| + Σ m |a_y| (1 − cos κ x).
+  const double kappa = c.Curve().curvature_1_per_m;
+  double sum_y = 0.0, turn = 0.0;
+  for (const CurvingWheelset& w : eq.wheelsets) {
+    sum_y += w.sum_y_n;
+    turn += std::abs(w.wheels[0].longitudinal_n + w.wheels[1].longitudinal_n) * std::abs(std::sin(kappa * w.x_m));
+  }
+  for (const model::Body& b : v.bodies()) {
+    turn += b.mass_kg * std::abs(a[0]) * (1.0 - std::cos(b.curve_frame.yaw_rad));
+  }
+  const double outward = (kappa < 0.0 ? 1.0 : -1.0) * mass * a[0];
+  const double small_angle =
+      mass * (c.speed_mps * c.speed_mps / std::abs(c.radius_m) - v.gravity_mps2() * c.cant_m / 1.5);
+  std::cout << "R = " << c.radius_m << " m: sum of sum Y " << sum_y << " N; m |a_y| " << outward
+            << " N; m (V^2/R - g h/2b) " << small_angle << " N; bound of the turn " << turn
+            << " N; continuation steps " << eq.continuation_steps << ", iterations " << eq.iterations << "\n";
+  EXPECT_LE(std::abs(sum_y - outward), turn + 1e-6 * weight) << c.radius_m;
+}
+
+// The steady states balance the body forces (ExpectForcesBalance), with two-point wheels too.
+TEST(CurvingEquilibriumTest, WheelRailForcesBalanceTheBodyForcesOfTheWholeVehicle) {
+  const GeneralVehicle& gv = SharedManchester();
   // R = 1500 m without cant at 30 m/s: the leading outer wheel in two-point contact (tread and
   // flange root both loaded).
   for (const CurveCase& c : {CurveCase{1000.0, 0.05, 30.0}, CurveCase{-600.0, 0.08, 20.0},
@@ -71,43 +112,32 @@ TEST(CurvingEquilibriumTest, WheelRailForcesBalanceTheBodyForcesOfTheWholeVehicl
       }
     }
     if (c.radius_m == 1500.0) EXPECT_GE(two_point, 1);
-    const model::Vehicle v = VehicleInCurve(gv, c);
-    const Eigen::Vector2d a = c.Curve().Acceleration(c.speed_mps, v.gravity_mps2());
-    Eigen::Vector2d sum(eq.traction_n, 0.0);   // the car body's frame is the vehicle frame (x = 0)
-    double vertical = 0.0;
-    for (const model::Body& b : v.bodies()) {
-      sum += b.curve_frame.rotation.topLeftCorner<2, 2>() * Eigen::Vector2d(0.0, b.mass_kg * a[0]);
-    }
-    for (const CurvingWheelset& w : eq.wheelsets) {
-      const double yaw = c.Curve().curvature_1_per_m * w.x_m;
-      const Eigen::Rotation2Dd frame(yaw);
-      // ΣY is the force on the track along the outside; the rails' force on the wheelset, + left:
-      const double lateral = c.radius_m < 0.0 ? -w.sum_y_n : w.sum_y_n;
-      sum += frame * Eigen::Vector2d(w.wheels[0].longitudinal_n + w.wheels[1].longitudinal_n, lateral);
-      vertical += w.wheels[0].q_n + w.wheels[1].q_n;
-    }
-    EXPECT_LT(sum.cwiseAbs().maxCoeff(), 1e-6 * weight) << c.radius_m << ": " << sum.transpose();
-    EXPECT_TRUE(CompareRelative(vertical, -mass * a[1], 1e-6)) << c.radius_m;
-    // The scalar form, Σ ΣY = m (V²/R − g h/2b): each ΣY is in its own wheelset's
-    // frame, so it differs from the outward body force m |a_y| (exact, track plane) by at most
-    // the longitudinal wheel forces' and the bodies' turn, Σ |F_x| |sin κ x| + Σ m |a_y| (1 − cos κ x).
-    const double kappa = c.Curve().curvature_1_per_m;
-    double sum_y = 0.0, turn = 0.0;
-    for (const CurvingWheelset& w : eq.wheelsets) {
-      sum_y += w.sum_y_n;
-      turn += std::abs(w.wheels[0].longitudinal_n + w.wheels[1].longitudinal_n) * std::abs(std::sin(kappa * w.x_m));
-    }
-    for (const model::Body& b : v.bodies()) {
-      turn += b.mass_kg * std::abs(a[0]) * (1.0 - std::cos(b.curve_frame.yaw_rad));
-    }
-    const double outward = (kappa < 0.0 ? 1.0 : -1.0) * mass * a[0];
-    const double small_angle =
-        mass * (c.speed_mps * c.speed_mps / std::abs(c.radius_m) - v.gravity_mps2() * c.cant_m / 1.5);
-    std::cout << "R = " << c.radius_m << " m: sum of sum Y " << sum_y << " N; m |a_y| " << outward
-              << " N; m (V^2/R - g h/2b) " << small_angle << " N; bound of the turn " << turn
-              << " N; continuation steps " << eq.continuation_steps << ", iterations " << eq.iterations << "\n";
-    EXPECT_LE(std::abs(sum_y - outward), turn + 1e-6 * weight) << c.radius_m;
+    ExpectForcesBalance(gv, c, eq);
   }
+}
+
+// FASTSIM at R = 250 m, h = 100 mm, 4.4 m/s (the Manchester vehicle): Newton with FASTSIM's
+// exact tangent cycles (2026-12, max |f| 457 after 50 iterations); the retry with the contacts'
+// tangents by central differences finds the steady state, which balances the body forces and
+// is near the Shen–Hedrick–Elkins state (the laws differ, the leading wheelset's shift by less
+// than 0.5 mm, both flanging).
+TEST(CurvingEquilibriumTest, FastsimStateWhereItsExactTangentCycles) {
+  GeneralVehicleOptions o;
+  o.nonlinear_profile_contact = true;
+  o.creep_law = contact::CreepLaw::kFastsim;
+  const GeneralVehicle gv = BuildGeneralVehicle(ReadVehicleDeck(Input("stability/manchester_vehicle1.deck")), o);
+  const CurveCase c{250.0, 0.1, 4.4};
+  const CurvingEquilibrium eq = SolveCurvingEquilibrium(gv, c);
+  ExpectForcesBalance(gv, c, eq);
+  const CurvingEquilibrium she = SolveCurvingEquilibrium(SharedManchester(), c);
+  ASSERT_EQ(eq.wheelsets.size(), she.wheelsets.size());
+  EXPECT_NEAR(eq.wheelsets[0].lateral_shift_m, she.wheelsets[0].lateral_shift_m, 5e-4);
+  EXPECT_GT(std::abs(eq.wheelsets[0].lateral_shift_m), 6e-3);   // at the flange
+  bool differenced = false;
+  for (const std::string& n : eq.notes) differenced |= n.find("central differences") != std::string::npos;
+  std::cout << "R = 250 m, FASTSIM: leading shift " << 1e3 * eq.wheelsets[0].lateral_shift_m << " mm (SHE "
+            << 1e3 * she.wheelsets[0].lateral_shift_m << "), tangent by differences: " << differenced
+            << ", iterations " << eq.iterations << "\n";
 }
 
 // R → ∞: the steady state and the linearisation about it are straight track's (the centred

@@ -1073,6 +1073,33 @@ TEST(ProfileWheelsetContactTest, GaugeTableBlendIsContinuousAndDifferentiable) {
   }
 }
 
+// WithParameters keeps the tables and inputs; without `analytic_jacobian` AddJacobians declines
+// (the linearizer differences the same forces).
+TEST(ProfileWheelsetContactTest, WithParametersCopiesTheElement) {
+  const auto r = MakeRig(Params(contact::CreepLaw::kFastsim), {Axis::kY, Axis::kYaw}, {SomeGaugeTables()[0]});
+  const auto* e = static_cast<const ProfileWheelsetContact*>(r->element);
+  ProfileWheelsetContactParameters p = e->parameters();
+  p.analytic_jacobian = false;
+  const std::shared_ptr<ProfileWheelsetContact> copy = e->WithParameters(p);
+  EXPECT_EQ(copy->name(), e->name());
+  EXPECT_EQ(&copy->table(), &e->table());
+  EXPECT_EQ(copy->gauge_widening_tables().size(), 1u);
+  const Eigen::VectorXd u = Eigen::VectorXd::Zero(2);
+  std::vector<CurveBodyFrame> frames(1);
+  frames[0].gauge_widening_m = 0.003;
+  const Eigen::VectorXd q = Vec2(0.003, 1e-3), qd = Vec2(0.01, 0.0);
+  const ElementState s{q, qd, u, u, kSpeed, &frames};
+  Eigen::VectorXd f0 = Eigen::VectorXd::Zero(2), f1 = Eigen::VectorXd::Zero(2);
+  e->AddForces(r->v, s, &f0);
+  copy->AddForces(r->v, s, &f1);
+  EXPECT_EQ(f0, f1);
+  ForceJacobians jac = ForceJacobians::Zero(2, 2);
+  EXPECT_TRUE(e->AddJacobians(r->v, s, &jac));
+  EXPECT_FALSE(copy->AddJacobians(r->v, s, &jac));
+  p.friction_coefficient = -1.0;
+  EXPECT_THROW(e->WithParameters(p), std::invalid_argument);
+}
+
 TEST(ProfileWheelsetContactTest, GaugeTablesAreChecked) {
   const auto r = MakeRig(Params());
   auto e = std::make_shared<ProfileWheelsetContact>("c", r->ws, r->align, r->cross, SharedTable(), Params());

@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "railfreq/model/linear_spring_damper.h"
 #include "support/compare_matrices.h"
 
 namespace railfreq::model {
@@ -13,6 +16,25 @@ namespace {
 
 using testing::CompareMatrices;
 using testing::kRoundoffTol;
+
+// ReplaceElement puts the new element in the old one's place (the forces are the new one's).
+TEST(VehicleTest, ReplaceElementSwapsTheElementInPlace) {
+  Vehicle v;
+  const int b = v.AddRigidBody("b", 10.0, {1.0, 1.0, 1.0}, {0, 0, 0}, {Axis::kZ});
+  auto spring = [&](double k) {
+    return std::make_shared<LinearSpringDamper>(LinearSpringDamper::Vertical(
+        "k", Attachment::Ground(), Attachment::BodyPoint(b, Eigen::Vector3d::Zero()), k, 0.0));
+  };
+  v.AddElement(spring(100.0));
+  v.AddElement(spring(1.0));
+  const Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 0.01), z = Eigen::VectorXd::Zero(1);
+  const Eigen::VectorXd u = Eigen::VectorXd::Zero(0);
+  v.ReplaceElement(0, spring(300.0));
+  EXPECT_EQ(v.elements().size(), 2u);
+  EXPECT_NEAR(v.Forces({q, z, u, u, 0.0})[0], -(300.0 + 1.0) * 0.01, 1e-12);
+  EXPECT_THROW(v.ReplaceElement(2, spring(1.0)), std::out_of_range);
+  EXPECT_THROW(v.ReplaceElement(0, nullptr), std::invalid_argument);
+}
 
 TEST(VehicleTest, DofsAndMassMatrix) {
   Vehicle v;

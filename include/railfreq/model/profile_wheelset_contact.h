@@ -156,6 +156,12 @@ struct ProfileWheelsetContactParameters {
   /// Tread and flange patches where the table has them (the file comment's two-point contact);
   /// false: the table's one contact per wheel.
   bool two_point_contact = true;
+  /// false: AddJacobians returns false, so the linearizer takes central differences of the
+  /// forces (relative step 1e-6). Quasi-static curving's last resort with FASTSIM: its exact
+  /// tangent is that of one smooth piece of forces that bend at every grid element switching
+  /// between adhesion and sliding, and Newton can cycle among them where the differenced
+  /// tangent, which spans many pieces, converges (curving_equilibrium.h).
+  bool analytic_jacobian = true;
   bool IsValid(std::string* why) const;
 };
 
@@ -258,18 +264,22 @@ class ProfileWheelsetContact final : public ForceElement {
   /// @throws std::invalid_argument if the speed is not > 0 or the wheelset lacks y/yaw.
   void AddForces(const Vehicle& vehicle, const ElementState& state,
                  Eigen::VectorXd* f) const override;
-  /// Analytic ∂f/∂q, ∂f/∂q̇, ∂f/∂u, ∂f/∂u̇ of AddForces: forward-mode derivatives of the same
+  /// Analytic ∂f/∂q, ∂f/∂q̇, ∂f/∂u, ∂f/∂u̇ of AddForces (unless `analytic_jacobian` is false): forward-mode derivatives of the same
   /// computation (the C¹ table interpolant's slopes, the saturation's derivative; at F_R = 0
   /// the slope of F ε is ε = 1), exact where the forces are differentiable (not at lift-off
   /// Q_σ = 0 or at the table edge, where it is one-sided); FASTSIM's through its exact
   /// Jacobian (one-sided where an element switches between adhesion and sliding). Returns
-  /// true, false with Polach's method (the caller differences it).
+  /// true, false with Polach's method or without `analytic_jacobian` (the caller differences it).
   /// @throws as AddForces.
   bool AddJacobians(const Vehicle& vehicle, const ElementState& state,
                     ForceJacobians* jac) const override;
 
   /// The per-wheel quantities at a state (same computation as AddForces).
   ProfileContactEvaluation Evaluate(const Vehicle& vehicle, const ElementState& state) const;
+
+  /// A copy with other parameters (the same tables, inputs and name).
+  /// @throws std::invalid_argument as the constructor.
+  std::shared_ptr<ProfileWheelsetContact> WithParameters(const ProfileWheelsetContactParameters& parameters) const;
 
   const contact::ContactLookupTable& table() const { return *table_; }
   int wheelset() const { return wheelset_; }   ///< the wheelset body's index

@@ -17,6 +17,7 @@
 /// frame (exact for translations), AngularMotion() adds the frame's yaw κ x_b, and the body
 /// forces become m (a_y, a_z) of the curve at the state's speed (gravity and centrifugal, in
 /// the canted track plane) on each body's y and z DOFs.
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -65,6 +66,9 @@ class Vehicle {
   /// @throws std::invalid_argument if the axis is a DOF or the input does not exist.
   void PrescribeAxis(int body, Axis axis, int input, double gain = 1.0);
   void AddElement(std::shared_ptr<const ForceElement> element);
+  /// Puts `element` in the place of element i (a variant of the same element).
+  /// @throws std::invalid_argument if it is null, std::out_of_range if i is not an element.
+  void ReplaceElement(std::size_t i, std::shared_ptr<const ForceElement> element);
 
   int num_dofs() const { return static_cast<int>(dofs_.size()); }
   int num_inputs() const { return static_cast<int>(inputs_.size()); }
