@@ -22,6 +22,7 @@
 #include "railfreq/model/profile_wheelset_contact.h"
 #include "railfreq/timesim/run_limits.h"
 #include "railfreq/timesim/track_frames.h"
+#include "railfreq/track/speed_profile.h"
 #include "studies/internal/timesim_comparisons.h"
 #include "studies/internal/timesim_track.h"
 
@@ -42,6 +43,15 @@ bool AnyProfileContact(const general_vehicle::VehicleInputs& in) {
   bool any_profile = false;
   for (const general_vehicle::VehicleContactInput& c : in.contacts) any_profile |= c.type == general_vehicle::VehicleContactInput::Type::kProfile;
   return any_profile;
+}
+
+// The SPEEDPOINT cards' profile. @throws deck::DeckError at the last card if it is invalid.
+track::SpeedProfile SpeedProfileOf(const general_vehicle::VehicleInputs& in) {
+  try {
+    return track::SpeedProfile(in.timesim.speed_profile_s_m, in.timesim.speed_profile_v_mps);
+  } catch (const std::invalid_argument& e) {
+    throw deck::DeckError(in.timesim.speed_profile_where, "SPEEDPOINT", "", e.what());
+  }
 }
 
 // The contact description, speeds, output step and integrator options of the run.
@@ -65,10 +75,13 @@ void SetUpRun(const general_vehicle::VehicleInputs& in, const TimesimOptions& o,
     CheckSpeedOption(o.speed_ramp->second, "--speed-ramp");
     run->speed_start_mps = o.speed_ramp->first;
     run->speed_end_mps = o.speed_ramp->second;
+  } else if (!o.speed_mps && !in.timesim.speed_profile_s_m.empty()) {
+    const track::SpeedProfile p = SpeedProfileOf(in);   // the end speed: when the duration is known
+    run->speed_start_mps = run->speed_end_mps = p.Speed(0.0);
   } else if (o.speed_mps || in.design_speed_mps > 0.0) {
     run->speed_start_mps = run->speed_end_mps = o.speed_mps.value_or(in.design_speed_mps);
   } else {
-    throw std::invalid_argument("no speed: give a SPEED card, --speed or --speed-ramp");
+    throw std::invalid_argument("no speed: give a SPEED card, SPEEDPOINT cards, --speed or --speed-ramp");
   }
   run->output_step_s = in.timesim.output_step_s > 0.0 ? in.timesim.output_step_s : kDefaultOutputStep;
   if (o.relative_tolerance) run->integrator.relative_tolerance = *o.relative_tolerance;
@@ -364,8 +377,27 @@ TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOpt
     run.output_step_s = std::min(run.output_step_s, 1.0 / (40.0 * decay->mode.damped_frequency_hz));
   }
   const std::vector<double> times = OutputTimes(o, run, decay.has_value());
+  // SPEEDPOINT cards: the speed along the track (unless --speed or --speed-ramp).
+  std::shared_ptr<const track::SpeedProfile> profile;
+  if (!o.speed_mps && !o.speed_ramp && !in.timesim.speed_profile_s_m.empty()) {
+    if (o.compare_psd || decay) {
+      throw std::invalid_argument("--compare-psd and --compare-decay need a constant speed: give --speed "
+                                  "(the deck's SPEEDPOINT cards make a speed profile)");
+    }
+    profile = std::make_shared<const track::SpeedProfile>(SpeedProfileOf(in));
+    run.speed_end_mps = profile->Speed(run.duration_s);
+  }
   const std::shared_ptr<internal::Track> track = internal::MakeTrack(
-      in, o, gv, run.speed_start_mps, run.speed_end_mps, run.duration_s, &run.track_description);
+      in, o, gv, run.speed_start_mps, run.speed_end_mps, run.duration_s, &run.track_description, profile);
+  if (profile) {
+    std::string points;
+    for (std::size_t i = 0; i < profile->s_m().size(); ++i) {
+      points += fmt::format("{}{:.6g} m: {:.4g} m/s", i ? ", " : "", profile->s_m()[i], profile->v_mps()[i]);
+    }
+    run.track_description += fmt::format("; speed profile V(s) of the leading wheelset, linear between {} "
+                                         "(s = {:.4g} m at the end, {:.4g} m/s)",
+                                         points, profile->Path(run.duration_s), run.speed_end_mps);
+  }
   const double x_lead = internal::LeadingWheelsetX(gv);
   track->layout = layout;
   if (layout) {

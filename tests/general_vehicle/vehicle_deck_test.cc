@@ -139,6 +139,29 @@ TEST(VehicleDeckTest, BumpstopTableAndBlocks) {
   EXPECT_EQ(in.blocks[0].axes, (std::vector<Axis>{Axis::kX, Axis::kPitch}));
 }
 
+// SPEEDPOINT cards: read in order (US units: ft and mph), located errors for a position that
+// does not increase, a speed that is not > 0 or implausible, a stray value.
+TEST(VehicleDeckTest, SpeedPointsAreReadInOrderAndChecked) {
+  using testing::DeckErrorOf;
+  const std::string body = "UNITS SI\nBODY a MASS=1 IXX=1 IYY=1 IZZ=1\n";
+  const VehicleInputs in = ParseVehicleDeck(body + "SPEEDPOINT S=0 V=20\nSPEEDPOINT S=50 V=10\n", "e.deck");
+  EXPECT_EQ(in.timesim.speed_profile_s_m, (std::vector<double>{0.0, 50.0}));
+  EXPECT_EQ(in.timesim.speed_profile_v_mps, (std::vector<double>{20.0, 10.0}));
+  EXPECT_EQ(in.timesim.speed_profile_where.line, 4);
+  const VehicleInputs us = ParseVehicleDeck("UNITS US\nBODY a MASS=1 IXX=1 IYY=1 IZZ=1\nSPEEDPOINT S=100 V=60\n", "e.deck");
+  EXPECT_NEAR(us.timesim.speed_profile_s_m[0], 30.48, 1e-12);
+  EXPECT_NEAR(us.timesim.speed_profile_v_mps[0], 26.8224, 1e-12);
+  EXPECT_EQ(DeckErrorOf([&] { ParseVehicleDeck(body + "SPEEDPOINT S=10 V=20\nSPEEDPOINT S=10 V=5\n", "e.deck"); }),
+            "e.deck:4:12: error: SPEEDPOINT S: must exceed the previous SPEEDPOINT's S = 10 m (the points go "
+            "along the track)");
+  EXPECT_EQ(DeckErrorOf([&] { ParseVehicleDeck(body + "SPEEDPOINT S=0 V=0\n", "e.deck"); }),
+            "e.deck:3:16: error: SPEEDPOINT V: must be > 0, got 0");
+  EXPECT_EQ(DeckErrorOf([&] { ParseVehicleDeck(body + "SPEEDPOINT S=0 V=5000\n", "e.deck"); }).substr(0, 50),
+            "e.deck:3:16: error: SPEEDPOINT V: 5000 is 5000 m/s");
+  EXPECT_EQ(DeckErrorOf([&] { ParseVehicleDeck(body + "SPEEDPOINT 3 S=0 V=5\n", "e.deck"); }),
+            "e.deck:3:12: error: SPEEDPOINT value 1: SPEEDPOINT takes S= V= only");
+}
+
 TEST(VehicleDeckTest, ErrorsNameFileLineColumnCardAndField) {
   using testing::DeckErrorOf;
   const std::string body = "UNITS SI\nBODY a MASS=1 IXX=1 IYY=1 IZZ=1\n";
@@ -203,7 +226,7 @@ TEST(VehicleDeckTest, UnknownCardsAndFieldsSuggestTheNearestName) {
             "ANTIROLL, SERIES, ROD, BUMPSTOP, DAMPER, FRICTION, BLOCK, ASSEMBLY, PLACE, GRAVITY, "
             "EQUILIBRIUM, SPEED, CRITICAL, THRESHOLD, TOLERANCE, FMAX, PSD, PSDFREQ, PSDBAND, OCTAVE, "
             "RIDEPOINT, DURATION, OUTPUTSTEP, INITIAL, SHIFT, SEED, RAMP, STATIC, CURVE, LAYOUT, SECTION, "
-            "RAIL)");
+            "RAIL, SPEEDPOINT)");
   // NAME= fields: the nearest of the card's keys, then the list.
   EXPECT_EQ(error("ANTIROLL r A=a B=GROUND KK=1"),
             "e.deck:3:25: error: ANTIROLL KK: unknown field name 'KK' (did you mean K? expected "

@@ -420,3 +420,57 @@ TEST(TimesimPresetTest, TrackCase1MidCurveIsTheQuasiStaticCurvingState) {
 
 }  // namespace
 }  // namespace railfreq::studies
+
+namespace railfreq::studies {
+namespace {
+
+// SPEEDPOINT cards: the wheelset brakes from 20 m/s to 10 m/s over the first 30 m (V linear in
+// s), then runs on at 10 m/s through a 20 m transition into the 800 m curve and, left to settle
+// there, ends on the quasi-static curving state at 10 m/s. Its path is the closed form of
+// ds/dt = V(s): t = 3 ln 2 s to s = 30 m, then 10 m/s.
+TEST(TimesimPresetTest, SpeedProfileBrakesIntoTheCurveAndEndsOnItsQuasiStaticState) {
+  std::ifstream file(Input("timesim/suspended_wheelset_profile.deck"));
+  std::stringstream text;
+  text << file.rdbuf()
+       << "\nLAYOUT ROUNDING=2\nSECTION STRAIGHT LENGTH=40\nSECTION TRANSITION LENGTH=20\n"
+          "SECTION CURVE LENGTH=500 RADIUS=800 CANT=0.02\nSPEEDPOINT S=0 V=20\nSPEEDPOINT S=30 V=10\n";
+  const general_vehicle::VehicleInputs in =
+      general_vehicle::ParseVehicleDeck(text.str(), "profile.deck", Input("timesim"));
+  TimesimOptions o;
+  o.duration_s = 10.0;
+  o.creep_law = contact::CreepLaw::kShenHedrickElkins;
+  o.relative_tolerance = 1e-9;
+  o.absolute_tolerance_m = 1e-12;
+  const TimesimRun run = RunTimesim(in, o);
+  EXPECT_EQ(run.speed_start_mps, 20.0);
+  EXPECT_NEAR(run.speed_end_mps, 10.0, 1e-12);
+  ASSERT_EQ(run.path_m.size(), run.times_s.size());
+  const double t_brake = 3.0 * std::log(2.0);   // ∫ ds / (20 − s/3) over 0 … 30 m
+  EXPECT_NEAR(run.path_m.back(), 30.0 + 10.0 * (10.0 - t_brake), 1e-9);
+  for (size_t k = 0; k < run.times_s.size(); ++k) {
+    const double t = run.times_s[k];
+    if (t < t_brake) EXPECT_NEAR(run.path_m[k], 60.0 * (1.0 - std::exp(-t / 3.0)), 1e-9) << t;
+  }
+  general_vehicle::GeneralVehicleOptions go;
+  go.nonlinear_profile_contact = true;
+  go.creep_law = o.creep_law;
+  const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(in, go);
+  const general_vehicle::CurvingEquilibrium eq = general_vehicle::SolveCurvingEquilibrium(gv, {800.0, 0.02, 10.0});
+  for (size_t i = 0; i < run.dof_names.size(); ++i) {
+    const int d = gv.vehicle.DofIndex(run.dof_names[i]);
+    EXPECT_TRUE(CompareRelative(run.q(static_cast<Eigen::Index>(i), run.q.cols() - 1), eq.q[d], 1e-4, 1e-9))
+        << run.dof_names[i];
+  }
+  EXPECT_NE(run.track_description.find("speed profile"), std::string::npos) << run.track_description;
+  // --speed overrides the profile; the comparisons need a constant speed.
+  TimesimOptions c = o;
+  c.duration_s = 0.2;
+  c.speed_mps = 15.0;
+  EXPECT_EQ(RunTimesim(in, c).speed_end_mps, 15.0);
+  c.speed_mps.reset();
+  c.compare_decay = true;
+  EXPECT_THROW(RunTimesim(in, c), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace railfreq::studies

@@ -158,6 +158,11 @@ struct VehicleTimesimInput {
   double shift_amplitude_m = 0.0, shift_start_m = 0.0, shift_length_m = 0.0;
   deck::SourceLocation shift_where;
   long seed = 1;                        ///< SEED of a random realisation (PSD card)
+  /// SPEEDPOINT S= V= (repeatable, S increasing; SI here): the leading wheelset's speed V at its
+  /// track position S (track/speed_profile.h), the plain run's speed unless --speed or
+  /// --speed-ramp is given.
+  std::vector<double> speed_profile_s_m, speed_profile_v_mps;
+  deck::SourceLocation speed_profile_where;   ///< the last SPEEDPOINT card
   /// RAMP [VMAX=] [VMIN=] [VUP=] [RATE=] [HOLD=] [DOWN=] [UP=] [SIGNAL=]: run the critical-speed
   /// ramps (studies/critical_ramp.h; unset fields take its defaults). SI.
   struct Ramp {

@@ -52,6 +52,7 @@ class TopLevelReader {
       if (c.name == "STATIC") ParseInitial(c, &in_.static_state);
       if (c.name == "SECTION") ParseSection(c);
       if (c.name == "RAIL") ParseRail(c);
+      if (c.name == "SPEEDPOINT") ParseSpeedPoint(c);
     }
   }
 
@@ -176,6 +177,29 @@ class TopLevelReader {
     }
     t.has_shift = true;
     t.shift_where = c.where;
+  }
+
+  // SPEEDPOINT S= V= (repeatable): a point of the speed profile (track/speed_profile.h), S
+  // (m or ft) increasing from card to card, V > 0 and plausible.
+  void ParseSpeedPoint(const Card& c) {
+    const KeyedCard k = Keyed(c, {"S", "V"});
+    if (!k.positional().empty()) throw k.Error(*k.positional()[0], "value 1", "SPEEDPOINT takes S= V= only");
+    const double s = k.Required("S", Quantity::kLengthFeet, "track position of the leading wheelset");
+    const double v = k.Required("V", Quantity::kSpeed, "speed");
+    if (!std::isfinite(s) || std::abs(s) > 1e7) {
+      throw k.Error(*k.Find("S"), "S", "must be finite and within 10000 km, got " + k.Find("S")->text);
+    }
+    VehicleTimesimInput& t = in_.timesim;
+    if (!t.speed_profile_s_m.empty() && !(s > t.speed_profile_s_m.back())) {
+      throw k.Error(*k.Find("S"), "S",
+                    fmt::format("must exceed the previous SPEEDPOINT's S = {:.6g} m (the points go along the track)",
+                                t.speed_profile_s_m.back()));
+    }
+    k.CheckPositive("V", v);
+    CheckPlausibleSpeed(c, *k.Find("V"), "V", v);
+    t.speed_profile_s_m.push_back(s);
+    t.speed_profile_v_mps.push_back(v);
+    t.speed_profile_where = c.where;
   }
 
   // CURVE RADIUS= CANT= [RAILDISTANCE=]: a steady circular curve (vehicle_inputs.h).
@@ -612,7 +636,8 @@ const std::vector<std::string>& TopLevelCardNames() {
   static const std::vector<std::string> names = {
       "GRAVITY", "EQUILIBRIUM", "SPEED", "CRITICAL", "THRESHOLD", "TOLERANCE", "FMAX",
       "PSD",     "PSDFREQ",   "PSDBAND",  "OCTAVE",    "RIDEPOINT",  "DURATION",
-      "OUTPUTSTEP", "INITIAL", "SHIFT",   "SEED",      "RAMP", "STATIC", "CURVE", "LAYOUT", "SECTION", "RAIL"};
+      "OUTPUTSTEP", "INITIAL", "SHIFT",   "SEED",      "RAMP", "STATIC", "CURVE", "LAYOUT", "SECTION", "RAIL",
+      "SPEEDPOINT"};
   return names;
 }
 
@@ -623,7 +648,7 @@ bool IsTopLevelOnly(const std::string& name) {
 
 bool IsAnalysisCard(const std::string& name) {
   return IsTopLevelOnly(name) && name != "RIDEPOINT" && name != "INITIAL" && name != "STATIC" &&
-         name != "SECTION" && name != "RAIL";
+         name != "SECTION" && name != "RAIL" && name != "SPEEDPOINT";
 }
 
 void ReadTopLevelCards(const std::vector<Card>& top, VehicleInputs* in) {

@@ -91,11 +91,13 @@ double LeadingWheelsetX(const general_vehicle::GeneralVehicle& gv) {
 
 std::shared_ptr<Track> MakeTrack(const general_vehicle::VehicleInputs& in, const TimesimOptions& o,
                                  const general_vehicle::GeneralVehicle& gv, double v0, double v1,
-                                 double duration, std::string* description) {
+                                 double duration, std::string* description,
+                                 std::shared_ptr<const track::SpeedProfile> profile) {
   auto track = std::make_shared<Track>();
   track->v0 = v0;
   track->v1 = v1;
   track->duration = duration;
+  track->profile = std::move(profile);
   std::vector<std::string> described;
   if (in.timesim.has_shift) {
     track->shift = {in.timesim.shift_amplitude_m, in.timesim.shift_start_m, in.timesim.shift_length_m, true};

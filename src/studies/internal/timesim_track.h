@@ -16,6 +16,7 @@
 #include "railfreq/psd/track_spectrum_spec.h"
 #include "railfreq/studies/timesim_study.h"
 #include "railfreq/timesim/vehicle_ode.h"
+#include "railfreq/track/speed_profile.h"
 #include "railfreq/track/track_layout.h"
 
 namespace railfreq::studies::internal {
@@ -45,14 +46,23 @@ struct Track {
   // (alignment (y_L + y_R)/2, vertical (z_L + z_R)/2, cross-level (z_L − z_R)/2b); its
   // centre line and gauge reach the vehicle through the moving frames (timesim/track_frames.h).
   std::shared_ptr<const track::TrackLayout> layout;
-  double Acceleration(double t) const { return t >= 0.0 && t < duration ? (v1 - v0) / duration : 0.0; }
+  // The SPEEDPOINT cards' profile (null: the constant speed or ramp v0 → v1 over the duration).
+  std::shared_ptr<const track::SpeedProfile> profile;
+  double Acceleration(double t) const {
+    if (profile) return profile->Acceleration(t);
+    return t >= 0.0 && t < duration ? (v1 - v0) / duration : 0.0;
+  }
   // Tabulates every random component over [s_min, s_max] at λ_min/40 (psd/tabulated_realisation.h).
   void Tabulate(double s_min, double s_max, double min_wavelength_m) {
     tables.clear();
     for (const auto& [c, r] : random) tables.emplace_back(r, s_min, s_max, min_wavelength_m / 40.0);
   }
-  double Speed(double t) const { return v0 + (v1 - v0) * std::clamp(t / duration, 0.0, 1.0); }
+  double Speed(double t) const {
+    if (profile) return profile->Speed(t);
+    return v0 + (v1 - v0) * std::clamp(t / duration, 0.0, 1.0);
+  }
   double Path(double t) const {
+    if (profile) return profile->Path(t);
     const double tc = std::clamp(t, 0.0, duration);
     const double s = v0 * tc + 0.5 * (v1 - v0) * tc * tc / duration;
     return s + v1 * std::max(0.0, t - duration);
@@ -103,12 +113,13 @@ struct Track {
 /// The leading wheelset's x (m): the largest x of the vehicle's wheelsets (−∞ without any).
 double LeadingWheelsetX(const general_vehicle::GeneralVehicle& gv);
 
-/// The run's track from V0 to V1 over `duration` (s): the SHIFT card's shift and the random
-/// realisations of the spec (--track, else the PSD card; seeds SEED, SEED+1, SEED+2),
-/// tabulated over the run's path; *description says what it holds.
+/// The run's track from V0 to V1 over `duration` (s), or along `profile` where given: the SHIFT
+/// card's shift and the random realisations of the spec (--track, else the PSD card; seeds
+/// SEED, SEED+1, SEED+2), tabulated over the run's path; *description says what it holds.
 std::shared_ptr<Track> MakeTrack(const general_vehicle::VehicleInputs& in, const TimesimOptions& o,
                                  const general_vehicle::GeneralVehicle& gv, double v0, double v1,
-                                 double duration, std::string* description);
+                                 double duration, std::string* description,
+                                 std::shared_ptr<const track::SpeedProfile> profile = nullptr);
 
 /// The deck's track layout (LAYOUT, SECTION, RAIL cards), null without one: the sections'
 /// points (a TRANSITION between its neighbours' ends) or the LAYOUT file, and the rails.
