@@ -27,6 +27,7 @@ struct CurvingArgs {
   std::string deck, out_dir, radius, speed;
   double cant_m = 0.0, mu = 0.4, rail_distance = 1.5;
   std::string creep_law = "fastsim";
+  int fastsim_grid = 20;
   bool cant_given = false, rail_distance_given = false;
 };
 
@@ -84,6 +85,7 @@ int Run(const CurvingArgs& a) {
   o.creep_law = a.creep_law == "fastsim"  ? contact::CreepLaw::kFastsim
                 : a.creep_law == "polach" ? contact::CreepLaw::kPolach
                                           : contact::CreepLaw::kShenHedrickElkins;
+  o.fastsim_grid = a.fastsim_grid;
   if (!a.speed.empty()) {
     o.speeds_mps = ParseSpeedList(a.speed, "--speed");
   } else if (embedded) {
@@ -132,6 +134,9 @@ int CurvingCommand(int argc, char** argv) {
   app.add_option("--mu", args.mu, "wheel-rail friction coefficient (default 0.4)")->check(FiniteRange(0.01, 1.5));
   app.add_option("--creep-law", args.creep_law, "fastsim (Kalker's FASTSIM with spin, default), she (Shen-Hedrick-Elkins) or polach (Polach 1999)")
       ->check(CLI::IsMember({"she", "fastsim", "polach"}));
+  app.add_option("--fastsim-grid", args.fastsim_grid,
+                 "FASTSIM's elements per strip and strips n (n x n; force error ~1/(2 n^2); default 20)")
+      ->check(CLI::Range(1, 200));
   app.add_option("--rail-distance", args.rail_distance, "distance 2b over which the cant is measured (m, default 1.5)")
       ->check(FiniteRange(0.5, 3.0))
       ->each([&](const std::string&) { args.rail_distance_given = true; });

@@ -35,6 +35,7 @@ struct TimesimArgs {
   bool compare_decay = false, linear_contact = false, compare_psd = false;
   double mu = 0.4;
   std::string creep_law = "fastsim";
+  int fastsim_grid = 20;
   bool critical_ramp = false, no_gravity = false;
   std::string ramp_speeds, ramp_signal, ramp_only, critical_range, method = "bdf";
   std::optional<double> ramp_rate, ramp_hold;
@@ -75,6 +76,9 @@ void AddOptions(CLI::App& app, TimesimArgs* a) {
                  "creep law of the nonlinear contact: fastsim (Kalker's FASTSIM with spin, default), she "
                  "(Shen-Hedrick-Elkins) or polach (Polach 1999)")
       ->check(CLI::IsMember({"she", "fastsim", "polach"}));
+  app.add_option("--fastsim-grid", a->fastsim_grid,
+                 "FASTSIM's elements per strip and strips n (n x n; force error ~1/(2 n^2); default 20)")
+      ->check(CLI::Range(1, 200));
   app.add_flag("--critical-ramp", a->critical_ramp,
                "nonlinear critical speed by ramping speed down from a hunting limit cycle and up from a "
                "perturbed state, against the linear critical speed (also run by a RAMP card)");
@@ -117,6 +121,7 @@ studies::TimesimOptions ToOptions(const TimesimArgs& a) {
   o.creep_law = a.creep_law == "fastsim"  ? contact::CreepLaw::kFastsim
                 : a.creep_law == "polach" ? contact::CreepLaw::kPolach
                                           : contact::CreepLaw::kShenHedrickElkins;
+  o.fastsim_grid = a.fastsim_grid;
   o.critical_ramp = a.critical_ramp;
   if (!a.ramp_speeds.empty()) {
     ParseRampSpeeds(a.ramp_speeds, &o.ramp);

@@ -209,6 +209,7 @@ class Builder {
             np.wheel_load_n = gc->wheel_load_n;
             np.friction_coefficient = options_.friction_coefficient;
             np.law = options_.creep_law;
+            np.fastsim_grid = options_.fastsim_grid;
             np.creep_factor = ci.creep_factor;
             np.contact_angle_spin = options_.contact_angle_spin && ci.contact_angle_spin;
             np.spin_inertia_kg_m2 = p.spin_inertia_kg_m2;

@@ -188,6 +188,7 @@ CurvingRun RunCurving(const general_vehicle::VehicleInputs& inputs, const Curvin
   go.nonlinear_profile_contact = true;
   go.friction_coefficient = o.friction_coefficient;
   go.creep_law = o.creep_law;
+  go.fastsim_grid = o.fastsim_grid;
   run.creep_law = o.creep_law;
   const general_vehicle::GeneralVehicle gv =
       run.timings.Time("setup", [&] { return general_vehicle::BuildGeneralVehicle(inputs, go); });

@@ -63,9 +63,12 @@ void SetUpRun(const general_vehicle::VehicleInputs& in, const TimesimOptions& o,
   }
   run->contact_description =
       nonlinear_contact
-          ? fmt::format("nonlinear profile contact (tables, {}, mu = {:.3g}, "
+          ? fmt::format("nonlinear profile contact (tables, {}{}, mu = {:.3g}, "
                         "contact-angle spin {})",
                         contact::CreepLawName(o.creep_law),
+                        o.creep_law == contact::CreepLaw::kFastsim && o.fastsim_grid != 20
+                            ? fmt::format(" {0} x {0}", o.fastsim_grid)
+                            : "",
                         o.friction_coefficient, spin ? "on" : "off")
           : "quasi-linear contact of the linear analyses (linear creep)";
   // Speed.
@@ -321,6 +324,7 @@ TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOpt
   gvo.nonlinear_profile_contact = !o.linear_contact;
   gvo.friction_coefficient = o.friction_coefficient;
   gvo.creep_law = o.creep_law;
+  gvo.fastsim_grid = o.fastsim_grid;
   // A track layout (LAYOUT, SECTION, RAIL cards) takes precedence over a CURVE card: the
   // vehicle starts from its straight-track equilibrium and the moving frames carry it through
   // the layout; its gauge widening range gives the profile contacts their widened tables.

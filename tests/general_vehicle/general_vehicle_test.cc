@@ -140,7 +140,18 @@ TEST(GeneralVehicleTest, GaugeWideningRangeGivesTheProfileContactsTheirTables) {
     EXPECT_EQ(c->gauge_widening_tables()[0].table, (*first)[0].table);   // shared, computed once
   }
   EXPECT_EQ(contacts, 4);
+  // The FASTSIM grid reaches every profile contact (--fastsim-grid).
   o.max_gauge_widening_m = 0.0;
+  o.creep_law = contact::CreepLaw::kFastsim;
+  o.fastsim_grid = 7;
+  const GeneralVehicle fastsim = BuildGeneralVehicle(in, o);
+  for (const auto& e : fastsim.vehicle.elements()) {
+    if (const auto* c = dynamic_cast<const model::ProfileWheelsetContact*>(e.get())) {
+      EXPECT_EQ(c->parameters().fastsim_grid, 7);
+      EXPECT_EQ(c->parameters().law, contact::CreepLaw::kFastsim);
+    }
+  }
+  o.creep_law = contact::CreepLaw::kShenHedrickElkins;
   const GeneralVehicle plain = BuildGeneralVehicle(in, o);
   for (const auto& e : plain.vehicle.elements()) {
     if (const auto* c = dynamic_cast<const model::ProfileWheelsetContact*>(e.get())) {

@@ -98,6 +98,8 @@ struct GeneralVehicleOptions {
   /// The creep law of the nonlinear profile contact: Shen–Hedrick–Elkins (default) or
   /// Kalker's FASTSIM (--creep-law fastsim).
   contact::CreepLaw creep_law = contact::CreepLaw::kShenHedrickElkins;
+  /// FASTSIM's grid n (n × n elements; force error ~1/(2 n²)), --fastsim-grid.
+  int fastsim_grid = 20;
   /// The contact-angle spin −s sin(δ − s φ0)/r0 of the nonlinear element, on by default as
   /// the linear WheelsetContact's σ; a CONTACT's SPINCREEP=OFF turns it off for that contact
   /// (with it on, the centred S1002/UIC60 wheelset's lateral stiffness falls ~80 %).

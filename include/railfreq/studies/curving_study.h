@@ -35,6 +35,7 @@ struct CurvingOptions {
   std::vector<double> speeds_mps;    ///< each > 0
   double friction_coefficient = 0.4;   ///< μ of the creep-force saturation
   contact::CreepLaw creep_law = contact::CreepLaw::kFastsim;   ///< FASTSIM (default), SHE or Polach
+  int fastsim_grid = 20;             ///< FASTSIM's n × n elements (--fastsim-grid)
   double rail_distance_m = 1.5;      ///< 2b of the cant
 };
 

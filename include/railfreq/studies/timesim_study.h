@@ -72,6 +72,7 @@ struct TimesimOptions {
   double frf_amplitude = 1e-3;
   double friction_coefficient = 0.4;                   ///< --mu
   contact::CreepLaw creep_law = contact::CreepLaw::kFastsim;   ///< --creep-law (FASTSIM default)
+  int fastsim_grid = 20;                               ///< --fastsim-grid n (n × n elements)
   double decay_amplitude = 1e-3;                       ///< largest component of the mode (m or rad)
   std::string decay_mode_filter;                       ///< --mode: label must contain this (case-insensitive)
   /// --critical-ramp (or a RAMP card): the ramp method of studies/critical_ramp.h; `ramp`
