@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "railfreq/contact/creep_force_law.h"
+#include "railfreq/contact/gauge_widening_tables.h"
 #include "railfreq/core/numerical_error.h"
 #include "railfreq/core/text.h"
 #include "railfreq/deck/deck_error.h"
@@ -313,6 +314,58 @@ void AssessRunningSafety(double radius_m, TimesimRun* run) {
   }
 }
 
+// The layout's gauge widening range for the profile contacts' widened-gauge tables.
+// @throws deck::DeckError at the RAIL card that widens most if it is beyond the tables' range.
+void SetGaugeWideningRange(const general_vehicle::VehicleInputs& in, const track::TrackLayout& layout,
+                           general_vehicle::GeneralVehicleOptions* gvo) {
+  layout.GaugeWideningBounds(&gvo->min_gauge_widening_m, &gvo->max_gauge_widening_m);
+  if (gvo->max_gauge_widening_m > contact::kMaxGaugeWideningM ||
+      gvo->min_gauge_widening_m < -contact::kMaxGaugeNarrowingM) {
+    // At the RAIL card of the largest lateral amplitude that widens (or the rail file).
+    deck::SourceLocation where = in.layout.rail_file_where;
+    double largest = -1.0;
+    for (std::size_t i = 0; i < in.layout.rails.size() && i < in.layout.rails_where.size(); ++i) {
+      const track::RailIrregularity& r = in.layout.rails[i];
+      if (r.direction != track::RailDirection::kLateral || r.rail == track::RailSide::kBoth) continue;
+      if (std::abs(r.amplitude_m) > largest) {
+        largest = std::abs(r.amplitude_m);
+        where = in.layout.rails_where[i];
+      }
+    }
+    throw deck::DeckError(
+        where, "RAIL", "",
+        fmt::format("the rails' gauge widening reaches {:.4g} … {:.4g} mm (the sum of the RAIL cards' and the "
+                    "rail file's extremes); the contact is tabulated for widenings up to {:.4g} mm and "
+                    "narrowings up to {:.4g} mm",
+                    1e3 * gvo->min_gauge_widening_m, 1e3 * gvo->max_gauge_widening_m,
+                    1e3 * contact::kMaxGaugeWideningM, 1e3 * contact::kMaxGaugeNarrowingM));
+  }
+}
+
+// The SPEEDPOINT cards' profile of the plain run (null with --speed, --speed-ramp or no
+// cards); run->speed_end_mps becomes its speed at the end. @throws std::invalid_argument for the
+// comparisons, which need a constant speed.
+std::shared_ptr<const track::SpeedProfile> MakeSpeedProfile(const general_vehicle::VehicleInputs& in,
+                                                            const TimesimOptions& o, bool decay, TimesimRun* run) {
+  if (o.speed_mps || o.speed_ramp || in.timesim.speed_profile_s_m.empty()) return nullptr;
+  if (o.compare_psd || decay) {
+    throw std::invalid_argument("--compare-psd and --compare-decay need a constant speed: give --speed "
+                                "(the deck's SPEEDPOINT cards make a speed profile)");
+  }
+  auto profile = std::make_shared<const track::SpeedProfile>(SpeedProfileOf(in));
+  run->speed_end_mps = profile->Speed(run->duration_s);
+  return profile;
+}
+
+std::string DescribeSpeedProfile(const track::SpeedProfile& profile, const TimesimRun& run) {
+  std::string points;
+  for (std::size_t i = 0; i < profile.s_m().size(); ++i) {
+    points += fmt::format("{}{:.6g} m: {:.4g} m/s", i ? ", " : "", profile.s_m()[i], profile.v_mps()[i]);
+  }
+  return fmt::format("; speed profile V(s) of the leading wheelset, linear between {} (s = {:.4g} m at the "
+                     "end, {:.4g} m/s)", points, profile.Path(run.duration_s), run.speed_end_mps);
+}
+
 }  // namespace
 
 TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOptions& o,
@@ -329,7 +382,7 @@ TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOpt
   // vehicle starts from its straight-track equilibrium and the moving frames carry it through
   // the layout; its gauge widening range gives the profile contacts their widened tables.
   const std::shared_ptr<const track::TrackLayout> layout = internal::MakeLayout(in);
-  if (layout) layout->GaugeWideningBounds(&gvo.min_gauge_widening_m, &gvo.max_gauge_widening_m);
+  if (layout) SetGaugeWideningRange(in, *layout, &gvo);
   const general_vehicle::GeneralVehicle gv = general_vehicle::BuildGeneralVehicle(in, gvo);
   const bool nonlinear_contact = gvo.nonlinear_profile_contact && AnyProfileContact(in);
   SetUpRun(in, o, nonlinear_contact, &run);
@@ -382,26 +435,10 @@ TimesimRun RunTimesim(const general_vehicle::VehicleInputs& in, const TimesimOpt
   }
   const std::vector<double> times = OutputTimes(o, run, decay.has_value());
   // SPEEDPOINT cards: the speed along the track (unless --speed or --speed-ramp).
-  std::shared_ptr<const track::SpeedProfile> profile;
-  if (!o.speed_mps && !o.speed_ramp && !in.timesim.speed_profile_s_m.empty()) {
-    if (o.compare_psd || decay) {
-      throw std::invalid_argument("--compare-psd and --compare-decay need a constant speed: give --speed "
-                                  "(the deck's SPEEDPOINT cards make a speed profile)");
-    }
-    profile = std::make_shared<const track::SpeedProfile>(SpeedProfileOf(in));
-    run.speed_end_mps = profile->Speed(run.duration_s);
-  }
+  const std::shared_ptr<const track::SpeedProfile> profile = MakeSpeedProfile(in, o, decay.has_value(), &run);
   const std::shared_ptr<internal::Track> track = internal::MakeTrack(
       in, o, gv, run.speed_start_mps, run.speed_end_mps, run.duration_s, &run.track_description, profile);
-  if (profile) {
-    std::string points;
-    for (std::size_t i = 0; i < profile->s_m().size(); ++i) {
-      points += fmt::format("{}{:.6g} m: {:.4g} m/s", i ? ", " : "", profile->s_m()[i], profile->v_mps()[i]);
-    }
-    run.track_description += fmt::format("; speed profile V(s) of the leading wheelset, linear between {} "
-                                         "(s = {:.4g} m at the end, {:.4g} m/s)",
-                                         points, profile->Path(run.duration_s), run.speed_end_mps);
-  }
+  if (profile) run.track_description += DescribeSpeedProfile(*profile, run);
   const double x_lead = internal::LeadingWheelsetX(gv);
   track->layout = layout;
   if (layout) {

@@ -474,3 +474,25 @@ TEST(TimesimPresetTest, SpeedProfileBrakesIntoTheCurveAndEndsOnItsQuasiStaticSta
 
 }  // namespace
 }  // namespace railfreq::studies
+
+namespace railfreq::studies {
+namespace {
+
+// A gauge widening beyond the widened-gauge tables' range is a located error at the RAIL card
+// that widens most, before anything is built.
+TEST(TimesimPresetTest, GaugeWideningBeyondTheTablesIsALocatedError) {
+  std::ifstream file(Input("timesim/manchester_track_case3.deck"));
+  std::stringstream text;
+  text << file.rdbuf();
+  std::string deck = text.str();
+  const std::string from = "AMPLITUDE=0.0254";
+  deck.replace(deck.find(from), from.size(), "AMPLITUDE=0.0700");
+  const general_vehicle::VehicleInputs in = general_vehicle::ParseVehicleDeck(deck, "wide.deck", Input("timesim"));
+  const std::string e = testing::DeckErrorOf([&] { RunTimesim(in, TimesimOptions{}); });
+  const int line = 1 + static_cast<int>(std::count(deck.begin(), deck.begin() + deck.find("AMPLITUDE=0.0700"), '\n'));
+  EXPECT_EQ(e.substr(0, e.find(" error:")), "wide.deck:" + std::to_string(line) + ":1:") << e;
+  EXPECT_NE(e.find("RAIL: the rails' gauge widening reaches 0 … 70 mm"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace railfreq::studies

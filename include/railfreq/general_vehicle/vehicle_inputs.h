@@ -138,6 +138,7 @@ struct VehicleLayoutInput {
   };
   std::vector<Section> sections;
   std::vector<track::RailIrregularity> rails;
+  std::vector<deck::SourceLocation> rails_where;   ///< the RAIL card of each of `rails`
   std::string rail_file;              ///< RAIL FILE= (resolved against the deck's folder)
   deck::SourceLocation rail_file_where;
 };

@@ -358,6 +358,7 @@ class TopLevelReader {
     }
     if (l.rails.size() >= 10000) throw k.CardError("more than 10000 RAIL cards");
     l.rails.push_back(r);
+    l.rails_where.push_back(c.where);
   }
 
   // RAMP [VMAX=] [VMIN=] [VUP=] [RATE=] [HOLD=] [DOWN=] [UP=] [SIGNAL=]: critical-speed ramps.
