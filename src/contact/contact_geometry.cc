@@ -319,17 +319,25 @@ double WheelSampleCount(const WheelsetTrackSetup& setup, double sample_step_m) {
   return std::max(2.0, std::ceil(span / sample_step_m)) + 1.0;
 }
 
-ContactState ContactGeometry::Solve(double y_m, const ContactSearchOptions& options) const {
+namespace {
+
+// The options of Solve and RegionContacts: valid, and a wheel sampling within kMaxWheelSamples
+// (checked before anything is allocated). @throws std::invalid_argument prefixed by `who`.
+void CheckSearchOptions(const WheelsetTrackSetup& setup, const ContactSearchOptions& options, const char* who) {
   std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("contact search: " + why);
-  if (!std::isfinite(y_m)) throw std::invalid_argument("contact search: y is not finite");
-  if (const double samples = WheelSampleCount(setup_, options.sample_step_m);
-      !(samples <= kMaxWheelSamples)) {
+  if (!options.IsValid(&why)) throw std::invalid_argument(std::string(who) + ": " + why);
+  if (const double samples = WheelSampleCount(setup, options.sample_step_m); !(samples <= kMaxWheelSamples)) {
     throw std::invalid_argument(fmt::format(
-        "contact search: sampling the wheel profile every {:g} mm needs {:.3g} samples per "
-        "wheel, more than the limit {:g}",
-        options.sample_step_m * 1e3, samples, kMaxWheelSamples));
+        "{}: sampling the wheel profile every {:g} mm needs {:.3g} samples per wheel, more than the limit {:g}",
+        who, options.sample_step_m * 1e3, samples, kMaxWheelSamples));
   }
+}
+
+}  // namespace
+
+ContactState ContactGeometry::Solve(double y_m, const ContactSearchOptions& options) const {
+  CheckSearchOptions(setup_, options, "contact search");
+  if (!std::isfinite(y_m)) throw std::invalid_argument("contact search: y is not finite");
   ContactState state;
   state.y_m = y_m;
   auto fail = [&](core::SolveStatus status, std::string message) {
@@ -433,13 +441,7 @@ ContactGeometry::ContactPatches ContactGeometry::RegionContacts(Side side, const
                                                                 const std::vector<double>& splits,
                                                                 double ridge_scale_m,
                                                                 const ContactSearchOptions& options) const {
-  std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument("contact regions: " + why);
-  if (const double samples = WheelSampleCount(setup_, options.sample_step_m);
-      !(samples <= kMaxWheelSamples)) {
-    throw std::invalid_argument(fmt::format("contact regions: {:.3g} wheel samples, more than {:g}",
-                                            samples, kMaxWheelSamples));
-  }
+  CheckSearchOptions(setup_, options, "contact regions");
   const SideMinimum sampled =
       MinimizeSide(*this, side, state.axle_y_m, state.roll_rad, options.sample_step_m);
   const GapSamples& smp = sampled.samples;
